@@ -1,0 +1,28 @@
+/* Small HDF5 helpers for the data contract (DESIGN §10): chunked, deflated
+ * float64 datasets and scalar or text attributes, each returning a status. */
+#ifndef HOTSPOT_IO_H5_H
+#define HOTSPOT_IO_H5_H
+
+#include <hdf5.h>
+#include <stddef.h>
+
+#include "hotspot/error.h"
+
+/* A rows x cols float64 dataset (cols = 0: one-dimensional, rows long). */
+hs_status hs_h5_write_matrix(hid_t loc, const char *name, const double *data, size_t rows,
+                             size_t cols, hs_error *err);
+hs_status hs_h5_attr_double(hid_t obj, const char *name, double value, hs_error *err);
+hs_status hs_h5_attr_doubles(hid_t obj, const char *name, const double *values, size_t n,
+                             hs_error *err);
+hs_status hs_h5_attr_long(hid_t obj, const char *name, long value, hs_error *err);
+hs_status hs_h5_attr_text(hid_t obj, const char *name, const char *text, hs_error *err);
+
+/* Readers, for tests and for later stages (reduce reads outputs). */
+hs_status hs_h5_read_matrix(hid_t loc, const char *name, double **data, size_t *rows,
+                            size_t *cols, hs_error *err);
+hs_status hs_h5_read_attr_double(hid_t obj, const char *name, double *value, hs_error *err);
+hs_status hs_h5_read_attr_long(hid_t obj, const char *name, long *value, hs_error *err);
+/* malloc'd text, NULL on failure. */
+char *hs_h5_read_attr_text(hid_t obj, const char *name, hs_error *err);
+
+#endif

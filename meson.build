@@ -1,0 +1,104 @@
+project('hotspot', ['c', 'cpp'],
+  version : '0.1.0',
+  license : 'MIT',
+  meson_version : '>= 1.0',
+  default_options : [
+    'c_std=c11', 'cpp_std=c++17', 'warning_level=2', 'werror=true',
+    'buildtype=release', 'b_ndebug=if-release',
+  ])
+
+cc = meson.get_compiler('c')
+cxx = meson.get_compiler('cpp')
+
+# -std=c11 hides POSIX and M_PI; ask for them explicitly.
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-D_DEFAULT_SOURCE', language : 'c')
+# Messages are cut to their buffers on purpose.
+add_project_arguments('-Wno-format-truncation', language : ['c', 'cpp'])
+
+m_dep = cc.find_library('m')
+gsl_dep = dependency('gsl')
+hdf5_dep = dependency('hdf5', language : 'c')
+hdf5_hl_dep = cc.find_library('hdf5_hl',
+  dirs : ['/usr/lib/x86_64-linux-gnu/hdf5/serial', '/usr/lib/aarch64-linux-gnu/hdf5/serial'])
+inih_dep = dependency('inih')
+plplot_dep = dependency('plplot')
+cjson_dep = dependency('libcjson')
+omp_dep = dependency('openmp')
+
+# CGAL 5 is header-only; its exact kernels need gmp and mpfr.
+cgal_deps = [cxx.find_library('gmp'), cxx.find_library('mpfr')]
+if not cxx.has_header('CGAL/Apollonius_graph_2.h')
+  error('CGAL headers not found: install libcgal-dev (.ci/install-deps)')
+endif
+# Debian 12's OpenVDB ships no pkg-config file.
+openvdb_deps = [cxx.find_library('openvdb'), dependency('tbb'), dependency('Imath')]
+
+inc = include_directories('include')
+datadir = meson.current_source_dir()
+add_project_arguments('-DHOTSPOT_DATADIR="' + datadir + '"',
+                      '-DHOTSPOT_VERSION="' + meson.project_version() + '"',
+                      language : ['c', 'cpp'])
+
+core_src = files(
+  'src/core/error.c',
+  'src/core/units.c',
+  'src/core/keys.c',
+  'src/core/config.c',
+  'src/core/rng.c',
+  'src/core/mesh.c',
+)
+micro_src = files(
+  'src/micro/distribution.c',
+  'src/micro/distribution_file.c',
+  'src/micro/spatial_hash.c',
+  'src/micro/packing.c',
+  'src/micro/pore_list.c',
+  'src/micro/pack_check.c',
+  'src/micro/pack_stats.c',
+  'src/micro/circle_area.c',
+  'src/micro/voxelize.c',
+  'src/micro/microstructure.c',
+)
+adapter_src = files(
+  'src/adapters/apollonius.cpp',
+  'src/adapters/levelset.cpp',
+)
+io_src = files(
+  'src/io/h5.c',
+  'src/io/micro_h5.c',
+  'src/io/xdmf.c',
+  'src/io/csv.c',
+  'src/io/plot.c',
+  'src/io/outputs.c',
+)
+
+adapters_lib = static_library('hotspot_adapters', adapter_src,
+  include_directories : inc,
+  dependencies : cgal_deps + openvdb_deps,
+  cpp_args : ['-Wno-deprecated-declarations'])
+
+deps = [m_dep, gsl_dep, hdf5_dep, hdf5_hl_dep, inih_dep, plplot_dep, cjson_dep, omp_dep]
+
+hotspot_lib = static_library('hotspot', core_src + micro_src + io_src,
+  include_directories : inc,
+  dependencies : deps,
+  link_with : adapters_lib)
+
+hotspot_dep = declare_dependency(
+  include_directories : inc,
+  link_with : [hotspot_lib, adapters_lib],
+  dependencies : deps + cgal_deps + openvdb_deps)
+
+cli_src = files(
+  'src/cli/main.c',
+  'src/cli/cmd_sample.c',
+  'src/cli/cmd_pack.c',
+  'src/cli/cmd_slab.c',
+  'src/cli/options.c',
+)
+hotspot_exe = executable('hotspot', cli_src,
+  dependencies : hotspot_dep,
+  link_language : 'cpp',
+  install : true)
+
+subdir('tests')

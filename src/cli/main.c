@@ -1,0 +1,57 @@
+/* hotspot: mesoscale shock physics of porous explosives (DESIGN §11). */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+typedef struct {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *summary;
+} command;
+
+static const command commands[] = {
+    {"sample", hs_cmd_sample, "DIST.ini [-n N] [--seed S]      diameters to stdout (CSV)"},
+    {"pack", hs_cmd_pack, "CONFIG.ini [-o micro.h5]        pores + voxels + stats"},
+    {"slab", hs_cmd_slab, "[CONFIG.ini] [-o DIR]           the main job"},
+    {"run", NULL, "CONFIG.ini [-o run.h5]          one simulation (not built yet)"},
+    {"reduce", NULL, "run.h5 [-o DIR]                 histograms, potency (not built yet)"},
+    {"compare", NULL, "a.h5 b.h5 [-o DIR]              Hydro vs SGL (not built yet)"},
+    {"study", NULL, "convergence|stability CONFIG    studies (not built yet)"},
+};
+
+static void usage(FILE *out)
+{
+    fprintf(out, "hotspot %s: mesoscale shock physics of porous explosives\n"
+                 "usage: hotspot COMMAND [options]   (hotspot COMMAND --help for more)\n",
+            HOTSPOT_VERSION);
+    for (size_t k = 0; k < sizeof commands / sizeof commands[0]; ++k)
+        fprintf(out, "  %-8s %s\n", commands[k].name, commands[k].summary);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+        usage(stdout);
+        return 0;
+    }
+    if (strcmp(argv[1], "--version") == 0) {
+        printf("hotspot %s\n", HOTSPOT_VERSION);
+        return 0;
+    }
+    for (size_t k = 0; k < sizeof commands / sizeof commands[0]; ++k)
+        if (strcmp(argv[1], commands[k].name) == 0) {
+            if (!commands[k].run) {
+                fprintf(stderr, "hotspot %s: this stage is not built yet\n", argv[1]);
+                return 1;
+            }
+            return commands[k].run(argc - 1, argv + 1);
+        }
+    fprintf(stderr, "hotspot: unknown command '%s'\n", argv[1]);
+    usage(stderr);
+    return 2;
+}

@@ -1,0 +1,424 @@
+/* Table-driven INI keys: see include/hotspot/keys.h.
+ * inih does the parsing; a line-counting reader gives each handler call its
+ * line number (Debian's inih is built without INI_HANDLER_LINENO). */
+#include "hotspot/keys.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *where_text(const hs_keyset *ks, int k, char *buf, size_t size)
+{
+    const int line = ks->line[k];
+    if (line > 0)
+        snprintf(buf, size, "%s:%d", ks->file, line);
+    else if (line < 0)
+        snprintf(buf, size, "command line");
+    else
+        snprintf(buf, size, "%s (default)", ks->file[0] ? ks->file : "built-in");
+    return buf;
+}
+
+static void range_text(const hs_key *key, char *buf, size_t size)
+{
+    const char *unit = key->type == HS_KEY_REAL ? hs_dim_si(key->dim) : "";
+    const char *lo = (key->flags & HS_KEY_MIN_OPEN) ? "<" : "<=";
+    const char *hi = (key->flags & HS_KEY_MAX_OPEN) ? "<" : "<=";
+    const bool has_lo = isfinite(key->min), has_hi = isfinite(key->max);
+    if (has_lo && has_hi)
+        snprintf(buf, size, "%g %s %s %s %g%s%s", key->min, lo, key->name, hi, key->max,
+                 unit[0] ? " " : "", unit);
+    else if (has_lo)
+        snprintf(buf, size, "%s %s %g%s%s", key->name, lo[1] ? ">=" : ">", key->min,
+                 unit[0] ? " " : "", unit);
+    else if (has_hi)
+        snprintf(buf, size, "%s %s %g%s%s", key->name, hi, key->max, unit[0] ? " " : "", unit);
+    else
+        snprintf(buf, size, "any %s", key->type == HS_KEY_REAL ? hs_dim_name(key->dim) : "value");
+}
+
+static void choices_text(const hs_key *key, char *buf, size_t size)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (const hs_choice *c = key->choices; c->name && used < size; ++c)
+        used += (size_t)snprintf(buf + used, size - used, "%s%s", used ? "|" : "", c->name);
+}
+
+static bool in_range(const hs_key *key, double v)
+{
+    const bool lo_ok = !isfinite(key->min) ||
+                       ((key->flags & HS_KEY_MIN_OPEN) ? v > key->min : v >= key->min);
+    const bool hi_ok = !isfinite(key->max) ||
+                       ((key->flags & HS_KEY_MAX_OPEN) ? v < key->max : v <= key->max);
+    return lo_ok && hi_ok;
+}
+
+hs_status hs_keyset_fail(const hs_keyset *ks, int k, hs_error *err, const char *fmt, ...)
+{
+    char where[HS_PATH_MAX + 32], what[HS_ERROR_MSG];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(what, sizeof what, fmt, ap);
+    va_end(ap);
+    return hs_fail(err, HS_EINPUT, "%s: [%s] %s: %s", where_text(ks, k, where, sizeof where),
+                   ks->keys[k].section, ks->keys[k].name, what);
+}
+
+void hs_dirname(const char *path, char *dir, size_t size)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        snprintf(dir, size, ".");
+    else if (slash == path)
+        snprintf(dir, size, "/");
+    else
+        snprintf(dir, size, "%.*s", (int)(slash - path), path);
+}
+
+void hs_resolve_path(const char *base, const char *path, char *out, size_t size)
+{
+    if (path[0] == '/' || path[0] == '\0' || !base || !base[0] || strcmp(base, ".") == 0)
+        snprintf(out, size, "%s", path);
+    else
+        snprintf(out, size, "%s/%s", base, path);
+}
+
+/* Parse text into key k of the target; base resolves relative paths. */
+static hs_status set_value(hs_keyset *ks, int k, const char *text, const char *base, int line,
+                           hs_error *err)
+{
+    const hs_key *key = &ks->keys[k];
+    char *slot = (char *)ks->target + key->offset;
+    const int old_line = ks->line[k];
+    ks->line[k] = line;
+    hs_status st = HS_OK;
+    char range[256];
+    switch (key->type) {
+    case HS_KEY_REAL: {
+        double v = NAN;
+        if (text[0] != '\0') {
+            hs_error why;
+            if (hs_parse_quantity(text, key->dim, &v, &why) != HS_OK) {
+                st = hs_keyset_fail(ks, k, err, "%s", why.msg);
+                break;
+            }
+            if (!in_range(key, v)) {
+                range_text(key, range, sizeof range);
+                st = hs_keyset_fail(ks, k, err, "%s is out of range; accepted %s", text, range);
+                break;
+            }
+        }
+        memcpy(slot, &v, sizeof v);
+        break;
+    }
+    case HS_KEY_INT: {
+        char *end;
+        errno = 0;
+        const long v = strtol(text, &end, 10);
+        while (isspace((unsigned char)*end))
+            ++end;
+        if (end == text || *end != '\0' || errno == ERANGE) {
+            st = hs_keyset_fail(ks, k, err, "'%s' is not an integer", text);
+            break;
+        }
+        if (!in_range(key, (double)v)) {
+            range_text(key, range, sizeof range);
+            st = hs_keyset_fail(ks, k, err, "%s is out of range; accepted %s", text, range);
+            break;
+        }
+        memcpy(slot, &v, sizeof v);
+        break;
+    }
+    case HS_KEY_CHOICE: {
+        const hs_choice *c = key->choices;
+        while (c->name && strcmp(c->name, text) != 0)
+            ++c;
+        if (!c->name) {
+            choices_text(key, range, sizeof range);
+            st = hs_keyset_fail(ks, k, err, "'%s' is not one of %s", text, range);
+            break;
+        }
+        memcpy(slot, &c->value, sizeof c->value);
+        break;
+    }
+    case HS_KEY_PATH:
+        if (strlen(text) >= HS_PATH_MAX) {
+            st = hs_keyset_fail(ks, k, err, "path longer than %d characters", HS_PATH_MAX - 1);
+            break;
+        }
+        hs_resolve_path(base, text, slot, HS_PATH_MAX);
+        break;
+    case HS_KEY_TEXT:
+        if (strlen(text) >= HS_TEXT_MAX) {
+            st = hs_keyset_fail(ks, k, err, "text longer than %d characters", HS_TEXT_MAX - 1);
+            break;
+        }
+        snprintf(slot, HS_TEXT_MAX, "%s", text);
+        break;
+    }
+    if (st != HS_OK)
+        ks->line[k] = old_line;
+    return st;
+}
+
+int hs_keyset_find(const hs_keyset *ks, const char *section, const char *name)
+{
+    for (size_t k = 0; k < ks->n; ++k)
+        if (strcmp(ks->keys[k].section, section) == 0 && strcmp(ks->keys[k].name, name) == 0)
+            return (int)k;
+    return -1;
+}
+
+bool hs_keyset_given(const hs_keyset *ks, int k) { return k >= 0 && ks->line[k] != 0; }
+
+hs_status hs_keyset_init(hs_keyset *ks, const hs_key *keys, size_t n, void *target,
+                         const char *default_dir, hs_error *err)
+{
+    if (n > HS_MAX_KEYS)
+        return hs_fail(err, HS_ERUN, "key table has %zu keys, more than %d", n, HS_MAX_KEYS);
+    ks->keys = keys;
+    ks->n = n;
+    ks->target = target;
+    ks->file[0] = '\0';
+    for (size_t k = 0; k < n; ++k) {
+        ks->line[k] = 0;
+        if (keys[k].def) {
+            hs_status st = set_value(ks, (int)k, keys[k].def, default_dir, 0, err);
+            if (st != HS_OK)
+                return hs_wrap(err, "built-in default");
+        }
+    }
+    return HS_OK;
+}
+
+/* inih glue: a reader that counts lines, and the handler. */
+typedef struct {
+    FILE *file;
+    int line;
+    hs_keyset *ks;
+    char dir[HS_PATH_MAX];
+    hs_error *err;
+    bool failed;
+    bool seen[HS_MAX_KEYS];
+} ini_state;
+
+static char *counting_reader(char *str, int num, void *stream)
+{
+    ini_state *s = stream;
+    char *got = fgets(str, num, s->file);
+    if (got)
+        ++s->line;
+    return got;
+}
+
+static bool known_section(const hs_keyset *ks, const char *section)
+{
+    for (size_t k = 0; k < ks->n; ++k)
+        if (strcmp(ks->keys[k].section, section) == 0)
+            return true;
+    return false;
+}
+
+static void list_sections(const hs_keyset *ks, char *buf, size_t size)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t k = 0; k < ks->n && used < size; ++k) {
+        bool first = true;
+        for (size_t q = 0; q < k; ++q)
+            if (strcmp(ks->keys[q].section, ks->keys[k].section) == 0)
+                first = false;
+        if (first)
+            used += (size_t)snprintf(buf + used, size - used, "%s[%s]", used ? ", " : "",
+                                     ks->keys[k].section);
+    }
+}
+
+static void list_keys(const hs_keyset *ks, const char *section, char *buf, size_t size)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (size_t k = 0; k < ks->n && used < size; ++k)
+        if (strcmp(ks->keys[k].section, section) == 0)
+            used += (size_t)snprintf(buf + used, size - used, "%s%s", used ? ", " : "",
+                                     ks->keys[k].name);
+}
+
+static int ini_handler_fn(void *user, const char *section, const char *name, const char *value)
+{
+    ini_state *s = user;
+    if (s->failed)
+        return 1;
+    hs_keyset *ks = s->ks;
+    char list[512];
+    if (!known_section(ks, section)) {
+        list_sections(ks, list, sizeof list);
+        hs_fail(s->err, HS_EINPUT, "%s:%d: [%s]: unknown section; known: %s", ks->file, s->line,
+                section, list);
+        s->failed = true;
+        return 0;
+    }
+    const int k = hs_keyset_find(ks, section, name);
+    if (k < 0) {
+        list_keys(ks, section, list, sizeof list);
+        hs_fail(s->err, HS_EINPUT, "%s:%d: [%s] %s: unknown key; [%s] takes %s", ks->file,
+                s->line, section, name, section, list);
+        s->failed = true;
+        return 0;
+    }
+    if (s->seen[k]) {
+        hs_fail(s->err, HS_EINPUT, "%s:%d: [%s] %s: set twice (first on line %d)", ks->file,
+                s->line, section, name, ks->line[k]);
+        s->failed = true;
+        return 0;
+    }
+    s->seen[k] = true;
+    if (set_value(ks, k, value, s->dir, s->line, s->err) != HS_OK) {
+        s->failed = true;
+        return 0;
+    }
+    return 1;
+}
+
+hs_status hs_keyset_load(hs_keyset *ks, const char *path, hs_error *err)
+{
+    ini_state s = {.line = 0, .ks = ks, .err = err, .failed = false};
+    snprintf(ks->file, sizeof ks->file, "%s", path);
+    hs_dirname(path, s.dir, sizeof s.dir);
+    s.file = fopen(path, "r");
+    if (!s.file)
+        return hs_fail(err, HS_EINPUT, "%s: cannot open: %s", path, strerror(errno));
+    /* One handler call per physical line keeps the line count exact. */
+    ini_allow_multiline = false;
+    const int rc = ini_parse_stream(counting_reader, &s, ini_handler_fn, &s);
+    fclose(s.file);
+    if (s.failed)
+        return HS_EINPUT;
+    if (rc > 0)
+        return hs_fail(err, HS_EINPUT,
+                       "%s:%d: malformed line: expected 'key = value' or '[section]'", path, rc);
+    if (rc < 0)
+        return hs_fail(err, HS_EINPUT, "%s: cannot read", path);
+    for (size_t k = 0; k < ks->n; ++k)
+        if (!ks->keys[k].def && ks->line[k] == 0)
+            return hs_fail(err, HS_EINPUT, "%s: [%s] %s: required key missing", path,
+                           ks->keys[k].section, ks->keys[k].name);
+    return HS_OK;
+}
+
+hs_status hs_keyset_override(hs_keyset *ks, const char *assignment, hs_error *err)
+{
+    const char *eq = strchr(assignment, '=');
+    const char *dot = strchr(assignment, '.');
+    if (!eq || !dot || dot > eq)
+        return hs_fail(err, HS_EINPUT, "command line: '%s': expected section.key=value",
+                       assignment);
+    char section[64], name[64];
+    snprintf(section, sizeof section, "%.*s", (int)(dot - assignment), assignment);
+    snprintf(name, sizeof name, "%.*s", (int)(eq - dot - 1), dot + 1);
+    const char *value = eq + 1;
+    while (isspace((unsigned char)*value))
+        ++value;
+    const int k = hs_keyset_find(ks, section, name);
+    if (k < 0) {
+        char list[512];
+        if (!known_section(ks, section)) {
+            list_sections(ks, list, sizeof list);
+            return hs_fail(err, HS_EINPUT, "command line: [%s]: unknown section; known: %s",
+                           section, list);
+        }
+        list_keys(ks, section, list, sizeof list);
+        return hs_fail(err, HS_EINPUT, "command line: [%s] %s: unknown key; [%s] takes %s",
+                       section, name, section, list);
+    }
+    return set_value(ks, k, value, ".", -1, err);
+}
+
+static size_t format_value(const hs_key *key, const void *target, char *buf, size_t size)
+{
+    const char *slot = (const char *)target + key->offset;
+    switch (key->type) {
+    case HS_KEY_REAL: {
+        double v;
+        memcpy(&v, slot, sizeof v);
+        if (isnan(v)) {
+            buf[0] = '\0';
+            return 0;
+        }
+        return (size_t)snprintf(buf, size, "%.17g", v);
+    }
+    case HS_KEY_INT: {
+        long v;
+        memcpy(&v, slot, sizeof v);
+        return (size_t)snprintf(buf, size, "%ld", v);
+    }
+    case HS_KEY_CHOICE: {
+        int v;
+        memcpy(&v, slot, sizeof v);
+        for (const hs_choice *c = key->choices; c->name; ++c)
+            if (c->value == v)
+                return (size_t)snprintf(buf, size, "%s", c->name);
+        return (size_t)snprintf(buf, size, "?");
+    }
+    case HS_KEY_PATH:
+    case HS_KEY_TEXT:
+        return (size_t)snprintf(buf, size, "%s", slot);
+    }
+    return 0;
+}
+
+char *hs_keyset_echo(const hs_keyset *ks)
+{
+    size_t cap = 4096, used = 0;
+    char *out = malloc(cap);
+    if (!out)
+        return NULL;
+    out[0] = '\0';
+    const char *section = "";
+    for (size_t k = 0; k < ks->n; ++k) {
+        const hs_key *key = &ks->keys[k];
+        char value[HS_PATH_MAX + 64], line[HS_PATH_MAX + 256];
+        format_value(key, ks->target, value, sizeof value);
+        int len = 0;
+        if (strcmp(section, key->section) != 0) {
+            len += snprintf(line, sizeof line, "%s[%s]\n", k ? "\n" : "", key->section);
+            section = key->section;
+        }
+        const char *unit = key->type == HS_KEY_REAL ? hs_dim_si(key->dim) : "";
+        len += snprintf(line + len, sizeof line - (size_t)len, "%s = %s%s%s\n", key->name, value,
+                        unit[0] && value[0] ? " " : "", value[0] ? unit : "");
+        if (used + (size_t)len + 1 > cap) {
+            cap = 2 * cap + (size_t)len;
+            char *grown = realloc(out, cap);
+            if (!grown) {
+                free(out);
+                return NULL;
+            }
+            out = grown;
+        }
+        memcpy(out + used, line, (size_t)len + 1);
+        used += (size_t)len;
+    }
+    return out;
+}
+
+void hs_keyset_describe(const hs_key *keys, size_t n, FILE *out)
+{
+    for (size_t k = 0; k < n; ++k) {
+        const hs_key *key = &keys[k];
+        char range[256] = "";
+        if (key->type == HS_KEY_REAL || key->type == HS_KEY_INT)
+            range_text(key, range, sizeof range);
+        else if (key->type == HS_KEY_CHOICE)
+            choices_text(key, range, sizeof range);
+        fprintf(out, "  %s.%-16s %-28s default: %s%s%s\n", key->section, key->name,
+                range, key->def ? (key->def[0] ? key->def : "(unset)") : "(required)",
+                key->help ? "  - " : "", key->help ? key->help : "");
+    }
+}

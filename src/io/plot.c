@@ -1,0 +1,122 @@
+/* Microstructure figures with PLplot (pngcairo). */
+#include "hotspot/io/plot.h"
+
+#include <math.h>
+#include <plplot/plplot.h>
+#include <stdlib.h>
+#include <string.h>
+
+int hs_plot_available(void)
+{
+    /* plgDevs fills caller-owned arrays of *n entries. */
+    enum { MAX_DEVICES = 256 };
+    const char *menu_store[MAX_DEVICES], *name_store[MAX_DEVICES];
+    const char **menus = menu_store, **names = name_store;
+    int n = MAX_DEVICES;
+    plgDevs(&menus, &names, &n);
+    for (int k = 0; k < n; ++k)
+        if (strcmp(names[k], "pngcairo") == 0)
+            return 1;
+    return 0;
+}
+
+static hs_status begin(const char *path, int width_px, int height_px, hs_error *err)
+{
+    if (!hs_plot_available())
+        return hs_fail(err, HS_ERUN,
+                       "%s: PLplot has no pngcairo driver (install plplot-driver-cairo)", path);
+    plsdev("pngcairo");
+    plsfnam(path);
+    char geometry[32];
+    snprintf(geometry, sizeof geometry, "%dx%d", width_px, height_px);
+    plsetopt("geometry", geometry);
+    plscolbg(255, 255, 255);
+    plscol0(15, 0, 0, 0);   /* axes and text */
+    plscol0(1, 200, 30, 30); /* red */
+    plscol0(9, 30, 60, 200); /* blue */
+    plinit();
+    plcol0(15);
+    return HS_OK;
+}
+
+hs_status hs_plot_slab(const char *path, const hs_micro *m, hs_error *err)
+{
+    const size_t nx = m->mesh.nx, ny = m->mesh.ny;
+    if (!m->void_fraction)
+        return hs_fail(err, HS_ERUN, "%s: no void fraction to plot", path);
+    const double w_um = m->width * 1e6, h_um = m->height * 1e6;
+    const int height_px = 1000;
+    const int width_px = (int)fmax(300.0, round(height_px * w_um / h_um * 1.25));
+    hs_status st = begin(path, width_px, height_px, err);
+    if (st != HS_OK)
+        return st;
+    double *store = malloc(nx * ny * sizeof *store);
+    const double **cols = malloc(nx * sizeof *cols);
+    for (size_t i = 0; i < nx; ++i) {
+        for (size_t j = 0; j < ny; ++j)
+            store[i * ny + j] = m->void_fraction[j * nx + i];
+        cols[i] = &store[i * ny];
+    }
+    const double pos[2] = {0.0, 1.0}, r[2] = {0.93, 0.08}, g[2] = {0.86, 0.08}, b[2] = {0.70, 0.14};
+    plscmap1l(1, 2, pos, r, g, b, NULL);
+    plenv(0.0, w_um, 0.0, h_um, 1, 0);
+    plimage(cols, (PLINT)nx, (PLINT)ny, 0.0, w_um, 0.0, h_um, 0.0, 1.0, 0.0, w_um, 0.0, h_um);
+    plcol0(15);
+    plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+    char title[160];
+    snprintf(title, sizeof title, "%zu pores, porosity %.4f (target %.4f)", m->n,
+             m->porosity_packed, m->porosity_target);
+    pllab("x (#gmm)", "y (#gmm), shock direction", title);
+    plend();
+    free(cols);
+    free(store);
+    return HS_OK;
+}
+
+hs_status hs_plot_sizes(const char *path, const hs_micro *m, hs_error *err)
+{
+    const hs_micro_stats *s = &m->stats;
+    if (s->n_bins == 0)
+        return hs_fail(err, HS_ERUN, "%s: no size histogram to plot", path);
+    hs_status st = begin(path, 900, 600, err);
+    if (st != HS_OK)
+        return st;
+    const double x0 = log10(s->bin_lo[0] * 1e9), x1 = log10(s->bin_hi[s->n_bins - 1] * 1e9);
+    double ymax = 1.0;
+    for (size_t b = 0; b < s->n_bins; ++b)
+        ymax = fmax(ymax, fmax(s->count[b], s->expected[b]));
+    plenv(x0, x1, 0.0, 1.15 * ymax, 0, 10);
+    double xs[2 * HS_SIZE_BINS + 2], ys[2 * HS_SIZE_BINS + 2];
+    size_t n = 0;
+    xs[n] = x0;
+    ys[n++] = 0.0;
+    for (size_t b = 0; b < s->n_bins; ++b) {
+        xs[n] = log10(s->bin_lo[b] * 1e9);
+        ys[n++] = s->count[b];
+        xs[n] = log10(s->bin_hi[b] * 1e9);
+        ys[n++] = s->count[b];
+    }
+    xs[n] = x1;
+    ys[n++] = 0.0;
+    plcol0(9);
+    plwidth(2.0);
+    plline((PLINT)n, xs, ys);
+    if (m->dist.source[0]) {
+        double xc[HS_SIZE_BINS], yc[HS_SIZE_BINS];
+        for (size_t b = 0; b < s->n_bins; ++b) {
+            xc[b] = 0.5 * (log10(s->bin_lo[b] * 1e9) + log10(s->bin_hi[b] * 1e9));
+            yc[b] = s->expected[b];
+        }
+        plcol0(1);
+        plline((PLINT)s->n_bins, xc, yc);
+        plpoin((PLINT)s->n_bins, xc, yc, 17);
+    }
+    plwidth(1.0);
+    plcol0(15);
+    char title[200];
+    snprintf(title, sizeof title, "%zu pores placed (blue) vs target (red), KS D = %.4f", m->n,
+             s->ks_distance);
+    pllab("pore diameter (nm)", "pores per bin", title);
+    plend();
+    return HS_OK;
+}
