@@ -1,7 +1,8 @@
 # Unit and verification tests. Each test_*.c is one executable; the fast tier
 # runs in CI (suite 'fast'); long studies go in suite 'fine'.
 unit_tests = [
-  'apollonius', 'circle_area', 'voxelize',
+  'units', 'config', 'distribution', 'packing', 'apollonius', 'circle_area',
+  'voxelize', 'micro_h5',
 ]
 foreach t : unit_tests
   exe = executable('test_' + t, 'test_' + t + '.c',
@@ -10,9 +11,7 @@ foreach t : unit_tests
   test(t, exe, suite : 'fast', timeout : 300, workdir : meson.current_build_dir())
 endforeach
 
-if false
 test('cli', find_program('test_cli.sh'),
   args : [hotspot_exe.full_path(), meson.project_source_root()],
   depends : hotspot_exe,
   suite : 'fast', timeout : 600, workdir : meson.current_build_dir())
-endif

@@ -1,13 +1,13 @@
 /* hs_apollonius_gaps against an O(n^2) brute force (minimum image when
  * periodic in x): hand-made disks with known gaps, random disjoint disks whose
  * radii span two decades, nearest neighbours across the periodic edge, a sparse
- * set that forces full periodic copies, a degenerate lattice, and overlaps. */
+ * set that forces full periodic copies, a degenerate lattice, and overlaps
+ * (pairs, random sets, contained and duplicate disks). */
 #include "hotspot/adapters/apollonius.h"
 
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "check.h"
 
@@ -96,6 +96,27 @@ static size_t random_disks(double *xyr, size_t n, double width, double height, d
     }
     free(r);
     return placed;
+}
+
+/* n disks that may overlap but never contain one another (minimum image):
+ * none is hidden, so every gap, negative ones too, is still exact. */
+static void overlapping_disks(double *xyr, size_t n, double width, double height, double r_lo,
+                              double r_hi, uint64_t seed)
+{
+    lcg_state = seed;
+    size_t placed = 0;
+    while (placed < n) {
+        double *d = xyr + 3 * placed;
+        d[0] = width * lcg_uniform();
+        d[1] = height * lcg_uniform();
+        d[2] = r_lo * pow(r_hi / r_lo, lcg_uniform());
+        int ok = 1;
+        for (size_t j = 0; j < placed && ok; ++j) {
+            double dx = min_image_dx(d[0] - xyr[3 * j], width, 1);
+            ok = hypot(dx, d[1] - xyr[3 * j + 1]) > fabs(d[2] - xyr[3 * j + 2]);
+        }
+        placed += (size_t)ok;
+    }
 }
 
 /* Run the adapter and the brute force on the same disks and compare all. */
@@ -320,12 +341,32 @@ static void test_overlap(void)
     CHECK_NEAR(g[1], 0.5 - 2.5, 1e-14);
     CHECK(st.min_gap < 0.0, "inside: min_gap %g", st.min_gap);
 
+    /* A duplicate is hidden by its twin, at gap -2r. */
+    const double twin[] = {1, 1, 0.5, 1, 1, 0.5, 4, 1, 0.5};
+    CHECK_OK(hs_apollonius_gaps(twin, 3, 0.0, 0, g, nb, &st, &err), err);
+    CHECK(st.n_hidden == 1, "twin: n_hidden %zu", st.n_hidden);
+    CHECK_NEAR(st.min_gap, -1.0, 1e-14);
+    CHECK(st.min_pair[0] == 0 && st.min_pair[1] == 1, "twin: min_pair (%zu, %zu)", st.min_pair[0],
+          st.min_pair[1]);
+
     /* The same inside a periodic slab, with the container across the edge. */
     const double wrap[] = {9.5, 0, 2, 0.2, 0, 0.5, 5, 0, 1};
     CHECK_OK(hs_apollonius_gaps(wrap, 3, 10.0, 1, g, nb, &st, &err), err);
     CHECK(st.n_hidden == 1, "wrap inside: n_hidden %zu", st.n_hidden);
     CHECK(g[1] < 0.0 && nb[1] == 0, "wrap inside: gap %g to %zu", g[1], nb[1]);
     CHECK(st.min_gap < 0.0, "wrap inside: min_gap %g", st.min_gap);
+}
+
+static void test_random_overlap(void)
+{
+    enum { N = 200 };
+    static double xyr[3 * N];
+    overlapping_disks(xyr, N, 10.0, 10.0, 0.05, 1.0, 2024);
+    hs_apollonius_stats st;
+    compare("overlap open", xyr, N, 10.0, 0, &st);
+    CHECK(st.min_gap < 0.0, "overlap open: min_gap %g", st.min_gap);
+    compare("overlap periodic", xyr, N, 10.0, 1, &st);
+    CHECK(st.min_gap < 0.0, "overlap periodic: min_gap %g", st.min_gap);
 }
 
 int main(void)
@@ -336,5 +377,6 @@ int main(void)
     test_periodic_edge();
     test_lattice();
     test_overlap();
+    test_random_overlap();
     return check_report("apollonius");
 }

@@ -7,7 +7,14 @@
  * their surfaces touches both and meets no other disk, so its centre lies on
  * the Voronoi edge of i and j and they are neighbours in the graph. Checking
  * every edge once gives every disk's nearest gap in O(n log n); the predicates
- * are exact, so no neighbour is missed, and only the final hypot rounds.
+ * are exact, so no neighbour is missed, and only the final hypot rounds. The
+ * same holds for overlapping disks as long as neither contains the other.
+ *
+ * Conventions beyond the header: n_hidden counts original disks that have no
+ * vertex (a hidden image is not counted again); a hidden disk's gap is taken to
+ * its nearest visible disk, and that gap also enters min_gap, so any hidden
+ * disk makes min_gap <= 0; pairs of a disk with its own image are dropped;
+ * bad input (NaN, r < 0, periodic width <= 0) returns HS_EINPUT.
  *
  * References: M. I. Karavelas and M. Yvinec, "Dynamic additively weighted
  * Voronoi diagrams in 2D", ESA 2002, LNCS 2461, pp. 586-598; CGAL manual,
@@ -18,6 +25,7 @@
 #include <CGAL/Apollonius_graph_2.h>
 #include <CGAL/Apollonius_graph_filtered_traits_2.h>
 #include <CGAL/Apollonius_graph_vertex_base_2.h>
+#include <CGAL/Gmpq.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Triangulation_data_structure_2.h>
 #include <CGAL/Triangulation_face_base_2.h>
@@ -37,9 +45,13 @@ namespace
  * number type, so over a double kernel (even Epick, whose filters cover only
  * the kernel's predicates) they would be inexact and could miss or invent
  * edges. The filtered traits evaluate them in interval arithmetic and fall
- * back to exact MP_Float arithmetic when the interval cannot decide. */
+ * back to exact rationals when the interval cannot decide. Gmpq rather than
+ * the default MP_Float: it holds every double exactly too, is over twice as
+ * fast on degenerate input (a lattice), and is clean under UBSan. */
 typedef CGAL::Simple_cartesian<double> K;
-typedef CGAL::Apollonius_graph_filtered_traits_2<K> Gt;
+typedef CGAL::Simple_cartesian<CGAL::Gmpq> EK;
+typedef CGAL::Apollonius_graph_filtered_traits_2<K, CGAL::Integral_domain_without_division_tag, EK>
+    Gt;
 typedef Gt::Point_2 Point_2;
 typedef Gt::Site_2 Site_2;
 

@@ -51,7 +51,6 @@ int main(int argc, char **argv)
             }
             return commands[k].run(argc - 1, argv + 1);
         }
-    fprintf(stderr, "hotspot: unknown command '%s'\n", argv[1]);
-    usage(stderr);
+    fprintf(stderr, "hotspot: unknown command '%s' (hotspot --help lists them)\n", argv[1]);
     return 2;
 }

@@ -1,8 +1,10 @@
 /* XDMF 2 writer: see include/hotspot/io/xdmf.h.
  * The mesh is 3DCoRectMesh with (z, y, x) node counts (2, ny+1, nx+1), so
  * the slab lies in the X-Y plane (a 2DCoRectMesh lands in Y-Z in ParaView).
- * Each attribute is a HyperSlab that reads the whole [ny][nx] dataset and
- * presents it as [1][ny][nx] cells. */
+ * Each attribute names the [ny][nx] dataset with the 3D dimensions
+ * [1][ny][nx]: checked in ParaView 5.11 with both its Xdmf2 and Xdmf3
+ * readers (a HyperSlab wrapper loses the array in Xdmf3; plain 2D
+ * dimensions fail in Xdmf2). */
 #include "hotspot/io/xdmf.h"
 
 #include <errno.h>
@@ -30,15 +32,10 @@ static void write_grid(FILE *f, const char *indent, const char *h5, const hs_mes
     for (size_t k = 0; k < s->n_fields; ++k) {
         fprintf(f,
                 "%s  <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Cell\">\n"
-                "%s    <DataItem ItemType=\"HyperSlab\" Dimensions=\"1 %zu %zu\" "
-                "Type=\"HyperSlab\">\n"
-                "%s      <DataItem Dimensions=\"3 2\" Format=\"XML\">0 0 1 1 %zu %zu</DataItem>\n"
-                "%s      <DataItem Dimensions=\"%zu %zu\" NumberType=\"Float\" Precision=\"8\" "
+                "%s    <DataItem Dimensions=\"1 %zu %zu\" NumberType=\"Float\" Precision=\"8\" "
                 "Format=\"HDF\">%s:%s/%s</DataItem>\n"
-                "%s    </DataItem>\n"
                 "%s  </Attribute>\n",
-                indent, s->fields[k], indent, m->ny, m->nx, indent, m->ny, m->nx, indent, m->ny,
-                m->nx, h5, s->group, s->fields[k], indent, indent);
+                indent, s->fields[k], indent, m->ny, m->nx, h5, s->group, s->fields[k], indent);
     }
     fprintf(f, "%s</Grid>\n", indent);
 }

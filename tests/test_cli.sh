@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# The hotspot program as a user meets it: help, exit codes (0 ok, 1 run
+# failure, 2 bad input), one-line errors naming file, line and key, and
+# nothing written when the input is bad.
+set -u
+exe=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+fails=0
+checks=0
+ok() { checks=$((checks + 1)); }
+bad() { checks=$((checks + 1)); fails=$((fails + 1)); echo "FAIL: $*" >&2; }
+
+# expect CODE NEEDLE -- command...: exit code, one-line stderr containing NEEDLE
+expect() {
+  local code=$1 needle=$2
+  shift 3
+  local out err rc
+  err=$("$@" 2>&1 >/dev/null)
+  rc=$?
+  if [ "$rc" -ne "$code" ]; then bad "$* -> exit $rc, expected $code ($err)"; return; fi
+  if [ -n "$needle" ] && ! grep -qF -- "$needle" <<<"$err"; then bad "$* -> '$err' lacks '$needle'"; return; fi
+  if [ "$code" -ne 0 ] && [ "$(printf '%s\n' "$err" | grep -c .)" -ne 1 ]; then bad "$* -> not one line: $err"; return; fi
+  ok
+}
+
+expect 0 "" -- "$exe" --help
+expect 0 "" -- "$exe" pack --help
+expect 0 "" -- "$exe" sample --help
+expect 2 "unknown command" -- "$exe" frobnicate
+expect 1 "not built yet" -- "$exe" run x.ini
+
+# sample: CSV with a unit header, N rows, deterministic for a seed
+"$exe" sample "$src/distributions/hns-damm.ini" -n 50 --seed 3 > s1.csv && ok || bad "sample ran"
+"$exe" sample "$src/distributions/hns-damm.ini" -n 50 --seed 3 > s2.csv
+[ "$(head -1 s1.csv)" = "d_m" ] && ok || bad "sample header"
+[ "$(wc -l < s1.csv)" -eq 51 ] && ok || bad "sample count"
+cmp -s s1.csv s2.csv && ok || bad "sample deterministic"
+expect 2 "-n 'x'" -- "$exe" sample "$src/distributions/hns-damm.ini" -n x
+expect 2 "cannot open" -- "$exe" sample missing.ini
+
+# A small slab to pack.
+cat > small.ini <<INI
+[slab]
+width = 2 um
+height = 3 um
+[pores]
+distribution = $src/distributions/hns-damm.ini
+porosity = 0.05
+[mesh]
+cell = 20 nm
+INI
+"$exe" pack small.ini -o micro.h5 > pack.out && ok || bad "pack ran: $(cat pack.out)"
+for f in micro.h5 micro.xdmf micro.pores.csv micro.sizes.csv micro.slab.png micro.sizes.png micro.config.ini; do
+  [ -s "$f" ] && ok || bad "pack wrote $f"
+done
+grep -q "no overlap" pack.out && ok || bad "pack report proves non-overlap"
+ls *.part* >/dev/null 2>&1 && bad "temporary files left" || ok
+# Same config, same seed: same pore list.
+"$exe" pack small.ini -o again.h5 > /dev/null && cmp -s micro.pores.csv again.pores.csv && ok || bad "pack deterministic"
+
+# Bad input: exit 2, one line naming file:line and key, nothing written.
+rm -rf out && mkdir out
+badcase() {  # NAME NEEDLE INI-TEXT
+  printf '%s\n' "$3" > "$1.ini"
+  expect 2 "$2" -- "$exe" pack "$1.ini" -o "out/$1.h5"
+  [ -z "$(ls out)" ] && ok || bad "$1: something was written: $(ls out)"
+}
+badcase unknown_key "unknown_key.ini:2: [pores] porsity: unknown key" "[pores]
+porsity = 0.05"
+badcase unknown_section "unknown_section.ini:2: [pore]: unknown section" "[pore]
+porosity = 0.05"
+badcase malformed "malformed.ini:2: malformed line" "[slab]
+width"
+badcase negative_size "negative_size.ini:2: [slab] width: -1 um is out of range; accepted width > 0 m" "[slab]
+width = -1 um"
+badcase zero_cell "[mesh] cell" "[mesh]
+cell = 0 nm"
+badcase wrong_unit "is a velocity, expected a length" "[slab]
+width = 3 km/s"
+badcase dmin_dmax "dmin_dmax.ini:3: [pores] d_min" "[pores]
+d_max = 0.1 um
+d_min = 1 um"
+badcase porosity_zero "[pores] porosity: 0 is out of range; accepted 0 < porosity <= 0.9069" "[pores]
+porosity = 0"
+badcase porosity_high "jammed" "[slab]
+width = 1 um
+height = 1 um
+[pores]
+distribution = $src/distributions/monodisperse-100nm.ini
+porosity = 0.8
+[mesh]
+cell = 20 nm"
+badcase missing_dist "missing_dist.ini:2: [pores] distribution" "[pores]
+distribution = nowhere.ini"
+badcase big_cell "big_cell.ini:2: [mesh] cell: 3e-05 m is larger than the slab" "[mesh]
+cell = 30 um"
+badcase odd_cell "not a whole number" "[mesh]
+cell = 7 nm"
+
+# Overrides on the command line, and their errors.
+"$exe" pack small.ini -o over.h5 pores.seed=9 > /dev/null && ok || bad "override accepted"
+grep -q "^seed = 9" over.config.ini && ok || bad "override echoed in the resolved config"
+expect 2 "command line: [pores] sed: unknown key" -- "$exe" pack small.ini -o x.h5 pores.sed=9
+
+# A failing write keeps the last good output.
+cp micro.pores.csv keep.csv
+chmod -w . 2>/dev/null
+if [ "$(id -u)" -ne 0 ]; then
+  expect 1 "" -- "$exe" pack small.ini -o micro.h5 pores.seed=5
+  cmp -s micro.pores.csv keep.csv && ok || bad "last good output kept"
+fi
+chmod +w .
+
+echo "cli: $checks checks, $fails failed"
+[ "$fails" -eq 0 ]

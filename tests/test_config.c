@@ -1,0 +1,120 @@
+/* Configuration: every error class names file, line, key and range; the
+ * resolved echo parses back to itself; paths resolve against the file. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "check.h"
+#include "hotspot/config.h"
+
+static const char *write_ini(const char *name, const char *text)
+{
+    static char path[256];
+    snprintf(path, sizeof path, "%s", name);
+    FILE *f = fopen(path, "w");
+    fputs(text, f);
+    fclose(f);
+    return path;
+}
+
+/* Load text and expect failure with every needle in the message. */
+static void expect_error(const char *text, const char *n1, const char *n2)
+{
+    hs_config cfg;
+    hs_error err = {HS_OK, ""};
+    CHECK_OK(hs_config_init(&cfg, &err), err);
+    const char *path = write_ini("bad.ini", text);
+    hs_status s = hs_config_load(&cfg, path, &err);
+    if (s == HS_OK)
+        s = hs_config_validate(&cfg, &err);
+    CHECK(s == HS_EINPUT, "accepted: %s", text);
+    CHECK(strstr(err.msg, n1) && (!n2 || strstr(err.msg, n2)), "message '%s' lacks '%s'/'%s'",
+          err.msg, n1, n2 ? n2 : "");
+    CHECK(strchr(err.msg, '\n') == NULL, "message is one line: %s", err.msg);
+}
+
+int main(void)
+{
+    hs_error err = {HS_OK, ""};
+    hs_config cfg;
+    CHECK_OK(hs_config_init(&cfg, &err), err);
+    CHECK_NEAR(cfg.slab.width, 15e-6, 1e-18);
+    CHECK_NEAR(cfg.slab.height, 25e-6, 1e-18);
+    CHECK_NEAR(cfg.mesh.cell, 20e-9, 1e-22);
+    CHECK_NEAR(cfg.pores.porosity, 0.05, 0.0);
+    CHECK(cfg.slab.bc_x == HS_BC_PERIODIC && cfg.slab.bc_top == HS_BC_VOID, "default bcs");
+    CHECK(isnan(cfg.pores.d_min), "d_min unset by default");
+    CHECK(strstr(cfg.pores.distribution, "distributions/hns-damm.ini") != NULL,
+          "default distribution %s", cfg.pores.distribution);
+
+    /* A good file, with units, comments and a relative path. */
+    const char *good = write_ini("good.ini", "; comment\n[slab]\nwidth = 2 um ; inline\n"
+                                             "height = 3000 nm\n[pores]\nporosity = 0.1\n"
+                                             "distribution = d/x.ini\nd_max = 0.5 um\n"
+                                             "[mesh]\ncell = 10 nm\n");
+    CHECK_OK(hs_config_load(&cfg, good, &err), err);
+    CHECK_OK(hs_config_validate(&cfg, &err), err);
+    CHECK_NEAR(cfg.slab.width, 2e-6, 1e-20);
+    CHECK_NEAR(cfg.slab.height, 3e-6, 1e-20);
+    CHECK_NEAR(cfg.pores.d_max, 0.5e-6, 1e-20);
+    CHECK(strcmp(cfg.pores.distribution, "d/x.ini") == 0 ||
+              strcmp(cfg.pores.distribution, "./d/x.ini") == 0,
+          "relative to the file's folder: %s", cfg.pores.distribution);
+    CHECK(hs_keyset_given(&cfg.keys, hs_config_key(&cfg, "slab", "width")), "width given");
+
+    /* Overrides. */
+    CHECK_OK(hs_config_override(&cfg, "mesh.cell=5 nm", &err), err);
+    CHECK_NEAR(cfg.mesh.cell, 5e-9, 1e-22);
+    CHECK_OK(hs_config_override(&cfg, "slab.bc_x=wall", &err), err);
+    CHECK(cfg.slab.bc_x == HS_BC_WALL, "override bc");
+    CHECK(hs_config_override(&cfg, "mesh.cel=5 nm", &err) == HS_EINPUT &&
+              strstr(err.msg, "command line") && strstr(err.msg, "unknown key"),
+          "%s", err.msg);
+    CHECK(hs_config_override(&cfg, "nonsense", &err) == HS_EINPUT, "malformed override");
+    CHECK(hs_config_override(&cfg, "run.cfl=0.4", &err) == HS_EINPUT &&
+              strstr(err.msg, "unknown section"),
+          "%s", err.msg);
+
+    /* Echo parses back to the same values and echoes identically. */
+    char *echo = hs_config_echo(&cfg);
+    CHECK(echo && strstr(echo, "[slab]") && strstr(echo, "cell = 5.0000000000000001e-09 m"),
+          "echo:\n%s", echo ? echo : "(null)");
+    hs_config back;
+    CHECK_OK(hs_config_init(&back, &err), err);
+    const char *round = write_ini("echo.ini", echo);
+    CHECK_OK(hs_config_load(&back, round, &err), err);
+    char *echo2 = hs_config_echo(&back);
+    CHECK(echo2 && strcmp(echo, echo2) == 0, "echo round trip:\n%s\nvs\n%s", echo, echo2);
+    free(echo);
+    free(echo2);
+
+    /* Every error class: file:line, key, accepted range. */
+    expect_error("[slab]\nwidth = 15 um\n[pores]\nporsity = 0.1\n", "bad.ini:4", "unknown key");
+    expect_error("[slabs]\nwidth = 15 um\n", "bad.ini:2", "unknown section");
+    expect_error("[slab]\nwidth 15 um\n", "bad.ini:2", "malformed line");
+    expect_error("[slab]\nwidth = -1 um\n", "bad.ini:2: [slab] width", "width > 0 m");
+    expect_error("[slab]\nwidth = 0\n", "[slab] width", "out of range");
+    expect_error("[slab]\nwidth = 3 km/s\n", "bad.ini:2", "is a velocity, expected a length");
+    expect_error("[pores]\nseed = 1.5\n", "bad.ini:2: [pores] seed", "not an integer");
+    expect_error("[pores]\nporosity = 0\n", "[pores] porosity", "0 < porosity <= 0.9069");
+    expect_error("[pores]\nporosity = 0.95\n", "[pores] porosity", "out of range");
+    expect_error("[slab]\nbc_x = sticky\n", "[slab] bc_x", "periodic|wall|transmissive");
+    expect_error("[slab]\nwidth = 1 um\nwidth = 2 um\n", "bad.ini:3", "set twice");
+    expect_error("[pores]\nd_min = 1 um\nd_max = 0.5 um\n", "bad.ini:2: [pores] d_min",
+                 "d_min <= d_max");
+    expect_error("[pores]\nd_min = -3 nm\n", "[pores] d_min", "out of range");
+    expect_error("[mesh]\ncell = 30 um\n", "bad.ini:2: [mesh] cell", "larger than the slab");
+    expect_error("[mesh]\ncell = 0 nm\n", "[mesh] cell", "cell > 0 m");
+
+    hs_config missing;
+    CHECK_OK(hs_config_init(&missing, &err), err);
+    CHECK(hs_config_load(&missing, "no-such-file.ini", &err) == HS_EINPUT &&
+              strstr(err.msg, "no-such-file.ini") && strstr(err.msg, "cannot open"),
+          "%s", err.msg);
+    unlink("bad.ini");
+    unlink("good.ini");
+    unlink("echo.ini");
+    return check_report("config");
+}
