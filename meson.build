@@ -94,6 +94,7 @@ cli_src = files(
   'src/cli/cmd_sample.c',
   'src/cli/cmd_pack.c',
   'src/cli/cmd_slab.c',
+  'src/cli/cmd_bench.c',
   'src/cli/options.c',
 )
 hotspot_exe = executable('hotspot', cli_src,

@@ -17,6 +17,7 @@ static const command commands[] = {
     {"run", NULL, "CONFIG.ini [-o run.h5]          one simulation (not built yet)"},
     {"reduce", NULL, "run.h5 [-o DIR]                 histograms, potency (not built yet)"},
     {"compare", NULL, "a.h5 b.h5 [-o DIR]              Hydro vs SGL (not built yet)"},
+    {"bench", hs_cmd_bench, "pack [CONFIG.ini] [-n N ...]     packing benchmark"},
     {"study", NULL, "convergence|stability CONFIG    studies (not built yet)"},
 };
 

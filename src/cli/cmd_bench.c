@@ -1,0 +1,108 @@
+/* hotspot bench pack [CONFIG.ini] [-n N ...]: wall time of sampling, packing
+ * and the CGAL proof for N pores, the slab scaled (15:25 aspect) so that N
+ * pores of the distribution make the configured porosity. The expected pore
+ * area E[pi d^2 / 4] = pi/4 int_0^1 Q(p)^2 dp comes from GSL quadrature. */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "hotspot/clock.h"
+
+static double quantile_squared(double p, void *params)
+{
+    const double d = hs_dist_quantile(params, p);
+    return d * d;
+}
+
+static double mean_pore_area(const hs_distribution *d)
+{
+    gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
+    gsl_function f = {quantile_squared, (void *)d};
+    double result = NAN, abserr;
+    gsl_set_error_handler_off();
+    gsl_integration_qags(&f, 0.0, 1.0, 0.0, 1e-8, 1000, w, &result, &abserr);
+    gsl_integration_workspace_free(w);
+    return 0.25 * M_PI * result;
+}
+
+static void usage(FILE *out)
+{
+    fprintf(out, "usage: hotspot bench pack [CONFIG.ini] [-n N ...]\n"
+                 "  Time sampling, packing and the CGAL non-overlap proof for N pores\n"
+                 "  (default N = 1e4, 1e5, 1e6) on one core; voxelization is not timed.\n");
+}
+
+int hs_cmd_bench(int argc, char **argv)
+{
+    hs_error err = {HS_OK, ""};
+    if (argc < 2 || strcmp(argv[1], "pack") != 0) {
+        if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
+            usage(stdout);
+            return 0;
+        }
+        usage(stderr);
+        return 2;
+    }
+    const char *config = NULL;
+    double counts[16];
+    int n_counts = 0;
+    for (int k = 2; k < argc; ++k) {
+        if (strcmp(argv[k], "-n") == 0 && k + 1 < argc && n_counts < 16) {
+            counts[n_counts] = strtod(argv[++k], NULL);
+            if (!(counts[n_counts] >= 1 && counts[n_counts] <= 1e8)) {
+                hs_fail(&err, HS_EINPUT, "-n %s: expected a count in [1, 1e8]", argv[k]);
+                return hs_cli_fail("bench", &err);
+            }
+            ++n_counts;
+        } else if (argv[k][0] != '-' && !config) {
+            config = argv[k];
+        } else {
+            hs_fail(&err, HS_EINPUT, "unexpected argument %s (see hotspot bench --help)",
+                    argv[k]);
+            return hs_cli_fail("bench", &err);
+        }
+    }
+    if (n_counts == 0) {
+        counts[0] = 1e4;
+        counts[1] = 1e5;
+        counts[2] = 1e6;
+        n_counts = 3;
+    }
+    hs_config cfg;
+    if (hs_cli_config(config, NULL, 0, &cfg, &err) != HS_OK)
+        return hs_cli_fail("bench", &err);
+    hs_distribution dist;
+    if (hs_dist_load(&dist, cfg.pores.distribution, &err) != HS_OK)
+        return hs_cli_fail("bench", &err);
+    const double area = mean_pore_area(&dist);
+    hs_dist_free(&dist);
+    printf("hotspot bench pack: %s, porosity %.3g, E[pore area] = %.4g m^2 (GSL quadrature)\n",
+           cfg.pores.distribution, cfg.pores.porosity, area);
+    printf("%10s %10s %14s %9s %9s %9s %9s\n", "N asked", "N placed", "slab (um)", "sample s",
+           "pack s", "CGAL s", "total s");
+    for (int c = 0; c < n_counts; ++c) {
+        const double slab = counts[c] * area / cfg.pores.porosity;
+        const double cell = cfg.mesh.cell;
+        const double width = cell * ceil(sqrt(slab * 15.0 / 25.0) / cell);
+        const double height = cell * ceil(width * 25.0 / 15.0 / cell);
+        cfg.slab.width = width;
+        cfg.slab.height = height;
+        hs_micro m;
+        const hs_micro_options opt = {NULL, 1};
+        const double t0 = hs_now();
+        if (hs_micro_build(&cfg, &opt, &m, &err) != HS_OK)
+            return hs_cli_fail("bench", &err);
+        const double total = hs_now() - t0;
+        char size[32];
+        snprintf(size, sizeof size, "%.0f x %.0f", width * 1e6, height * 1e6);
+        printf("%10.0f %10zu %14s %9.3f %9.3f %9.3f %9.3f\n", counts[c], m.n, size,
+               m.wall_sample, m.wall_pack, m.wall_check, total);
+        fflush(stdout);
+        hs_micro_free(&m);
+    }
+    return 0;
+}
