@@ -18,8 +18,21 @@ int hs_cmd_bench(int argc, char **argv);
 /* Print "hotspot CMD: message" on stderr and return the exit code. */
 int hs_cli_fail(const char *cmd, const hs_error *err);
 
-/* Is arg a section.key=value override? */
-bool hs_cli_is_override(const char *arg);
+/* The arguments of pack and slab: [CONFIG.ini] [-o OUT] [--vdb FILE]
+ * [section.key=value ...]. */
+typedef struct {
+    const char *config; /* NULL if none */
+    const char *output; /* NULL if not given */
+    const char *vdb;    /* NULL if not given */
+    char **overrides;
+    int n_overrides;
+    bool help;
+} hs_cli_args;
+
+/* Parse them; --vdb only where with_vdb. Unknown options are HS_EINPUT. */
+hs_status hs_cli_parse(int argc, char **argv, const char *cmd, bool with_vdb, hs_cli_args *a,
+                       hs_error *err);
+void hs_cli_args_free(hs_cli_args *a);
 
 /* Defaults, then the file (if any), then the overrides, then validation. */
 hs_status hs_cli_config(const char *path, char **overrides, int n_overrides, hs_config *cfg,

@@ -32,46 +32,23 @@ static void stem_of(const char *path, char *stem, size_t size)
 
 int hs_cmd_pack(int argc, char **argv)
 {
-    const char *config = NULL, *output = "micro.h5", *vdb = NULL;
-    char **overrides = calloc((size_t)argc, sizeof *overrides);
-    int n_over = 0;
     hs_error err = {HS_OK, ""};
-    for (int k = 1; k < argc; ++k) {
-        if (strcmp(argv[k], "--help") == 0 || strcmp(argv[k], "-h") == 0) {
-            usage(stdout);
-            free(overrides);
-            return 0;
-        }
-        if (strcmp(argv[k], "-o") == 0 && k + 1 < argc) {
-            output = argv[++k];
-        } else if (strcmp(argv[k], "--vdb") == 0 && k + 1 < argc) {
-            vdb = argv[++k];
-        } else if (hs_cli_is_override(argv[k])) {
-            overrides[n_over++] = argv[k];
-        } else if (argv[k][0] == '-') {
-            hs_fail(&err, HS_EINPUT, "unknown option %s (see hotspot pack --help)", argv[k]);
-            free(overrides);
-            return hs_cli_fail("pack", &err);
-        } else if (!config) {
-            config = argv[k];
-        } else {
-            hs_fail(&err, HS_EINPUT, "one configuration file expected, got also %s", argv[k]);
-            free(overrides);
-            return hs_cli_fail("pack", &err);
-        }
-    }
-    if (!config) {
-        usage(stderr);
-        free(overrides);
-        return 2;
+    hs_cli_args args;
+    hs_status st = hs_cli_parse(argc, argv, "pack", true, &args, &err);
+    if (st != HS_OK || args.help || !args.config) {
+        if (st == HS_OK)
+            usage(args.help ? stdout : stderr);
+        hs_cli_args_free(&args);
+        return st != HS_OK ? hs_cli_fail("pack", &err) : args.help ? 0 : 2;
     }
     hs_config cfg;
-    hs_status st = hs_cli_config(config, overrides, n_over, &cfg, &err);
-    free(overrides);
+    st = hs_cli_config(args.config, args.overrides, args.n_overrides, &cfg, &err);
+    const char *config = args.config, *output = args.output ? args.output : "micro.h5";
+    const hs_micro_options opt = {args.vdb, 0};
+    hs_cli_args_free(&args);
     if (st != HS_OK)
         return hs_cli_fail("pack", &err);
     hs_micro m;
-    const hs_micro_options opt = {vdb, 0};
     if (hs_micro_build(&cfg, &opt, &m, &err) != HS_OK)
         return hs_cli_fail("pack", &err);
     char stem[HS_PATH_MAX];

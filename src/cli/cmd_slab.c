@@ -22,32 +22,19 @@ static void usage(FILE *out)
 
 int hs_cmd_slab(int argc, char **argv)
 {
-    const char *config = NULL, *dir = "slab-out";
-    char **overrides = calloc((size_t)argc, sizeof *overrides);
-    int n_over = 0;
     hs_error err = {HS_OK, ""};
-    for (int k = 1; k < argc; ++k) {
-        if (strcmp(argv[k], "--help") == 0 || strcmp(argv[k], "-h") == 0) {
+    hs_cli_args args;
+    hs_status st = hs_cli_parse(argc, argv, "slab", false, &args, &err);
+    if (st != HS_OK || args.help) {
+        if (st == HS_OK)
             usage(stdout);
-            free(overrides);
-            return 0;
-        }
-        if (strcmp(argv[k], "-o") == 0 && k + 1 < argc) {
-            dir = argv[++k];
-        } else if (hs_cli_is_override(argv[k])) {
-            overrides[n_over++] = argv[k];
-        } else if (argv[k][0] == '-' || config) {
-            hs_fail(&err, HS_EINPUT, "unexpected argument %s (see hotspot slab --help)",
-                    argv[k]);
-            free(overrides);
-            return hs_cli_fail("slab", &err);
-        } else {
-            config = argv[k];
-        }
+        hs_cli_args_free(&args);
+        return st != HS_OK ? hs_cli_fail("slab", &err) : 0;
     }
     hs_config cfg;
-    hs_status st = hs_cli_config(config, overrides, n_over, &cfg, &err);
-    free(overrides);
+    st = hs_cli_config(args.config, args.overrides, args.n_overrides, &cfg, &err);
+    const char *config = args.config, *dir = args.output ? args.output : "slab-out";
+    hs_cli_args_free(&args);
     if (st != HS_OK)
         return hs_cli_fail("slab", &err);
     const double t0 = hs_now();

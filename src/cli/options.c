@@ -17,10 +17,41 @@ int hs_cli_fail(const char *cmd, const hs_error *err)
     return err->status == HS_EINPUT ? 2 : 1;
 }
 
-bool hs_cli_is_override(const char *arg)
+static bool is_override(const char *arg)
 {
     const char *eq = strchr(arg, '='), *dot = strchr(arg, '.');
     return arg[0] != '-' && eq && dot && dot < eq;
+}
+
+hs_status hs_cli_parse(int argc, char **argv, const char *cmd, bool with_vdb, hs_cli_args *a,
+                       hs_error *err)
+{
+    *a = (hs_cli_args){NULL, NULL, NULL, calloc((size_t)argc + 1, sizeof(char *)), 0, false};
+    if (!a->overrides)
+        return hs_fail(err, HS_ERUN, "out of memory");
+    for (int k = 1; k < argc; ++k) {
+        const char *arg = argv[k];
+        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0)
+            a->help = true;
+        else if (strcmp(arg, "-o") == 0 && k + 1 < argc)
+            a->output = argv[++k];
+        else if (with_vdb && strcmp(arg, "--vdb") == 0 && k + 1 < argc)
+            a->vdb = argv[++k];
+        else if (is_override(arg))
+            a->overrides[a->n_overrides++] = argv[k];
+        else if (arg[0] != '-' && !a->config)
+            a->config = arg;
+        else
+            return hs_fail(err, HS_EINPUT, "unexpected argument %s (see hotspot %s --help)", arg,
+                           cmd);
+    }
+    return HS_OK;
+}
+
+void hs_cli_args_free(hs_cli_args *a)
+{
+    free(a->overrides);
+    a->overrides = NULL;
 }
 
 hs_status hs_cli_config(const char *path, char **overrides, int n_overrides, hs_config *cfg,

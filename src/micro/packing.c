@@ -10,6 +10,7 @@
 #include "hotspot/packing.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 
 #include "hotspot/spatial_hash.h"
@@ -21,6 +22,20 @@ static int descending(const void *a, const void *b)
 }
 
 static double disk_area(double d) { return 0.25 * M_PI * d * d; }
+
+/* Append to a growing array; false when out of memory. */
+static bool push(double **d, size_t *count, size_t *cap, double x)
+{
+    if (*count == *cap) {
+        double *grown = realloc(*d, 2 * *cap * sizeof **d);
+        if (!grown)
+            return false;
+        *d = grown;
+        *cap *= 2;
+    }
+    (*d)[(*count)++] = x;
+    return true;
+}
 
 hs_status hs_sample_diameters(const hs_distribution *dist, double target_area, gsl_rng *rng,
                               double **diameters, size_t *n, hs_sample_stats *stats,
@@ -36,16 +51,10 @@ hs_status hs_sample_diameters(const hs_distribution *dist, double target_area, g
         smallest = fmin(smallest, x);
         if (sum + disk_area(x) > target_area)
             break;
-        if (count == cap) {
-            cap *= 2;
-            double *grown = realloc(d, cap * sizeof *d);
-            if (!grown) {
-                free(d);
-                return hs_fail(err, HS_ERUN, "sample: out of memory at %zu pores", count);
-            }
-            d = grown;
+        if (!push(&d, &count, &cap, x)) {
+            free(d);
+            return hs_fail(err, HS_ERUN, "sample: out of memory at %zu pores", count);
         }
-        d[count++] = x;
         sum += disk_area(x);
     }
     const double support_min = hs_dist_support_min(dist);
@@ -60,16 +69,10 @@ hs_status hs_sample_diameters(const hs_distribution *dist, double target_area, g
         if (!(hs_dist_mass(dist, 0.0, d_fit) > 0.0))
             break;
         const double x = hs_dist_sample_range(dist, 0.0, d_fit, rng);
-        if (count == cap) {
-            cap *= 2;
-            double *grown = realloc(d, cap * sizeof *d);
-            if (!grown) {
-                free(d);
-                return hs_fail(err, HS_ERUN, "sample: out of memory at %zu pores", count);
-            }
-            d = grown;
+        if (!push(&d, &count, &cap, x)) {
+            free(d);
+            return hs_fail(err, HS_ERUN, "sample: out of memory at %zu pores", count);
         }
-        d[count++] = x;
         sum += disk_area(x);
         ++fill;
     }
