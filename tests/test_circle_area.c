@@ -66,8 +66,8 @@ int main(void)
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(1000);
     double worst = 0.0;
     for (int t = 0; t < 2000; ++t) {
-        chord_args a = {gsl_rng_uniform(rng), gsl_rng_uniform(rng), 0.05 + gsl_rng_uniform(rng),
-                        0, 0};
+        chord_args a = {gsl_rng_uniform(rng), gsl_rng_uniform(rng), 0.05 + gsl_rng_uniform(rng), 0,
+                        0};
         const double x0 = 2 * gsl_rng_uniform(rng) - 0.5, x1 = x0 + 1.5 * gsl_rng_uniform(rng);
         a.y0 = 2 * gsl_rng_uniform(rng) - 0.5;
         a.y1 = a.y0 + 1.5 * gsl_rng_uniform(rng);

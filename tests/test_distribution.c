@@ -61,8 +61,7 @@ static double ks_distance(const hs_distribution *d, double *x, size_t n)
 }
 
 /* Sample n, return KS D and the sample mean and s.d. */
-static double sample_stats(const hs_distribution *d, unsigned long seed, double *mean,
-                           double *sd)
+static double sample_stats(const hs_distribution *d, unsigned long seed, double *mean, double *sd)
 {
     static double x[N];
     gsl_rng *rng = hs_rng_new(seed);
@@ -85,13 +84,13 @@ static void check_ks(const char *name, const hs_distribution *d, double expected
     double mean, sd;
     const double D = sample_stats(d, seed++, &mean, &sd);
     const double crit = 1.628 / sqrt((double)N);
-    printf("%-28s KS D = %.4f (critical %.4f), mean %.4g (closed form %.4g)\n", name, D, crit,
-           mean, expected_mean);
+    printf("%-28s KS D = %.4f (critical %.4f), mean %.4g (closed form %.4g)\n", name, D, crit, mean,
+           expected_mean);
     CHECK(D < crit, "%s: KS D = %.4f >= %.4f", name, D, crit);
     if (!isnan(expected_mean))
         CHECK(fabs(mean - expected_mean) < 4.0 * sd / sqrt((double)N),
-              "%s: sample mean %.6g vs closed form %.6g (4 s.e. = %.3g)", name, mean,
-              expected_mean, 4.0 * sd / sqrt((double)N));
+              "%s: sample mean %.6g vs closed form %.6g (4 s.e. = %.3g)", name, mean, expected_mean,
+              4.0 * sd / sqrt((double)N));
 }
 
 static void check_inverse(const char *name, const hs_distribution *d)
@@ -188,9 +187,9 @@ int main(void)
         const double l = 100e-9, k = 1.7, a = 20e-9, b = 400e-9;
         const double ua = pow(a / l, k), ub = pow(b / l, k);
         const double mass = exp(-ua) - exp(-ub);
-        const double mean = l * gsl_sf_gamma(1 + 1 / k) *
-                            (gsl_sf_gamma_inc_P(1 + 1 / k, ub) - gsl_sf_gamma_inc_P(1 + 1 / k, ua)) /
-                            mass;
+        const double mean =
+            l * gsl_sf_gamma(1 + 1 / k) *
+            (gsl_sf_gamma_inc_P(1 + 1 / k, ub) - gsl_sf_gamma_inc_P(1 + 1 / k, ua)) / mass;
         hs_distribution d = make(HS_DIST_WEIBULL, l, k, a, b);
         const reference_cdf ref = {F_weibull, {l, k}, a, b};
         current_ref = &ref;
@@ -260,9 +259,10 @@ int main(void)
         /* The mixture CDF is the weighted sum of the parts' (then truncated). */
         const double x = 300e-9;
         const double raw = 0.95 * hs_dist_cdf(&d.parts[0], x) + 0.05 * hs_dist_cdf(&d.parts[1], x);
-        const double lo = 0.95 * hs_dist_cdf(&d.parts[0], 10e-9) +
-                          0.05 * hs_dist_cdf(&d.parts[1], 10e-9);
-        const double hi = 0.95 * hs_dist_cdf(&d.parts[0], 2e-6) + 0.05 * hs_dist_cdf(&d.parts[1], 2e-6);
+        const double lo =
+            0.95 * hs_dist_cdf(&d.parts[0], 10e-9) + 0.05 * hs_dist_cdf(&d.parts[1], 10e-9);
+        const double hi =
+            0.95 * hs_dist_cdf(&d.parts[0], 2e-6) + 0.05 * hs_dist_cdf(&d.parts[1], 2e-6);
         CHECK_NEAR(hs_dist_cdf(&d, x), (raw - lo) / (hi - lo), 1e-12);
         check_ks("bimodal-fine-coarse.ini", &d, NAN);
         check_inverse("mixture", &d);
@@ -272,8 +272,9 @@ int main(void)
     /* File errors name the file, line and key. */
     expect_file_error("[distribution]\ntype = lognormal\nmedian = 71 nm\n",
                       "sigma_ln: required for type = lognormal");
-    expect_file_error("[distribution]\ntype = lognormal\nmedian = 71 nm\nsigma_ln = 0.5\nsd = 3 nm\n",
-                      "bad-dist.ini:5: [distribution] sd: does not apply to type = lognormal");
+    expect_file_error(
+        "[distribution]\ntype = lognormal\nmedian = 71 nm\nsigma_ln = 0.5\nsd = 3 nm\n",
+        "bad-dist.ini:5: [distribution] sd: does not apply to type = lognormal");
     expect_file_error("[distribution]\ntype = gamma\n", "'gamma' is not one of");
     expect_file_error("[distribution]\ntype = uniform\nmin = 50 nm\nmax = 20 nm\n",
                       "0 <= min < max");

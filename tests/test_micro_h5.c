@@ -58,8 +58,8 @@ int main(void)
     CHECK(program && strcmp(program, "hotspot") == 0, "program attribute");
     free(program);
     hid_t g = H5Gopen2(f, "microstructure", H5P_DEFAULT);
-    const char *attrs[] = {"width_m", "height_m", "porosity_target", "porosity_packed",
-                           "porosity_resolved", "seed", "distribution"};
+    const char *attrs[] = {"width_m",           "height_m", "porosity_target", "porosity_packed",
+                           "porosity_resolved", "seed",     "distribution"};
     for (size_t k = 0; k < sizeof attrs / sizeof attrs[0]; ++k)
         CHECK(H5Aexists(g, attrs[k]) > 0, "/microstructure@%s", attrs[k]);
     H5Gclose(g);

@@ -102,8 +102,8 @@ int main(void)
             area += M_PI * p.pores[k].r * p.pores[k].r;
             inside = inside && p.pores[k].y - p.pores[k].r >= 0 && p.pores[k].y + p.pores[k].r <= h;
             if (!periodic)
-                inside = inside && p.pores[k].x - p.pores[k].r >= 0 &&
-                         p.pores[k].x + p.pores[k].r <= w;
+                inside =
+                    inside && p.pores[k].x - p.pores[k].r >= 0 && p.pores[k].x + p.pores[k].r <= w;
             sorted = sorted && (k == 0 || p.pores[k].r <= p.pores[k - 1].r);
         }
         CHECK(inside, "pores stay inside (periodic %d)", periodic);

@@ -19,8 +19,7 @@ static void rejects(const char *text, hs_dim dim, const char *needle)
     hs_error err = {HS_OK, ""};
     hs_status s = hs_parse_quantity(text, dim, &v, &err);
     CHECK(s == HS_EINPUT, "'%s' accepted", text);
-    CHECK(strstr(err.msg, needle) != NULL, "'%s': message '%s' lacks '%s'", text, err.msg,
-          needle);
+    CHECK(strstr(err.msg, needle) != NULL, "'%s': message '%s' lacks '%s'", text, err.msg, needle);
 }
 
 int main(void)

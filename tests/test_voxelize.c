@@ -81,10 +81,10 @@ int main(void)
                 double exact = 0.0;
                 for (int sh = -1; sh <= 1; ++sh)
                     for (size_t k = 0; k < n; ++k)
-                        exact += hs_circle_rect_area(pores[k].x + sh * 200 * dx, pores[k].y,
-                                                     pores[k].r, i * dx, (i + 1) * dx, j * dx,
-                                                     (j + 1) * dx) /
-                                 (dx * dx);
+                        exact +=
+                            hs_circle_rect_area(pores[k].x + sh * 200 * dx, pores[k].y, pores[k].r,
+                                                i * dx, (i + 1) * dx, j * dx, (j + 1) * dx) /
+                            (dx * dx);
                 if ((j > 30 && j < 50) || (j > 95 && j < 105))
                     worst = fmax(worst, fabs(vf[hs_cell(&m, i, j)] - exact));
             }

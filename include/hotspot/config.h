@@ -9,21 +9,21 @@ typedef enum { HS_BC_PERIODIC, HS_BC_WALL, HS_BC_TRANSMISSIVE, HS_BC_VOID } hs_b
 
 typedef struct {
     struct {
-        double width, height; /* m */
+        double width, height;        /* m */
         int bc_x, bc_bottom, bc_top; /* hs_bc */
     } slab;
     struct {
         char distribution[HS_PATH_MAX];
         double porosity; /* target area fraction */
         long seed;
-        double min_gap;      /* m, smallest surface-to-surface gap */
-        double d_min, d_max; /* m, NaN: the distribution file's own */
+        double min_gap;         /* m, smallest surface-to-surface gap */
+        double d_min, d_max;    /* m, NaN: the distribution file's own */
         char list[HS_PATH_MAX]; /* x,y,d CSV replacing sampling; "" if none */
     } pores;
     struct {
-        double cell;        /* m */
-        double resolve;     /* a pore is resolved at >= this many cells across */
-        long supersample;   /* level-set samples per cell edge */
+        double cell;      /* m */
+        double resolve;   /* a pore is resolved at >= this many cells across */
+        long supersample; /* level-set samples per cell edge */
     } mesh;
     hs_keyset keys;
 } hs_config;

@@ -25,8 +25,8 @@ typedef enum {
 typedef struct hs_distribution {
     hs_dist_type type;
     double a, b;
-    double lo, hi;      /* truncation, m (0 and INFINITY when none) */
-    double F_lo, F_hi;  /* untruncated CDF at lo and hi */
+    double lo, hi;            /* truncation, m (0 and INFINITY when none) */
+    double F_lo, F_hi;        /* untruncated CDF at lo and hi */
     gsl_histogram_pdf *table; /* TABULATED */
     size_t n_parts;           /* MIXTURE */
     struct hs_distribution *parts;
@@ -36,8 +36,7 @@ typedef struct hs_distribution {
 } hs_distribution;
 
 /* A distribution of a closed-form type (not TABULATED or MIXTURE). */
-hs_status hs_dist_make(hs_distribution *d, hs_dist_type type, double a, double b,
-                       hs_error *err);
+hs_status hs_dist_make(hs_distribution *d, hs_dist_type type, double a, double b, hs_error *err);
 /* Truncate to [lo, hi] (lo >= 0, hi may be INFINITY); fails if that range
  * holds no probability. */
 hs_status hs_dist_truncate(hs_distribution *d, double lo, double hi, hs_error *err);

@@ -35,9 +35,9 @@ typedef struct {
     const char *name;
     hs_key_type type;
     hs_dim dim;
-    const char *def; /* default text; NULL: the key is required */
-    double min, max; /* accepted range, REAL and INT */
-    unsigned flags;  /* HS_KEY_MIN_OPEN, HS_KEY_MAX_OPEN */
+    const char *def;          /* default text; NULL: the key is required */
+    double min, max;          /* accepted range, REAL and INT */
+    unsigned flags;           /* HS_KEY_MIN_OPEN, HS_KEY_MAX_OPEN */
     const hs_choice *choices; /* CHOICE: terminated by a {NULL, 0} entry */
     size_t offset;            /* of the value in the target struct */
     const char *help;

@@ -9,14 +9,20 @@
 
 typedef struct {
     size_t nx, ny;
-    double dx;          /* cell size, m */
-    double origin[2];   /* lower-left corner, m */
+    double dx;        /* cell size, m */
+    double origin[2]; /* lower-left corner, m */
 } hs_mesh;
 
 /* Cell index of (i, j). */
-static inline size_t hs_cell(const hs_mesh *m, size_t i, size_t j) { return j * m->nx + i; }
+static inline size_t hs_cell(const hs_mesh *m, size_t i, size_t j)
+{
+    return j * m->nx + i;
+}
 
-static inline size_t hs_mesh_cells(const hs_mesh *m) { return m->nx * m->ny; }
+static inline size_t hs_mesh_cells(const hs_mesh *m)
+{
+    return m->nx * m->ny;
+}
 
 /* A mesh of width x height in cells of size cell; the slab must hold a whole
  * number of cells each way (to 1e-6 of a cell). */

@@ -56,9 +56,9 @@ void hs_micro_free(hs_micro *m);
 
 /* The CGAL proof: every pore inside the slab in y (and x when walled), no
  * pair closer than min_gap, none hidden; fills nearest_gap and stats. */
-hs_status hs_pack_check(const hs_pore *pores, size_t n, double width, double height,
-                        int periodic_x, double min_gap, double *nearest_gap,
-                        hs_apollonius_stats *graph, hs_error *err);
+hs_status hs_pack_check(const hs_pore *pores, size_t n, double width, double height, int periodic_x,
+                        double min_gap, double *nearest_gap, hs_apollonius_stats *graph,
+                        hs_error *err);
 
 /* Size histogram and gap statistics for a placed set. dist may be NULL. */
 void hs_micro_statistics(const hs_distribution *dist, const hs_pore *pores, size_t n,

@@ -41,8 +41,7 @@ typedef struct {
  * smallest pore: draws from dist until the next would overshoot, then fills
  * the deficit with draws conditioned on fitting it (exact inverse CDF). */
 hs_status hs_sample_diameters(const hs_distribution *dist, double target_area, gsl_rng *rng,
-                              double **diameters, size_t *n, hs_sample_stats *stats,
-                              hs_error *err);
+                              double **diameters, size_t *n, hs_sample_stats *stats, hs_error *err);
 
 /* Place diameters (descending) by random sequential addition. */
 hs_status hs_pack(const hs_pack_params *p, const double *diameters, size_t n, gsl_rng *rng,

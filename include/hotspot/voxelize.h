@@ -17,17 +17,17 @@ enum { HS_MAX_SUPERSAMPLE = 16 };
 
 typedef struct {
     double min_cells_across; /* resolved: d >= this many cells (default 4) */
-    int supersample;         /* level-set samples per cell edge (default 4, at most HS_MAX_SUPERSAMPLE) */
-    const char *vdb_path;    /* write the level set here if not NULL */
+    int supersample; /* level-set samples per cell edge (default 4, at most HS_MAX_SUPERSAMPLE) */
+    const char *vdb_path; /* write the level set here if not NULL */
 } hs_voxel_params;
 
 typedef struct {
     size_t n_resolved, n_subgrid;
-    double area_exact;             /* sum of pi r^2, m^2 */
-    double area_resolved_exact;    /* the same over resolved pores */
-    double area_voxel;             /* sum of void fraction x cell area */
-    double area_voxel_resolved;    /* the level-set path's share of it */
-    size_t active_voxels;          /* level-set narrow band */
+    double area_exact;          /* sum of pi r^2, m^2 */
+    double area_resolved_exact; /* the same over resolved pores */
+    double area_voxel;          /* sum of void fraction x cell area */
+    double area_voxel_resolved; /* the level-set path's share of it */
+    size_t active_voxels;       /* level-set narrow band */
 } hs_voxel_stats;
 
 /* void_fraction: hs_mesh_cells(m) doubles, row-major [ny][nx]. */

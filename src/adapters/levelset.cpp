@@ -21,7 +21,8 @@
 #include <exception>
 #include <vector>
 
-namespace {
+namespace
+{
 
 constexpr double half_band_voxels = 3.0;
 
@@ -128,4 +129,7 @@ extern "C" hs_status hs_levelset_write_vdb(const hs_levelset *ls, const char *pa
     }
 }
 
-extern "C" void hs_levelset_free(hs_levelset *ls) { delete ls; }
+extern "C" void hs_levelset_free(hs_levelset *ls)
+{
+    delete ls;
+}

@@ -61,8 +61,7 @@ int hs_cmd_bench(int argc, char **argv)
         } else if (argv[k][0] != '-' && !config) {
             config = argv[k];
         } else {
-            hs_fail(&err, HS_EINPUT, "unexpected argument %s (see hotspot bench --help)",
-                    argv[k]);
+            hs_fail(&err, HS_EINPUT, "unexpected argument %s (see hotspot bench --help)", argv[k]);
             return hs_cli_fail("bench", &err);
         }
     }
@@ -99,8 +98,8 @@ int hs_cmd_bench(int argc, char **argv)
         const double total = hs_now() - t0;
         char size[32];
         snprintf(size, sizeof size, "%.0f x %.0f", width * 1e6, height * 1e6);
-        printf("%10.0f %10zu %14s %9.3f %9.3f %9.3f %9.3f\n", counts[c], m.n, size,
-               m.wall_sample, m.wall_pack, m.wall_check, total);
+        printf("%10.0f %10zu %14s %9.3f %9.3f %9.3f %9.3f\n", counts[c], m.n, size, m.wall_sample,
+               m.wall_pack, m.wall_check, total);
         fflush(stdout);
         hs_micro_free(&m);
     }

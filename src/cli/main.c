@@ -23,8 +23,9 @@ static const command commands[] = {
 
 static void usage(FILE *out)
 {
-    fprintf(out, "hotspot %s: mesoscale shock physics of porous explosives\n"
-                 "usage: hotspot COMMAND [options]   (hotspot COMMAND --help for more)\n",
+    fprintf(out,
+            "hotspot %s: mesoscale shock physics of porous explosives\n"
+            "usage: hotspot COMMAND [options]   (hotspot COMMAND --help for more)\n",
             HOTSPOT_VERSION);
     for (size_t k = 0; k < sizeof commands / sizeof commands[0]; ++k)
         fprintf(out, "  %-8s %s\n", commands[k].name, commands[k].summary);

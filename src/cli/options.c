@@ -126,13 +126,11 @@ static const char *bc_name(int bc)
 void hs_cli_print_micro(const hs_micro *m, const hs_config *cfg)
 {
     const double slab = m->width * m->height;
-    printf("  slab            %.4g x %.4g um, x %s, %zu x %zu cells of %.4g nm\n",
-           m->width * 1e6, m->height * 1e6, bc_name(cfg->slab.bc_x), m->mesh.nx, m->mesh.ny,
-           m->mesh.dx * 1e9);
+    printf("  slab            %.4g x %.4g um, x %s, %zu x %zu cells of %.4g nm\n", m->width * 1e6,
+           m->height * 1e6, bc_name(cfg->slab.bc_x), m->mesh.nx, m->mesh.ny, m->mesh.dx * 1e9);
     if (m->dist.source[0])
-        printf("  distribution    %s (%s), d in [%.4g, %.4g] nm\n",
-               hs_dist_type_name(m->dist.type), m->dist.source, m->dist.lo * 1e9,
-               m->dist.hi * 1e9);
+        printf("  distribution    %s (%s), d in [%.4g, %.4g] nm\n", hs_dist_type_name(m->dist.type),
+               m->dist.source, m->dist.lo * 1e9, m->dist.hi * 1e9);
     else
         printf("  pores from      %s\n", cfg->pores.list);
     printf("  porosity        target %.6f  packed %.6f  (target met to within %.3g m^2, one "

@@ -9,12 +9,14 @@
 
 #define OFF(field) offsetof(hs_config, field)
 
-static const hs_choice bc_x_choices[] = {
-    {"periodic", HS_BC_PERIODIC}, {"wall", HS_BC_WALL}, {"transmissive", HS_BC_TRANSMISSIVE},
-    {NULL, 0}};
-static const hs_choice bc_bottom_choices[] = {
-    {"wall", HS_BC_WALL}, {"periodic", HS_BC_PERIODIC}, {"transmissive", HS_BC_TRANSMISSIVE},
-    {NULL, 0}};
+static const hs_choice bc_x_choices[] = {{"periodic", HS_BC_PERIODIC},
+                                         {"wall", HS_BC_WALL},
+                                         {"transmissive", HS_BC_TRANSMISSIVE},
+                                         {NULL, 0}};
+static const hs_choice bc_bottom_choices[] = {{"wall", HS_BC_WALL},
+                                              {"periodic", HS_BC_PERIODIC},
+                                              {"transmissive", HS_BC_TRANSMISSIVE},
+                                              {NULL, 0}};
 static const hs_choice bc_top_choices[] = {{"void", HS_BC_VOID},
                                            {"periodic", HS_BC_PERIODIC},
                                            {"transmissive", HS_BC_TRANSMISSIVE},
@@ -35,10 +37,10 @@ static const hs_key config_keys[] = {
      OFF(slab.bc_bottom), "y = 0: the piston face"},
     {"slab", "bc_top", HS_KEY_CHOICE, HS_DIM_NONE, "void", NAN, NAN, 0, bc_top_choices,
      OFF(slab.bc_top), "y = height: free surface"},
-    {"pores", "distribution", HS_KEY_PATH, HS_DIM_NONE, "distributions/hns-damm.ini", NAN, NAN,
-     0, NULL, OFF(pores.distribution), "pore-diameter distribution file"},
-    {"pores", "porosity", HS_KEY_REAL, HS_DIM_NONE, "0.05", 0, HEX_PACKING, HS_KEY_MIN_OPEN,
-     NULL, OFF(pores.porosity), "target area fraction"},
+    {"pores", "distribution", HS_KEY_PATH, HS_DIM_NONE, "distributions/hns-damm.ini", NAN, NAN, 0,
+     NULL, OFF(pores.distribution), "pore-diameter distribution file"},
+    {"pores", "porosity", HS_KEY_REAL, HS_DIM_NONE, "0.05", 0, HEX_PACKING, HS_KEY_MIN_OPEN, NULL,
+     OFF(pores.porosity), "target area fraction"},
     {"pores", "seed", HS_KEY_INT, HS_DIM_NONE, "1", 0, 4294967295.0, 0, NULL, OFF(pores.seed),
      "random seed"},
     {"pores", "min_gap", HS_KEY_REAL, HS_DIM_LENGTH, "0 nm", 0, INFINITY, 0, NULL,
@@ -65,8 +67,8 @@ const char *hs_data_dir(void)
 
 hs_status hs_config_init(hs_config *cfg, hs_error *err)
 {
-    return hs_keyset_init(&cfg->keys, config_keys, sizeof config_keys / sizeof config_keys[0],
-                          cfg, hs_data_dir(), err);
+    return hs_keyset_init(&cfg->keys, config_keys, sizeof config_keys / sizeof config_keys[0], cfg,
+                          hs_data_dir(), err);
 }
 
 hs_status hs_config_load(hs_config *cfg, const char *path, hs_error *err)
@@ -84,7 +86,10 @@ int hs_config_key(const hs_config *cfg, const char *section, const char *name)
     return hs_keyset_find(&cfg->keys, section, name);
 }
 
-char *hs_config_echo(const hs_config *cfg) { return hs_keyset_echo(&cfg->keys); }
+char *hs_config_echo(const hs_config *cfg)
+{
+    return hs_keyset_echo(&cfg->keys);
+}
 
 hs_status hs_config_validate(const hs_config *cfg, hs_error *err)
 {
@@ -98,8 +103,7 @@ hs_status hs_config_validate(const hs_config *cfg, hs_error *err)
     const double d_min = cfg->pores.d_min, d_max = cfg->pores.d_max;
     if (!isnan(d_min) && !isnan(d_max) && d_min > d_max)
         return hs_keyset_fail(ks, hs_config_key(cfg, "pores", "d_min"), err,
-                              "%g m is above d_max = %g m; accepted d_min <= d_max", d_min,
-                              d_max);
+                              "%g m is above d_max = %g m; accepted d_min <= d_max", d_min, d_max);
     if (!isnan(d_max) && d_max > fmin(cfg->slab.width, cfg->slab.height))
         return hs_keyset_fail(ks, hs_config_key(cfg, "pores", "d_max"), err,
                               "%g m does not fit in the slab; accepted d_max <= %g m", d_max,

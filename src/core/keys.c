@@ -52,10 +52,10 @@ static void choices_text(const hs_key *key, char *buf, size_t size)
 
 static bool in_range(const hs_key *key, double v)
 {
-    const bool lo_ok = !isfinite(key->min) ||
-                       ((key->flags & HS_KEY_MIN_OPEN) ? v > key->min : v >= key->min);
-    const bool hi_ok = !isfinite(key->max) ||
-                       ((key->flags & HS_KEY_MAX_OPEN) ? v < key->max : v <= key->max);
+    const bool lo_ok =
+        !isfinite(key->min) || ((key->flags & HS_KEY_MIN_OPEN) ? v > key->min : v >= key->min);
+    const bool hi_ok =
+        !isfinite(key->max) || ((key->flags & HS_KEY_MAX_OPEN) ? v < key->max : v <= key->max);
     return lo_ok && hi_ok;
 }
 
@@ -175,7 +175,10 @@ int hs_keyset_find(const hs_keyset *ks, const char *section, const char *name)
     return -1;
 }
 
-bool hs_keyset_given(const hs_keyset *ks, int k) { return k >= 0 && ks->line[k] != 0; }
+bool hs_keyset_given(const hs_keyset *ks, int k)
+{
+    return k >= 0 && ks->line[k] != 0;
+}
 
 hs_status hs_keyset_init(hs_keyset *ks, const hs_key *keys, size_t n, void *target,
                          const char *default_dir, hs_error *err)
@@ -267,8 +270,8 @@ static int ini_handler_fn(void *user, const char *section, const char *name, con
     const int k = hs_keyset_find(ks, section, name);
     if (k < 0) {
         list_keys(ks, section, list, sizeof list);
-        hs_fail(s->err, HS_EINPUT, "%s:%d: [%s] %s: unknown key; [%s] takes %s", ks->file,
-                s->line, section, name, section, list);
+        hs_fail(s->err, HS_EINPUT, "%s:%d: [%s] %s: unknown key; [%s] takes %s", ks->file, s->line,
+                section, name, section, list);
         s->failed = true;
         return 0;
     }
@@ -334,8 +337,8 @@ hs_status hs_keyset_override(hs_keyset *ks, const char *assignment, hs_error *er
                            section, list);
         }
         list_keys(ks, section, list, sizeof list);
-        return hs_fail(err, HS_EINPUT, "command line: [%s] %s: unknown key; [%s] takes %s",
-                       section, name, section, list);
+        return hs_fail(err, HS_EINPUT, "command line: [%s] %s: unknown key; [%s] takes %s", section,
+                       name, section, list);
     }
     return set_value(ks, k, value, ".", -1, err);
 }
@@ -417,8 +420,8 @@ void hs_keyset_describe(const hs_key *keys, size_t n, FILE *out)
             range_text(key, range, sizeof range);
         else if (key->type == HS_KEY_CHOICE)
             choices_text(key, range, sizeof range);
-        fprintf(out, "  %s.%-16s %-28s default: %s%s%s\n", key->section, key->name,
-                range, key->def ? (key->def[0] ? key->def : "(unset)") : "(required)",
+        fprintf(out, "  %s.%-16s %-28s default: %s%s%s\n", key->section, key->name, range,
+                key->def ? (key->def[0] ? key->def : "(unset)") : "(required)",
                 key->help ? "  - " : "", key->help ? key->help : "");
     }
 }

@@ -55,22 +55,33 @@ static const unit_def units[] = {
 };
 
 static const char *const dim_si[HS_DIM_COUNT] = {
-    [HS_DIM_NONE] = "",           [HS_DIM_LENGTH] = "m",       [HS_DIM_TIME] = "s",
-    [HS_DIM_VELOCITY] = "m/s",    [HS_DIM_PRESSURE] = "Pa",    [HS_DIM_TEMPERATURE] = "K",
-    [HS_DIM_DENSITY] = "kg/m3",   [HS_DIM_RATE] = "1/s",       [HS_DIM_SPECIFIC_HEAT] = "J/(kg K)",
+    [HS_DIM_NONE] = "",          [HS_DIM_LENGTH] = "m",    [HS_DIM_TIME] = "s",
+    [HS_DIM_VELOCITY] = "m/s",   [HS_DIM_PRESSURE] = "Pa", [HS_DIM_TEMPERATURE] = "K",
+    [HS_DIM_DENSITY] = "kg/m3",  [HS_DIM_RATE] = "1/s",    [HS_DIM_SPECIFIC_HEAT] = "J/(kg K)",
     [HS_DIM_VISCOSITY] = "Pa s",
 };
 
 static const char *const dim_names[HS_DIM_COUNT] = {
-    [HS_DIM_NONE] = "dimensionless number", [HS_DIM_LENGTH] = "length",
-    [HS_DIM_TIME] = "time",                 [HS_DIM_VELOCITY] = "velocity",
-    [HS_DIM_PRESSURE] = "pressure",         [HS_DIM_TEMPERATURE] = "temperature",
-    [HS_DIM_DENSITY] = "density",           [HS_DIM_RATE] = "rate",
-    [HS_DIM_SPECIFIC_HEAT] = "specific heat", [HS_DIM_VISCOSITY] = "viscosity",
+    [HS_DIM_NONE] = "dimensionless number",
+    [HS_DIM_LENGTH] = "length",
+    [HS_DIM_TIME] = "time",
+    [HS_DIM_VELOCITY] = "velocity",
+    [HS_DIM_PRESSURE] = "pressure",
+    [HS_DIM_TEMPERATURE] = "temperature",
+    [HS_DIM_DENSITY] = "density",
+    [HS_DIM_RATE] = "rate",
+    [HS_DIM_SPECIFIC_HEAT] = "specific heat",
+    [HS_DIM_VISCOSITY] = "viscosity",
 };
 
-const char *hs_dim_si(hs_dim dim) { return dim_si[dim]; }
-const char *hs_dim_name(hs_dim dim) { return dim_names[dim]; }
+const char *hs_dim_si(hs_dim dim)
+{
+    return dim_si[dim];
+}
+const char *hs_dim_name(hs_dim dim)
+{
+    return dim_names[dim];
+}
 
 static const unit_def *find_unit(const char *name)
 {
@@ -92,8 +103,8 @@ static void list_units(hs_dim dim, char *buf, size_t size)
     buf[0] = '\0';
     for (size_t k = 0; k < sizeof units / sizeof units[0] && used < size; ++k)
         if (units[k].dim == dim)
-            used += (size_t)snprintf(buf + used, size - used, "%s%s", used ? ", " : "",
-                                     units[k].name);
+            used +=
+                (size_t)snprintf(buf + used, size - used, "%s%s", used ? ", " : "", units[k].name);
 }
 
 hs_status hs_parse_quantity(const char *text, hs_dim dim, double *value, hs_error *err)
@@ -120,9 +131,8 @@ hs_status hs_parse_quantity(const char *text, hs_dim dim, double *value, hs_erro
         return hs_fail(err, HS_EINPUT, "unknown unit '%s' in '%s'; a %s takes %s", unit, text,
                        dim_names[dim], dim == HS_DIM_NONE ? "no unit" : accepted);
     if (u->dim != dim)
-        return hs_fail(err, HS_EINPUT, "'%s' is a %s, expected a %s (%s)", text,
-                       dim_names[u->dim], dim_names[dim],
-                       dim == HS_DIM_NONE ? "no unit" : accepted);
+        return hs_fail(err, HS_EINPUT, "'%s' is a %s, expected a %s (%s)", text, dim_names[u->dim],
+                       dim_names[dim], dim == HS_DIM_NONE ? "no unit" : accepted);
     *value = number * u->to_si;
     return HS_OK;
 }

@@ -12,8 +12,8 @@ hs_status hs_micro_write_pores_csv(const char *path, const hs_micro *m, hs_error
         return hs_fail(err, HS_ERUN, "%s: cannot write: %s", path, strerror(errno));
     fprintf(f, "x_m,y_m,d_m,nearest_gap_m\n");
     for (size_t k = 0; k < m->n; ++k)
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", m->pores[k].x, m->pores[k].y,
-                2.0 * m->pores[k].r, m->nearest_gap ? m->nearest_gap[k] : 0.0);
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", m->pores[k].x, m->pores[k].y, 2.0 * m->pores[k].r,
+                m->nearest_gap ? m->nearest_gap[k] : 0.0);
     if (fclose(f) != 0)
         return hs_fail(err, HS_ERUN, "%s: write failed: %s", path, strerror(errno));
     return HS_OK;

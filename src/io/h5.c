@@ -25,7 +25,8 @@ hs_status hs_h5_write_matrix(hid_t loc, const char *name, const double *data, si
         H5Pset_deflate(plist, 4);
     }
     hid_t set = H5Dcreate2(loc, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
-    herr_t rc = set < 0 ? -1 : H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    herr_t rc =
+        set < 0 ? -1 : H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
     if (set >= 0)
         H5Dclose(set);
     H5Pclose(plist);
@@ -35,8 +36,8 @@ hs_status hs_h5_write_matrix(hid_t loc, const char *name, const double *data, si
     return HS_OK;
 }
 
-static hs_status write_attr(hid_t obj, const char *name, hid_t type, hid_t space,
-                            const void *value, hs_error *err)
+static hs_status write_attr(hid_t obj, const char *name, hid_t type, hid_t space, const void *value,
+                            hs_error *err)
 {
     hid_t attr = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
     herr_t rc = attr < 0 ? -1 : H5Awrite(attr, type, value);
@@ -75,8 +76,8 @@ hs_status hs_h5_attr_text(hid_t obj, const char *name, const char *text, hs_erro
     return st;
 }
 
-hs_status hs_h5_read_matrix(hid_t loc, const char *name, double **data, size_t *rows,
-                            size_t *cols, hs_error *err)
+hs_status hs_h5_read_matrix(hid_t loc, const char *name, double **data, size_t *rows, size_t *cols,
+                            hs_error *err)
 {
     *data = NULL;
     if (H5Lexists(loc, name, H5P_DEFAULT) <= 0)

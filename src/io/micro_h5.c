@@ -9,10 +9,10 @@
 #include "hotspot/io/h5.h"
 #include "hotspot/io/micro_io.h"
 
-#define TRY(call)                                                                          \
-    do {                                                                                   \
-        if ((st = (call)) != HS_OK)                                                        \
-            goto done;                                                                     \
+#define TRY(call)                                                                                  \
+    do {                                                                                           \
+        if ((st = (call)) != HS_OK)                                                                \
+            goto done;                                                                             \
     } while (0)
 
 hs_status hs_micro_write_h5(const char *path, const hs_micro *m, const char *config_text,
@@ -136,8 +136,8 @@ hs_status hs_micro_read_h5(const char *path, hs_micro *m, hs_error *err)
         st = hs_h5_read_matrix(fields, "void_fraction", &m->void_fraction, &nr, &nc, err);
         H5Gclose(fields);
         if (st == HS_OK && (nr != m->mesh.ny || nc != m->mesh.nx))
-            st = hs_fail(err, HS_EINPUT, "void_fraction is %zu x %zu, mesh says %zu x %zu", nr,
-                         nc, m->mesh.ny, m->mesh.nx);
+            st = hs_fail(err, HS_EINPUT, "void_fraction is %zu x %zu, mesh says %zu x %zu", nr, nc,
+                         m->mesh.ny, m->mesh.nx);
     }
 done:
     free(rows);

@@ -6,7 +6,10 @@
 #include <string.h>
 #include <unistd.h>
 
-void hs_outputs_init(hs_outputs *o) { o->n = 0; }
+void hs_outputs_init(hs_outputs *o)
+{
+    o->n = 0;
+}
 
 const char *hs_outputs_add(hs_outputs *o, const char *final_path)
 {
@@ -21,8 +24,7 @@ hs_status hs_outputs_commit(hs_outputs *o, hs_error *err)
 {
     for (size_t k = 0; k < o->n; ++k)
         if (rename(o->temp[k], o->final[k]) != 0) {
-            hs_fail(err, HS_ERUN, "%s: cannot move into place: %s", o->final[k],
-                    strerror(errno));
+            hs_fail(err, HS_ERUN, "%s: cannot move into place: %s", o->final[k], strerror(errno));
             for (size_t q = k; q < o->n; ++q)
                 unlink(o->temp[q]);
             return HS_ERUN;

@@ -31,7 +31,7 @@ static hs_status begin(const char *path, int width_px, int height_px, hs_error *
     snprintf(geometry, sizeof geometry, "%dx%d", width_px, height_px);
     plsetopt("geometry", geometry);
     plscolbg(255, 255, 255);
-    plscol0(15, 0, 0, 0);   /* axes and text */
+    plscol0(15, 0, 0, 0);    /* axes and text */
     plscol0(1, 200, 30, 30); /* red */
     plscol0(9, 30, 60, 200); /* blue */
     plinit();

@@ -17,8 +17,8 @@ static void write_grid(FILE *f, const char *indent, const char *h5, const hs_mes
     fprintf(f, "%s<Grid Name=\"slab_%06zu\" GridType=\"Uniform\">\n", indent, index);
     if (timed)
         fprintf(f, "%s  <Time Value=\"%.17g\"/>\n", indent, s->time);
-    fprintf(f, "%s  <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"2 %zu %zu\"/>\n",
-            indent, m->ny + 1, m->nx + 1);
+    fprintf(f, "%s  <Topology TopologyType=\"3DCoRectMesh\" Dimensions=\"2 %zu %zu\"/>\n", indent,
+            m->ny + 1, m->nx + 1);
     fprintf(f, "%s  <Geometry GeometryType=\"ORIGIN_DXDYDZ\">\n", indent);
     fprintf(f,
             "%s    <DataItem Dimensions=\"3\" NumberType=\"Float\" Precision=\"8\" "

@@ -57,7 +57,7 @@ double hs_circle_rect_area(double cx, double cy, double r, double x0, double x1,
             continue;
         const double m = 0.5 * (u + v);
         const double s = sqrt(fmax(0.0, r * r - m * m));
-        const int top_is_arc = s < hi, bottom_is_arc = -s > lo;
+        const int top_is_arc = s<hi, bottom_is_arc = -s> lo;
         const double top = top_is_arc ? s : hi, bottom = bottom_is_arc ? -s : lo;
         if (top <= bottom)
             continue;

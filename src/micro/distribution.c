@@ -13,7 +13,7 @@
 
 const char *hs_dist_type_name(hs_dist_type type)
 {
-    static const char *const names[] = {"lognormal", "normal",  "uniform", "weibull",
+    static const char *const names[] = {"lognormal",    "normal",    "uniform", "weibull",
                                         "monodisperse", "tabulated", "mixture"};
     return names[type];
 }
@@ -90,8 +90,8 @@ static double mixture_quantile(const hs_distribution *d, double p)
     for (int it = 0; it < 200; ++it) {
         gsl_root_fsolver_iterate(s);
         x = gsl_root_fsolver_root(s);
-        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                   0.0, 1e-13) == GSL_SUCCESS)
+        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0.0,
+                                   1e-13) == GSL_SUCCESS)
             break;
     }
     gsl_root_fsolver_free(s);

@@ -22,18 +22,21 @@ typedef struct {
 } dist_spec;
 
 #define OFF(field) offsetof(dist_spec, field)
-#define LEN(name, help)                                                                    \
-    {"distribution", #name, HS_KEY_REAL, HS_DIM_LENGTH, "", 0, INFINITY, 0, NULL, OFF(name), help}
+#define LEN(name, help)                                                                            \
+    {                                                                                              \
+        "distribution", #name, HS_KEY_REAL, HS_DIM_LENGTH, "", 0, INFINITY, 0, NULL, OFF(name),    \
+            help                                                                                   \
+    }
 
 static const hs_choice type_choices[] = {
-    {"lognormal", HS_DIST_LOGNORMAL}, {"normal", HS_DIST_NORMAL},
-    {"uniform", HS_DIST_UNIFORM},     {"weibull", HS_DIST_WEIBULL},
+    {"lognormal", HS_DIST_LOGNORMAL},       {"normal", HS_DIST_NORMAL},
+    {"uniform", HS_DIST_UNIFORM},           {"weibull", HS_DIST_WEIBULL},
     {"monodisperse", HS_DIST_MONODISPERSE}, {"tabulated", HS_DIST_TABULATED},
-    {"mixture", HS_DIST_MIXTURE},     {NULL, 0}};
+    {"mixture", HS_DIST_MIXTURE},           {NULL, 0}};
 
 static const hs_key dist_keys[] = {
-    {"distribution", "type", HS_KEY_CHOICE, HS_DIM_NONE, NULL, NAN, NAN, 0, type_choices,
-     OFF(type), "distribution family"},
+    {"distribution", "type", HS_KEY_CHOICE, HS_DIM_NONE, NULL, NAN, NAN, 0, type_choices, OFF(type),
+     "distribution family"},
     LEN(median, "lognormal: median diameter"),
     {"distribution", "sigma_ln", HS_KEY_REAL, HS_DIM_NONE, "", 0, INFINITY, HS_KEY_MIN_OPEN, NULL,
      OFF(sigma_ln), "lognormal: s.d. of ln d"},
@@ -148,8 +151,8 @@ static hs_status load_table(hs_distribution *dist, const char *path, hs_error *e
         char *end;
         const double xv = strtod(p, &end);
         if (end == p || *end != ',') {
-            st = hs_fail(err, HS_EINPUT, "%s:%d: expected two numbers separated by a comma",
-                         path, lineno);
+            st = hs_fail(err, HS_EINPUT, "%s:%d: expected two numbers separated by a comma", path,
+                         lineno);
             break;
         }
         p = end + 1;
@@ -252,8 +255,8 @@ static hs_status load_depth(hs_distribution *dist, const char *path, int depth, 
         return hs_fail(err, HS_EINPUT, "%s: mixtures nested deeper than 4 levels", path);
     dist_spec spec;
     hs_keyset ks;
-    hs_status st = hs_keyset_init(&ks, dist_keys, sizeof dist_keys / sizeof dist_keys[0], &spec,
-                                  ".", err);
+    hs_status st =
+        hs_keyset_init(&ks, dist_keys, sizeof dist_keys / sizeof dist_keys[0], &spec, ".", err);
     if (st == HS_OK)
         st = hs_keyset_load(&ks, path, err);
     if (st != HS_OK)
@@ -266,26 +269,41 @@ static hs_status load_depth(hs_distribution *dist, const char *path, int depth, 
         if (strcmp(name, "d_min") == 0 || strcmp(name, "d_max") == 0)
             continue;
         if (needed(spec.type, name) && !hs_keyset_given(&ks, (int)k))
-            return hs_fail(err, HS_EINPUT, "%s: [distribution] %s: required for type = %s",
-                           path, name, hs_dist_type_name((hs_dist_type)spec.type));
+            return hs_fail(err, HS_EINPUT, "%s: [distribution] %s: required for type = %s", path,
+                           name, hs_dist_type_name((hs_dist_type)spec.type));
         if (!needed(spec.type, name) && hs_keyset_given(&ks, (int)k))
             return hs_keyset_fail(&ks, (int)k, err, "does not apply to type = %s (it takes %s%s%s)",
                                   hs_dist_type_name((hs_dist_type)spec.type),
-                                  type_keys[spec.type][0],
-                                  type_keys[spec.type][1] ? ", " : "",
+                                  type_keys[spec.type][0], type_keys[spec.type][1] ? ", " : "",
                                   type_keys[spec.type][1] ? type_keys[spec.type][1] : "");
     }
 
     const int type_key = 0;
     double a = NAN, b = NAN;
     switch ((hs_dist_type)spec.type) {
-    case HS_DIST_LOGNORMAL: a = spec.median; b = spec.sigma_ln; break;
-    case HS_DIST_NORMAL: a = spec.mean; b = spec.sd; break;
-    case HS_DIST_UNIFORM: a = spec.min; b = spec.max; break;
-    case HS_DIST_WEIBULL: a = spec.scale; b = spec.shape; break;
-    case HS_DIST_MONODISPERSE: a = spec.d; b = 0.0; break;
+    case HS_DIST_LOGNORMAL:
+        a = spec.median;
+        b = spec.sigma_ln;
+        break;
+    case HS_DIST_NORMAL:
+        a = spec.mean;
+        b = spec.sd;
+        break;
+    case HS_DIST_UNIFORM:
+        a = spec.min;
+        b = spec.max;
+        break;
+    case HS_DIST_WEIBULL:
+        a = spec.scale;
+        b = spec.shape;
+        break;
+    case HS_DIST_MONODISPERSE:
+        a = spec.d;
+        b = 0.0;
+        break;
     case HS_DIST_TABULATED:
-    case HS_DIST_MIXTURE: break;
+    case HS_DIST_MIXTURE:
+        break;
     }
     if (spec.type == HS_DIST_TABULATED) {
         dist->type = HS_DIST_TABULATED;
@@ -308,9 +326,9 @@ static hs_status load_depth(hs_distribution *dist, const char *path, int depth, 
     const double hi = isnan(spec.d_max) ? INFINITY : spec.d_max;
     st = hs_dist_truncate(dist, lo, hi, err);
     if (st != HS_OK)
-        return hs_keyset_fail(&ks, hs_keyset_find(&ks, "distribution",
-                                                  isnan(spec.d_min) ? "d_max" : "d_min"),
-                              err, "%s", err->msg);
+        return hs_keyset_fail(
+            &ks, hs_keyset_find(&ks, "distribution", isnan(spec.d_min) ? "d_max" : "d_min"), err,
+            "%s", err->msg);
     return HS_OK;
 }
 

@@ -64,8 +64,8 @@ static hs_status place_pores(const hs_config *cfg, hs_micro *m, hs_error *err)
     double t0 = hs_now();
     double *d = NULL;
     size_t n = 0;
-    st = hs_sample_diameters(&m->dist, m->porosity_target * slab_area, rng, &d, &n, &m->sample,
-                             err);
+    st =
+        hs_sample_diameters(&m->dist, m->porosity_target * slab_area, rng, &d, &n, &m->sample, err);
     m->wall_sample = hs_now() - t0;
     if (st == HS_OK) {
         hs_pack_params pp = {m->width, m->height, m->periodic_x, cfg->pores.min_gap,
@@ -100,8 +100,7 @@ hs_status hs_micro_build(const hs_config *cfg, const hs_micro_options *opt, hs_m
     m->porosity_target = cfg->pores.porosity;
     hs_status st = hs_mesh_make(&m->mesh, m->width, m->height, cfg->mesh.cell, err);
     if (st != HS_OK)
-        return hs_keyset_fail(&cfg->keys, hs_config_key(cfg, "mesh", "cell"), err, "%s",
-                              err->msg);
+        return hs_keyset_fail(&cfg->keys, hs_config_key(cfg, "mesh", "cell"), err, "%s", err->msg);
     st = place_pores(cfg, m, err);
     if (st != HS_OK) {
         hs_micro_free(m);
@@ -132,14 +131,14 @@ hs_status hs_micro_build(const hs_config *cfg, const hs_micro_options *opt, hs_m
         m->void_fraction = malloc(hs_mesh_cells(&m->mesh) * sizeof *m->void_fraction);
         if (!m->void_fraction) {
             hs_micro_free(m);
-            return hs_fail(err, HS_ERUN, "voxelize: out of memory for %zu x %zu cells",
-                           m->mesh.nx, m->mesh.ny);
+            return hs_fail(err, HS_ERUN, "voxelize: out of memory for %zu x %zu cells", m->mesh.nx,
+                           m->mesh.ny);
         }
         hs_voxel_params vp = {cfg->mesh.resolve, (int)cfg->mesh.supersample,
                               opt ? opt->vdb_path : NULL};
         t0 = hs_now();
-        st = hs_voxelize(&m->mesh, m->pores, m->n, m->periodic_x, &vp, m->void_fraction,
-                         &m->voxel, err);
+        st = hs_voxelize(&m->mesh, m->pores, m->n, m->periodic_x, &vp, m->void_fraction, &m->voxel,
+                         err);
         m->wall_voxel = hs_now() - t0;
         if (st != HS_OK) {
             hs_micro_free(m);

@@ -7,9 +7,9 @@
 
 #include "hotspot/microstructure.h"
 
-hs_status hs_pack_check(const hs_pore *pores, size_t n, double width, double height,
-                        int periodic_x, double min_gap, double *nearest_gap,
-                        hs_apollonius_stats *graph, hs_error *err)
+hs_status hs_pack_check(const hs_pore *pores, size_t n, double width, double height, int periodic_x,
+                        double min_gap, double *nearest_gap, hs_apollonius_stats *graph,
+                        hs_error *err)
 {
     const double eps = 1e-12 * fmax(width, height);
     for (size_t k = 0; k < n; ++k) {
@@ -30,8 +30,8 @@ hs_status hs_pack_check(const hs_pore *pores, size_t n, double width, double hei
                            p->x, width);
     }
     size_t *nearest = NULL;
-    hs_status st = hs_apollonius_gaps(&pores[0].x, n, width, periodic_x, nearest_gap, nearest,
-                                      graph, err);
+    hs_status st =
+        hs_apollonius_gaps(&pores[0].x, n, width, periodic_x, nearest_gap, nearest, graph, err);
     if (st != HS_OK)
         return hs_wrap(err, "check");
     if (graph->n_hidden > 0)

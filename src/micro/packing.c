@@ -21,7 +21,10 @@ static int descending(const void *a, const void *b)
     return (x < y) - (x > y);
 }
 
-static double disk_area(double d) { return 0.25 * M_PI * d * d; }
+static double disk_area(double d)
+{
+    return 0.25 * M_PI * d * d;
+}
 
 /* Append to a growing array; false when out of memory. */
 static bool push(double **d, size_t *count, size_t *cap, double x)
@@ -38,8 +41,7 @@ static bool push(double **d, size_t *count, size_t *cap, double x)
 }
 
 hs_status hs_sample_diameters(const hs_distribution *dist, double target_area, gsl_rng *rng,
-                              double **diameters, size_t *n, hs_sample_stats *stats,
-                              hs_error *err)
+                              double **diameters, size_t *n, hs_sample_stats *stats, hs_error *err)
 {
     size_t cap = 1024, count = 0;
     double *d = malloc(cap * sizeof *d);

@@ -65,7 +65,10 @@ double hs_marching_square_area(const double phi[4])
     return 0.5 * fabs(twice);
 }
 
-static long wrap(long i, long n) { return ((i % n) + n) % n; }
+static long wrap(long i, long n)
+{
+    return ((i % n) + n) % n;
+}
 
 /* Mark the cells the level-set path must integrate. */
 static void mark_cells(const hs_mesh *m, const hs_pore *p, int periodic_x, uint8_t *mark)
@@ -102,9 +105,9 @@ static void deposit_exact(const hs_mesh *m, const hs_pore *p, int periodic_x, do
             }
             if (ii < 0 || ii >= nx)
                 continue;
-            const double a = hs_circle_rect_area(p->x + shift, p->y, p->r, (double)ii * dx,
-                                                 (double)(ii + 1) * dx, (double)j * dx,
-                                                 (double)(j + 1) * dx);
+            const double a =
+                hs_circle_rect_area(p->x + shift, p->y, p->r, (double)ii * dx,
+                                    (double)(ii + 1) * dx, (double)j * dx, (double)(j + 1) * dx);
             vf[j * nx + ii] += a / cell_area;
         }
 }
@@ -171,14 +174,14 @@ hs_status hs_voxelize(const hs_mesh *m, const hs_pore *pores, size_t n, int peri
                 const size_t c = hs_cell(m, i, j);
                 if (!mark[c])
                     continue;
-                hs_levelset_sample(ls, (long)(i * (size_t)s), (long)(j * (size_t)s), nodes,
-                                   nodes, phi);
+                hs_levelset_sample(ls, (long)(i * (size_t)s), (long)(j * (size_t)s), nodes, nodes,
+                                   phi);
                 double frac = 0.0;
                 for (size_t b = 0; b < (size_t)s; ++b)
                     for (size_t a = 0; a < (size_t)s; ++a) {
-                        const double corner[4] = {
-                            phi[b * nodes + a], phi[b * nodes + a + 1],
-                            phi[(b + 1) * nodes + a + 1], phi[(b + 1) * nodes + a]};
+                        const double corner[4] = {phi[b * nodes + a], phi[b * nodes + a + 1],
+                                                  phi[(b + 1) * nodes + a + 1],
+                                                  phi[(b + 1) * nodes + a]};
                         frac += hs_marching_square_area(corner);
                     }
                 vf[c] = frac / (double)(s * s);

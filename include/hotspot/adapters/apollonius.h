@@ -31,9 +31,8 @@ typedef struct {
  * nearest[i]: that neighbour's index (SIZE_MAX if none); either may be NULL.
  * Returns HS_OK, or HS_ERUN with a message if CGAL fails. Overlap is not an
  * error here: the caller compares stats.min_gap and n_hidden with its rule. */
-hs_status hs_apollonius_gaps(const double *xyr, size_t n, double width, int periodic_x,
-                             double *gap, size_t *nearest, hs_apollonius_stats *stats,
-                             hs_error *err);
+hs_status hs_apollonius_gaps(const double *xyr, size_t n, double width, int periodic_x, double *gap,
+                             size_t *nearest, hs_apollonius_stats *stats, hs_error *err);
 
 #ifdef __cplusplus
 }

@@ -19,14 +19,13 @@ typedef struct hs_levelset hs_levelset;
 /* xyr: n rows (x, y, r) in metres, every r >= 1.5 voxel. Voxel (i, j, 0) sits
  * at world (i voxel, j voxel, 0). periodic_x: disks that reach within the
  * band of x = 0 or x = width are also rasterized at x -+ width. */
-hs_status hs_levelset_build(const double *xyr, size_t n, double voxel, double width,
-                            int periodic_x, hs_levelset **out, hs_error *err);
+hs_status hs_levelset_build(const double *xyr, size_t n, double voxel, double width, int periodic_x,
+                            hs_levelset **out, hs_error *err);
 
 /* phi[j*ni + i] = signed distance (m) at voxel (i0 + i, j0 + j, 0), for
  * i < ni, j < nj; +-(half band) outside the band. Safe to call from several
  * threads at once. */
-void hs_levelset_sample(const hs_levelset *ls, long i0, long j0, size_t ni, size_t nj,
-                        double *phi);
+void hs_levelset_sample(const hs_levelset *ls, long i0, long j0, size_t ni, size_t nj, double *phi);
 
 /* Active voxels in the narrow band (a cost figure for reports). */
 size_t hs_levelset_active_voxels(const hs_levelset *ls);

@@ -18,8 +18,8 @@ hs_status hs_h5_attr_long(hid_t obj, const char *name, long value, hs_error *err
 hs_status hs_h5_attr_text(hid_t obj, const char *name, const char *text, hs_error *err);
 
 /* Readers, for tests and for later stages (reduce reads outputs). */
-hs_status hs_h5_read_matrix(hid_t loc, const char *name, double **data, size_t *rows,
-                            size_t *cols, hs_error *err);
+hs_status hs_h5_read_matrix(hid_t loc, const char *name, double **data, size_t *rows, size_t *cols,
+                            hs_error *err);
 hs_status hs_h5_read_attr_double(hid_t obj, const char *name, double *value, hs_error *err);
 hs_status hs_h5_read_attr_long(hid_t obj, const char *name, long *value, hs_error *err);
 /* malloc'd text, NULL on failure. */

@@ -10,9 +10,9 @@
 #include "hotspot/mesh.h"
 
 typedef struct {
-    double time;                 /* s */
-    const char *group;           /* HDF5 group holding the fields, e.g. "/fields" */
-    const char *const *fields;   /* dataset names in that group */
+    double time;               /* s */
+    const char *group;         /* HDF5 group holding the fields, e.g. "/fields" */
+    const char *const *fields; /* dataset names in that group */
     size_t n_fields;
 } hs_xdmf_step;
 
