@@ -73,7 +73,7 @@ int main(void)
               strstr(err.msg, "command line") && strstr(err.msg, "unknown key"),
           "%s", err.msg);
     CHECK(hs_config_override(&cfg, "nonsense", &err) == HS_EINPUT, "malformed override");
-    CHECK(hs_config_override(&cfg, "run.cfl=0.4", &err) == HS_EINPUT &&
+    CHECK(hs_config_override(&cfg, "solver.cfl=0.4", &err) == HS_EINPUT &&
               strstr(err.msg, "unknown section"),
           "%s", err.msg);
 
@@ -107,6 +107,56 @@ int main(void)
     expect_error("[pores]\nd_min = -3 nm\n", "[pores] d_min", "out of range");
     expect_error("[mesh]\ncell = 30 um\n", "bad.ini:2: [mesh] cell", "larger than the slab");
     expect_error("[mesh]\ncell = 0 nm\n", "[mesh] cell", "cell > 0 m");
+
+    /* Regions: repeated sections, in file order, with their own checks. */
+    {
+        hs_config rc;
+        CHECK_OK(hs_config_init(&rc, &err), err);
+        const char *path = write_ini("regions.ini", "[slab]\nwidth = 1 um\nheight = 1 um\n"
+                                                    "[region.left]\nshape = rectangle\n"
+                                                    "x0 = 0\nx1 = 0.5 um\ny0 = 0\ny1 = 1 um\n"
+                                                    "pressure = 1 GPa\n"
+                                                    "[region.pore]\nshape = circle\n"
+                                                    "cx = 0.5 um\ncy = 0.5 um\nr = 100 nm\n"
+                                                    "material = void\n");
+        CHECK_OK(hs_config_load(&rc, path, &err), err);
+        CHECK_OK(hs_config_override(&rc, "region.pore.r=0.2 um", &err), err);
+        CHECK_OK(hs_config_validate(&rc, &err), err);
+        CHECK(rc.n_regions == 2 && strcmp(rc.regions[0].name, "left") == 0 &&
+                  strcmp(rc.regions[1].name, "pore") == 0,
+              "two regions in file order");
+        CHECK_NEAR(rc.regions[0].pressure, 1e9, 1e-3);
+        CHECK_NEAR(rc.regions[1].r, 0.2e-6, 1e-20);
+        CHECK(rc.regions[1].material == HS_MATERIAL_VOID, "void region");
+        CHECK_NEAR(rc.material.rho0, 1744.0, 0.0);
+        CHECK_NEAR(rc.material.G0, 5686e6, 0.0);
+        char *text = hs_config_echo(&rc);
+        CHECK(text && strstr(text, "[region.pore]\nshape = circle") && strstr(text, "rho0 = 1744"),
+              "echo has the regions and the resolved material:\n%s", text ? text : "");
+        free(text);
+        unlink("regions.ini");
+    }
+    expect_error("[region.a]\nshape = circle\ncx = 1 um\ncy = 1 um\nr = 0.1 um\nradius = 2\n",
+                 "bad.ini:6: [region.a] radius: unknown key", NULL);
+    expect_error("[region.a]\nshape = circle\ncx = 1 um\ncx = 2 um\n", "bad.ini:4", "set twice");
+    expect_error("[region.a]\nshape = circle\ncx = 1 um\ncy = 1 um\n", "[region.a] shape",
+                 "circle needs r");
+    expect_error("[region.a]\nshape = rectangle\nx0 = 0\nx1 = 20 um\ny0 = 0\ny1 = 1 um\n",
+                 "[region.a] shape", "reaches outside the slab");
+    expect_error("[region.a]\nshape = circle\ncx = 1 um\ncy = 1 um\nr = 0.1 um\n"
+                 "material = ideal-gas\n",
+                 "bad.ini:6: [region.a] material", "one material per run");
+    expect_error("[region.a]\nshape = circle\ncx = 1 um\ncy = 1 um\nr = 30 nm\n"
+                 "material = void\n",
+                 "[region.a] r", "needs at least [mesh] resolve");
+    expect_error("[region]\nshape = circle\n", "[region]: unknown section", NULL);
+    expect_error("[run]\ncfl = 1.5\n", "[run] cfl", "0 < cfl <= 1");
+    expect_error("[run]\ncfl = 0\n", "[run] cfl", "out of range");
+    expect_error("[run]\nend = soon\n", "[run] end", "expected 'shock' or a time");
+    expect_error("[material]\nname = unobtainium\n", "[material] name", "hns|ideal-gas");
+    expect_error("[material]\nrho0 = 0\n", "[material] rho0", "rho0 > 0 kg/m3");
+    expect_error("[material]\nc0 = -1 km/s\n", "[material] c0", "out of range");
+    expect_error("[material]\ns = -0.5\n", "[material] s", "s >= 0");
 
     hs_config missing;
     CHECK_OK(hs_config_init(&missing, &err), err);

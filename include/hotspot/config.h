@@ -1,11 +1,40 @@
-/* The run configuration (DESIGN §4): the [slab], [pores] and [mesh]
- * sections of a hotspot INI file, every key in SI after parsing. */
+/* The run configuration (DESIGN §4): [slab], [pores], [mesh], [material],
+ * [impact], [run] and any number of [region.NAME] sections, every key in SI
+ * after parsing. */
 #ifndef HOTSPOT_CONFIG_H
 #define HOTSPOT_CONFIG_H
+
+#include <stdbool.h>
 
 #include "hotspot/keys.h"
 
 typedef enum { HS_BC_PERIODIC, HS_BC_WALL, HS_BC_TRANSMISSIVE, HS_BC_VOID } hs_bc;
+typedef enum { HS_MATERIAL_HNS, HS_MATERIAL_IDEAL_GAS, HS_MATERIAL_VOID } hs_material_name;
+typedef enum { HS_STRENGTH_NONE, HS_STRENGTH_HYDRO, HS_STRENGTH_SGL } hs_strength_name;
+typedef enum { HS_REMAP_VANLEER, HS_REMAP_DONOR } hs_remap_order;
+typedef enum { HS_INTERFACE_PLIC, HS_INTERFACE_NONE } hs_interface_method;
+typedef enum { HS_SHAPE_RECTANGLE, HS_SHAPE_CIRCLE } hs_shape;
+
+enum { HS_MAX_REGIONS = 16 };
+
+/* [region.NAME]: an initial state of a sub-area, applied after the fill in
+ * file order. Unset values (NaN) keep what the fill put there. */
+typedef struct {
+    char name[64];
+    int shape;                      /* hs_shape */
+    double x0, x1, y0, y1;          /* rectangle, m */
+    double cx, cy, r;               /* circle, m */
+    int material;                   /* hs_material_name */
+    double density, pressure, temperature, velocity_x, velocity_y;
+} hs_region;
+
+/* [material]: the one material of a run (with void); NaN: built-in value. */
+typedef struct {
+    int name; /* hs_material_name, not void */
+    double rho0, c0, s, gamma0, cv, T0;
+    double G0, Y_A, T_m0, C1, C2, Y_P, U_K;
+    double gamma;
+} hs_material_config;
 
 typedef struct {
     struct {
@@ -25,8 +54,29 @@ typedef struct {
         double resolve;   /* a pore is resolved at >= this many cells across */
         long supersample; /* level-set samples per cell edge */
     } mesh;
+    hs_material_config material;
+    struct {
+        double up; /* m/s: the material starts at -up toward the bottom wall */
+    } impact;
+    struct {
+        int strength; /* hs_strength_name */
+        double cfl;
+        char end[HS_TEXT_MAX]; /* "shock" or a time */
+        double end_time;       /* s, NaN: when the shock reaches the free surface */
+        long snapshots, threads, max_steps;
+        double q_quad, q_lin; /* artificial viscosity coefficients */
+        int remap;            /* hs_remap_order */
+        int interfaces;       /* hs_interface_method */
+    } run;
+    size_t n_regions;
+    hs_region regions[HS_MAX_REGIONS];
+    hs_keyset region_keys[HS_MAX_REGIONS];
+    char region_sections[HS_MAX_REGIONS][80];
     hs_keyset keys;
 } hs_config;
+
+/* Is [pores] distribution = none (a scene without packed pores)? */
+bool hs_config_no_pores(const hs_config *cfg);
 
 /* Defaults (the built-in 15 x 25 um HNS slab of examples/hns-slab.ini). */
 hs_status hs_config_init(hs_config *cfg, hs_error *err);
@@ -34,8 +84,9 @@ hs_status hs_config_init(hs_config *cfg, hs_error *err);
 hs_status hs_config_load(hs_config *cfg, const char *path, hs_error *err);
 /* One section.key=value override. */
 hs_status hs_config_override(hs_config *cfg, const char *assignment, hs_error *err);
-/* Checks across keys (d_min < d_max, cell smaller than the slab, ...). */
-hs_status hs_config_validate(const hs_config *cfg, hs_error *err);
+/* Resolve what depends on other keys (material built-ins, run.end) and
+ * check across keys (d_min < d_max, cell smaller than the slab, regions). */
+hs_status hs_config_validate(hs_config *cfg, hs_error *err);
 /* Resolved INI text (malloc'd). */
 char *hs_config_echo(const hs_config *cfg);
 /* Key index by "section", "name" (for hs_keyset_fail). */

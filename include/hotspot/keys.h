@@ -43,13 +43,25 @@ typedef struct {
     const char *help;
 } hs_key;
 
-typedef struct {
+typedef struct hs_keyset hs_keyset;
+
+/* Called for a section the table does not name (e.g. [region.NAME]): set
+ * name = value there (line > 0 in ks->file, -1 for the command line, paths
+ * relative to dir), or fail with "unknown section". */
+typedef hs_status (*hs_section_hook)(hs_keyset *ks, const char *section, const char *name,
+                                     const char *value, int line, const char *dir,
+                                     hs_error *err);
+
+struct hs_keyset {
     const hs_key *keys;
     size_t n;
     void *target;
     char file[HS_PATH_MAX]; /* the INI file read, "" if none */
     int line[HS_MAX_KEYS];  /* per key: > 0 line in file, 0 default, -1 command line */
-} hs_keyset;
+    const char *section_name; /* for a repeated section's instance: its real name */
+    hs_section_hook hook;     /* sections outside the table, or NULL */
+    void *hook_data;
+};
 
 /* Bind a table to a target struct and apply every default; relative path
  * defaults resolve against default_dir. */
@@ -61,6 +73,10 @@ hs_status hs_keyset_load(hs_keyset *ks, const char *path, hs_error *err);
 
 /* Apply one "section.key=value" override (paths relative to the cwd). */
 hs_status hs_keyset_override(hs_keyset *ks, const char *assignment, hs_error *err);
+
+/* Set key k from text as if read at line of ks->file (the hook's tool). */
+hs_status hs_keyset_set(hs_keyset *ks, int k, const char *text, const char *base, int line,
+                        hs_error *err);
 
 /* Index of a key, or -1. */
 int hs_keyset_find(const hs_keyset *ks, const char *section, const char *name);
@@ -75,6 +91,9 @@ bool hs_keyset_given(const hs_keyset *ks, int k);
 
 /* The resolved configuration, every key in SI, as INI text (malloc'd). */
 char *hs_keyset_echo(const hs_keyset *ks);
+
+/* The list of a section's keys, for messages. */
+void hs_keyset_list_keys(const hs_keyset *ks, const char *section, char *buf, size_t size);
 
 /* Print a table of the keys (for --help). */
 void hs_keyset_describe(const hs_key *keys, size_t n, FILE *out);

@@ -5,7 +5,9 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define OFF(field) offsetof(hs_config, field)
 
@@ -22,6 +24,20 @@ static const hs_choice bc_top_choices[] = {{"void", HS_BC_VOID},
                                            {"transmissive", HS_BC_TRANSMISSIVE},
                                            {"wall", HS_BC_WALL},
                                            {NULL, 0}};
+
+static const hs_choice material_choices[] = {
+    {"hns", HS_MATERIAL_HNS}, {"ideal-gas", HS_MATERIAL_IDEAL_GAS}, {NULL, 0}};
+static const hs_choice strength_choices[] = {{"none", HS_STRENGTH_NONE},
+                                             {"hydro", HS_STRENGTH_HYDRO},
+                                             {"sgl", HS_STRENGTH_SGL},
+                                             {NULL, 0}};
+static const hs_choice remap_choices[] = {
+    {"vanleer", HS_REMAP_VANLEER}, {"donor", HS_REMAP_DONOR}, {NULL, 0}};
+static const hs_choice interface_choices[] = {
+    {"plic", HS_INTERFACE_PLIC}, {"none", HS_INTERFACE_NONE}, {NULL, 0}};
+
+#define MAT(key, dim, lo, flags, help)                                                     \
+    {"material", #key, HS_KEY_REAL, dim, "", lo, INFINITY, flags, NULL, OFF(material.key), help}
 
 /* Densest packing of equal disks, pi / (2 sqrt 3): no porosity beyond it. */
 #define HEX_PACKING 0.9068996821171089
@@ -57,7 +73,135 @@ static const hs_key config_keys[] = {
      "cells across a pore for it to count as resolved"},
     {"mesh", "supersample", HS_KEY_INT, HS_DIM_NONE, "4", 1, 16, 0, NULL, OFF(mesh.supersample),
      "level-set samples per cell edge in voxelization"},
+    {"material", "name", HS_KEY_CHOICE, HS_DIM_NONE, "hns", NAN, NAN, 0, material_choices,
+     OFF(material.name), "the material (with void); unset values below are its built-in ones"},
+    MAT(rho0, HS_DIM_DENSITY, 0, HS_KEY_MIN_OPEN, "reference density"),
+    MAT(c0, HS_DIM_VELOCITY, 0, HS_KEY_MIN_OPEN, "Us = c0 + s up"),
+    MAT(s, HS_DIM_NONE, 0, 0, "Us = c0 + s up"),
+    MAT(gamma0, HS_DIM_NONE, 0, 0, "Grueneisen parameter, Gamma rho = Gamma0 rho0"),
+    MAT(cv, HS_DIM_SPECIFIC_HEAT, 0, HS_KEY_MIN_OPEN, "specific heat"),
+    MAT(T0, HS_DIM_TEMPERATURE, 0, HS_KEY_MIN_OPEN, "reference temperature"),
+    MAT(G0, HS_DIM_PRESSURE, 0, 0, "shear modulus"),
+    MAT(Y_A, HS_DIM_PRESSURE, 0, 0, "athermal yield strength"),
+    MAT(T_m0, HS_DIM_TEMPERATURE, 0, HS_KEY_MIN_OPEN, "melt temperature at rho0"),
+    MAT(C1, HS_DIM_RATE, 0, HS_KEY_MIN_OPEN, "SGL rate constant"),
+    MAT(C2, HS_DIM_VISCOSITY, 0, 0, "SGL drag coefficient"),
+    MAT(Y_P, HS_DIM_PRESSURE, 0, 0, "SGL Peierls stress"),
+    MAT(U_K, HS_DIM_TEMPERATURE, 0, 0, "SGL kink-pair energy / k"),
+    {"material", "gamma", HS_KEY_REAL, HS_DIM_NONE, "", 1, INFINITY, HS_KEY_MIN_OPEN, NULL,
+     OFF(material.gamma), "ideal gas: ratio of specific heats"},
+    {"impact", "up", HS_KEY_REAL, HS_DIM_VELOCITY, "0.6 km/s", 0, INFINITY, 0, NULL, OFF(impact.up),
+     "piston velocity (0: no impact)"},
+    {"run", "strength", HS_KEY_CHOICE, HS_DIM_NONE, "none", NAN, NAN, 0, strength_choices,
+     OFF(run.strength), "strength model"},
+    {"run", "cfl", HS_KEY_REAL, HS_DIM_NONE, "0.4", 0, 1, HS_KEY_MIN_OPEN, NULL, OFF(run.cfl),
+     "Courant number"},
+    {"run", "end", HS_KEY_TEXT, HS_DIM_NONE, "shock", NAN, NAN, 0, NULL, OFF(run.end),
+     "shock (the shock reaches the free surface) or a time"},
+    {"run", "snapshots", HS_KEY_INT, HS_DIM_NONE, "8", 1, 10000, 0, NULL, OFF(run.snapshots),
+     "snapshots written, evenly in time"},
+    {"run", "threads", HS_KEY_INT, HS_DIM_NONE, "0", 0, 1024, 0, NULL, OFF(run.threads),
+     "OpenMP threads (0: all cores)"},
+    {"run", "max_steps", HS_KEY_INT, HS_DIM_NONE, "10000000", 1, 1e12, 0, NULL,
+     OFF(run.max_steps), "guard: stop after this many steps"},
+    {"run", "q_quad", HS_KEY_REAL, HS_DIM_NONE, "2.0", 0, 100, 0, NULL, OFF(run.q_quad),
+     "quadratic artificial viscosity coefficient"},
+    {"run", "q_lin", HS_KEY_REAL, HS_DIM_NONE, "0.15", 0, 100, 0, NULL, OFF(run.q_lin),
+     "linear artificial viscosity coefficient"},
+    {"run", "remap", HS_KEY_CHOICE, HS_DIM_NONE, "vanleer", NAN, NAN, 0, remap_choices,
+     OFF(run.remap), "remap order: vanleer (second) or donor (first)"},
+    {"run", "interfaces", HS_KEY_CHOICE, HS_DIM_NONE, "plic", NAN, NAN, 0, interface_choices,
+     OFF(run.interfaces), "material-void interfaces: Youngs PLIC or none (diffuse)"},
 };
+
+#define ROFF(field) offsetof(hs_region, field)
+#define RLEN(key, lo, flags)                                                                \
+    {"region", #key, HS_KEY_REAL, HS_DIM_LENGTH, "", lo, INFINITY, flags, NULL, ROFF(key), NULL}
+
+enum { FILL_MATERIAL = -1 };
+
+static const hs_choice shape_choices[] = {
+    {"rectangle", HS_SHAPE_RECTANGLE}, {"circle", HS_SHAPE_CIRCLE}, {NULL, 0}};
+static const hs_choice region_material_choices[] = {{"fill", FILL_MATERIAL},
+                                                    {"hns", HS_MATERIAL_HNS},
+                                                    {"ideal-gas", HS_MATERIAL_IDEAL_GAS},
+                                                    {"void", HS_MATERIAL_VOID},
+                                                    {NULL, 0}};
+
+static const hs_key region_keys[] = {
+    {"region", "shape", HS_KEY_CHOICE, HS_DIM_NONE, NULL, NAN, NAN, 0, shape_choices,
+     ROFF(shape), "rectangle (x0 x1 y0 y1) or circle (cx cy r)"},
+    RLEN(x0, -INFINITY, 0),
+    RLEN(x1, -INFINITY, 0),
+    RLEN(y0, -INFINITY, 0),
+    RLEN(y1, -INFINITY, 0),
+    RLEN(cx, -INFINITY, 0),
+    RLEN(cy, -INFINITY, 0),
+    RLEN(r, 0, HS_KEY_MIN_OPEN),
+    {"region", "material", HS_KEY_CHOICE, HS_DIM_NONE, "fill", NAN, NAN, 0,
+     region_material_choices, ROFF(material), "fill keeps the run's material"},
+    {"region", "density", HS_KEY_REAL, HS_DIM_DENSITY, "", 0, INFINITY, HS_KEY_MIN_OPEN, NULL,
+     ROFF(density), NULL},
+    {"region", "pressure", HS_KEY_REAL, HS_DIM_PRESSURE, "", -INFINITY, INFINITY, 0, NULL,
+     ROFF(pressure), NULL},
+    {"region", "temperature", HS_KEY_REAL, HS_DIM_TEMPERATURE, "", 0, INFINITY, HS_KEY_MIN_OPEN,
+     NULL, ROFF(temperature), NULL},
+    {"region", "velocity_x", HS_KEY_REAL, HS_DIM_VELOCITY, "", -INFINITY, INFINITY, 0, NULL,
+     ROFF(velocity_x), NULL},
+    {"region", "velocity_y", HS_KEY_REAL, HS_DIM_VELOCITY, "", -INFINITY, INFINITY, 0, NULL,
+     ROFF(velocity_y), NULL},
+};
+enum { N_REGION_KEYS = sizeof region_keys / sizeof region_keys[0] };
+
+/* [region.NAME] sections: each name gets its own keyset over hs_region. */
+static hs_status region_hook(hs_keyset *ks, const char *section, const char *name,
+                             const char *value, int line, const char *dir, hs_error *err)
+{
+    hs_config *cfg = ks->hook_data;
+    char where[HS_PATH_MAX + 32];
+    if (line > 0)
+        snprintf(where, sizeof where, "%s:%d", ks->file, line);
+    else
+        snprintf(where, sizeof where, "command line");
+    if (strncmp(section, "region.", 7) != 0 || section[7] == '\0')
+        return hs_fail(err, HS_EINPUT,
+                       "%s: [%s]: unknown section; known: [slab], [pores], [mesh], [material], "
+                       "[impact], [run], [region.NAME]",
+                       where, section);
+    size_t r = 0;
+    while (r < cfg->n_regions && strcmp(cfg->region_sections[r], section) != 0)
+        ++r;
+    if (r == cfg->n_regions) {
+        if (r == HS_MAX_REGIONS)
+            return hs_fail(err, HS_EINPUT, "%s: [%s]: more than %d regions", where, section,
+                           HS_MAX_REGIONS);
+        if (strlen(section + 7) >= sizeof cfg->regions[r].name)
+            return hs_fail(err, HS_EINPUT, "%s: [%s]: region name too long", where, section);
+        hs_region *reg = &cfg->regions[r];
+        memset(reg, 0, sizeof *reg);
+        snprintf(reg->name, sizeof reg->name, "%s", section + 7);
+        snprintf(cfg->region_sections[r], sizeof cfg->region_sections[r], "%s", section);
+        hs_keyset *rks = &cfg->region_keys[r];
+        hs_status st = hs_keyset_init(rks, region_keys, N_REGION_KEYS, reg, ".", err);
+        if (st != HS_OK)
+            return st;
+        rks->section_name = cfg->region_sections[r];
+        cfg->n_regions = r + 1;
+    }
+    hs_keyset *rks = &cfg->region_keys[r];
+    snprintf(rks->file, sizeof rks->file, "%s", ks->file);
+    const int k = hs_keyset_find(rks, "region", name);
+    if (k < 0) {
+        char list[512];
+        hs_keyset_list_keys(rks, "region", list, sizeof list);
+        return hs_fail(err, HS_EINPUT, "%s: [%s] %s: unknown key; [%s] takes %s", where, section,
+                       name, section, list);
+    }
+    if (line > 0 && rks->line[k] > 0)
+        return hs_fail(err, HS_EINPUT, "%s: [%s] %s: set twice (first on line %d)", where,
+                       section, name, rks->line[k]);
+    return hs_keyset_set(rks, k, value, dir, line, err);
+}
 
 const char *hs_data_dir(void)
 {
@@ -67,8 +211,19 @@ const char *hs_data_dir(void)
 
 hs_status hs_config_init(hs_config *cfg, hs_error *err)
 {
-    return hs_keyset_init(&cfg->keys, config_keys, sizeof config_keys / sizeof config_keys[0], cfg,
-                          hs_data_dir(), err);
+    cfg->n_regions = 0;
+    hs_status st = hs_keyset_init(&cfg->keys, config_keys,
+                                  sizeof config_keys / sizeof config_keys[0], cfg, hs_data_dir(),
+                                  err);
+    cfg->keys.hook = region_hook;
+    cfg->keys.hook_data = cfg;
+    return st;
+}
+
+bool hs_config_no_pores(const hs_config *cfg)
+{
+    const char *slash = strrchr(cfg->pores.distribution, '/');
+    return strcmp(slash ? slash + 1 : cfg->pores.distribution, "none") == 0;
 }
 
 hs_status hs_config_load(hs_config *cfg, const char *path, hs_error *err)
@@ -88,12 +243,125 @@ int hs_config_key(const hs_config *cfg, const char *section, const char *name)
 
 char *hs_config_echo(const hs_config *cfg)
 {
-    return hs_keyset_echo(&cfg->keys);
+    char *text = hs_keyset_echo(&cfg->keys);
+    for (size_t r = 0; text && r < cfg->n_regions; ++r) {
+        char *part = hs_keyset_echo(&cfg->region_keys[r]);
+        char *joined = part ? malloc(strlen(text) + strlen(part) + 2) : NULL;
+        if (joined)
+            sprintf(joined, "%s\n%s", text, part);
+        free(text);
+        free(part);
+        text = joined;
+    }
+    return text;
 }
 
-hs_status hs_config_validate(const hs_config *cfg, hs_error *err)
+/* Built-in material values (DESIGN §8 table): HNS from Wood et al., PRB 97
+ * 014109 (2018), Table 1 (rho0, Gamma0, G0, Y_A, T_m0, C1, C2, Y_P, U_K);
+ * c0, s and cv are estimates (no public HNS fit found). The ideal gas is
+ * air-like (gamma 1.4, cv 717.5 J/(kg K)), for verification scenes. */
+static void fill_material(hs_material_config *m)
+{
+    const bool gas = m->name == HS_MATERIAL_IDEAL_GAS;
+    const struct {
+        double *slot, hns, gas;
+    } table[] = {
+        {&m->rho0, 1744.0, 1.0},     {&m->c0, 2700.0, NAN},    {&m->s, 2.00, NAN},
+        {&m->gamma0, 1.625, NAN},    {&m->cv, 1000.0, 717.5},  {&m->T0, 300.0, 300.0},
+        {&m->G0, 5686e6, 0.0},       {&m->Y_A, 140e6, 0.0},    {&m->T_m0, 588.0, NAN},
+        {&m->C1, 2.025e11, NAN},     {&m->C2, 1.125, NAN},     {&m->Y_P, 1114e6, NAN},
+        {&m->U_K, 1576.0, NAN},      {&m->gamma, NAN, 1.4},
+    };
+    for (size_t k = 0; k < sizeof table / sizeof table[0]; ++k)
+        if (isnan(*table[k].slot))
+            *table[k].slot = gas ? table[k].gas : table[k].hns;
+}
+
+static hs_status check_region(const hs_config *cfg, size_t r, hs_error *err)
+{
+    const hs_region *g = &cfg->regions[r];
+    const hs_keyset *ks = &cfg->region_keys[r];
+    const double W = cfg->slab.width, H = cfg->slab.height, tol = 1e-12 * fmax(W, H);
+    const int shape_key = hs_keyset_find(ks, "region", "shape");
+    if (!hs_keyset_given(ks, shape_key))
+        return hs_fail(err, HS_EINPUT, "%s: [%s] shape: required key missing", ks->file,
+                       cfg->region_sections[r]);
+    const char *need[2][4] = {{"x0", "x1", "y0", "y1"}, {"cx", "cy", "r", NULL}};
+    const char *other[2][4] = {{"cx", "cy", "r", NULL}, {"x0", "x1", "y0", "y1"}};
+    for (int q = 0; q < 4; ++q) {
+        const char *n = need[g->shape][q], *o = other[g->shape][q];
+        if (n && !hs_keyset_given(ks, hs_keyset_find(ks, "region", n)))
+            return hs_keyset_fail(ks, shape_key, err, "%s needs %s",
+                                  g->shape == HS_SHAPE_RECTANGLE ? "rectangle" : "circle", n);
+        if (o && hs_keyset_given(ks, hs_keyset_find(ks, "region", o)))
+            return hs_keyset_fail(ks, hs_keyset_find(ks, "region", o), err,
+                                  "does not apply to shape = %s",
+                                  g->shape == HS_SHAPE_RECTANGLE ? "rectangle" : "circle");
+    }
+    double bx0, bx1, by0, by1;
+    if (g->shape == HS_SHAPE_RECTANGLE) {
+        if (!(g->x1 > g->x0) || !(g->y1 > g->y0))
+            return hs_keyset_fail(ks, hs_keyset_find(ks, "region", "x1"), err,
+                                  "needs x0 < x1 and y0 < y1");
+        bx0 = g->x0, bx1 = g->x1, by0 = g->y0, by1 = g->y1;
+    } else {
+        bx0 = g->cx - g->r, bx1 = g->cx + g->r, by0 = g->cy - g->r, by1 = g->cy + g->r;
+    }
+    if (bx0 < -tol || bx1 > W + tol || by0 < -tol || by1 > H + tol)
+        return hs_keyset_fail(ks, shape_key, err,
+                              "the region [%g, %g] x [%g, %g] m reaches outside the slab "
+                              "[0, %g] x [0, %g] m",
+                              bx0, bx1, by0, by1, W, H);
+    const int mat_key = hs_keyset_find(ks, "region", "material");
+    if (g->material != FILL_MATERIAL && g->material != HS_MATERIAL_VOID &&
+        g->material != cfg->material.name)
+        return hs_keyset_fail(ks, mat_key, err,
+                              "one material per run (with void): [material] name is %s",
+                              cfg->material.name == HS_MATERIAL_HNS ? "hns" : "ideal-gas");
+    const char *state[] = {"density", "pressure", "temperature", "velocity_x", "velocity_y"};
+    if (g->material == HS_MATERIAL_VOID)
+        for (int q = 0; q < 5; ++q)
+            if (hs_keyset_given(ks, hs_keyset_find(ks, "region", state[q])))
+                return hs_keyset_fail(ks, hs_keyset_find(ks, "region", state[q]), err,
+                                      "void has no state; remove it or set a material");
+    if (!isnan(g->pressure) && !isnan(g->temperature))
+        return hs_keyset_fail(ks, hs_keyset_find(ks, "region", "temperature"), err,
+                              "give pressure or temperature, not both");
+    if (g->material == HS_MATERIAL_VOID && g->shape == HS_SHAPE_CIRCLE &&
+        2.0 * g->r < cfg->mesh.resolve * cfg->mesh.cell)
+        return hs_keyset_fail(ks, hs_keyset_find(ks, "region", "r"), err,
+                              "a %g m pore is %.2f cells across at cell = %g m; it needs at "
+                              "least [mesh] resolve = %g",
+                              2.0 * g->r, 2.0 * g->r / cfg->mesh.cell, cfg->mesh.cell,
+                              cfg->mesh.resolve);
+    return HS_OK;
+}
+
+hs_status hs_config_validate(hs_config *cfg, hs_error *err)
 {
     const hs_keyset *ks = &cfg->keys;
+    fill_material(&cfg->material);
+    const int end_key = hs_config_key(cfg, "run", "end");
+    if (strcmp(cfg->run.end, "shock") == 0) {
+        cfg->run.end_time = NAN;
+    } else {
+        hs_error why;
+        if (hs_parse_quantity(cfg->run.end, HS_DIM_TIME, &cfg->run.end_time, &why) != HS_OK)
+            return hs_keyset_fail(ks, end_key, err, "expected 'shock' or a time: %s", why.msg);
+        if (!(cfg->run.end_time > 0.0))
+            return hs_keyset_fail(ks, end_key, err, "%s: accepted end > 0 s", cfg->run.end);
+    }
+    if (cfg->run.strength != HS_STRENGTH_NONE)
+        return hs_keyset_fail(ks, hs_config_key(cfg, "run", "strength"), err,
+                              "hydro and sgl are not built yet; accepted: none");
+    if (cfg->material.name == HS_MATERIAL_IDEAL_GAS && hs_keyset_given(ks, hs_config_key(cfg, "material", "c0")))
+        return hs_keyset_fail(ks, hs_config_key(cfg, "material", "c0"), err,
+                              "does not apply to name = ideal-gas (it takes rho0, cv, T0, gamma)");
+    for (size_t r = 0; r < cfg->n_regions; ++r) {
+        hs_status st = check_region(cfg, r, err);
+        if (st != HS_OK)
+            return st;
+    }
     const double cell = cfg->mesh.cell;
     if (cell > cfg->slab.width || cell > cfg->slab.height)
         return hs_keyset_fail(ks, hs_config_key(cfg, "mesh", "cell"), err,

@@ -12,6 +12,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+static const char *section_of(const hs_keyset *ks, int k)
+{
+    return ks->section_name ? ks->section_name : ks->keys[k].section;
+}
+
 static const char *where_text(const hs_keyset *ks, int k, char *buf, size_t size)
 {
     const int line = ks->line[k];
@@ -67,7 +72,7 @@ hs_status hs_keyset_fail(const hs_keyset *ks, int k, hs_error *err, const char *
     vsnprintf(what, sizeof what, fmt, ap);
     va_end(ap);
     return hs_fail(err, HS_EINPUT, "%s: [%s] %s: %s", where_text(ks, k, where, sizeof where),
-                   ks->keys[k].section, ks->keys[k].name, what);
+                   section_of(ks, k), ks->keys[k].name, what);
 }
 
 void hs_dirname(const char *path, char *dir, size_t size)
@@ -90,8 +95,8 @@ void hs_resolve_path(const char *base, const char *path, char *out, size_t size)
 }
 
 /* Parse text into key k of the target; base resolves relative paths. */
-static hs_status set_value(hs_keyset *ks, int k, const char *text, const char *base, int line,
-                           hs_error *err)
+hs_status hs_keyset_set(hs_keyset *ks, int k, const char *text, const char *base, int line,
+                        hs_error *err)
 {
     const hs_key *key = &ks->keys[k];
     char *slot = (char *)ks->target + key->offset;
@@ -189,10 +194,13 @@ hs_status hs_keyset_init(hs_keyset *ks, const hs_key *keys, size_t n, void *targ
     ks->n = n;
     ks->target = target;
     ks->file[0] = '\0';
+    ks->section_name = NULL;
+    ks->hook = NULL;
+    ks->hook_data = NULL;
     for (size_t k = 0; k < n; ++k) {
         ks->line[k] = 0;
         if (keys[k].def) {
-            hs_status st = set_value(ks, (int)k, keys[k].def, default_dir, 0, err);
+            hs_status st = hs_keyset_set(ks, (int)k, keys[k].def, default_dir, 0, err);
             if (st != HS_OK)
                 return hs_wrap(err, "built-in default");
         }
@@ -243,7 +251,7 @@ static void list_sections(const hs_keyset *ks, char *buf, size_t size)
     }
 }
 
-static void list_keys(const hs_keyset *ks, const char *section, char *buf, size_t size)
+void hs_keyset_list_keys(const hs_keyset *ks, const char *section, char *buf, size_t size)
 {
     size_t used = 0;
     buf[0] = '\0';
@@ -261,6 +269,12 @@ static int ini_handler_fn(void *user, const char *section, const char *name, con
     hs_keyset *ks = s->ks;
     char list[512];
     if (!known_section(ks, section)) {
+        if (ks->hook) {
+            if (ks->hook(ks, section, name, value, s->line, s->dir, s->err) == HS_OK)
+                return 1;
+            s->failed = true;
+            return 0;
+        }
         list_sections(ks, list, sizeof list);
         hs_fail(s->err, HS_EINPUT, "%s:%d: [%s]: unknown section; known: %s", ks->file, s->line,
                 section, list);
@@ -269,7 +283,7 @@ static int ini_handler_fn(void *user, const char *section, const char *name, con
     }
     const int k = hs_keyset_find(ks, section, name);
     if (k < 0) {
-        list_keys(ks, section, list, sizeof list);
+        hs_keyset_list_keys(ks, section, list, sizeof list);
         hs_fail(s->err, HS_EINPUT, "%s:%d: [%s] %s: unknown key; [%s] takes %s", ks->file, s->line,
                 section, name, section, list);
         s->failed = true;
@@ -282,7 +296,7 @@ static int ini_handler_fn(void *user, const char *section, const char *name, con
         return 0;
     }
     s->seen[k] = true;
-    if (set_value(ks, k, value, s->dir, s->line, s->err) != HS_OK) {
+    if (hs_keyset_set(ks, k, value, s->dir, s->line, s->err) != HS_OK) {
         s->failed = true;
         return 0;
     }
@@ -318,17 +332,22 @@ hs_status hs_keyset_load(hs_keyset *ks, const char *path, hs_error *err)
 hs_status hs_keyset_override(hs_keyset *ks, const char *assignment, hs_error *err)
 {
     const char *eq = strchr(assignment, '=');
-    const char *dot = strchr(assignment, '.');
-    if (!eq || !dot || dot > eq)
+    const char *dot = NULL;
+    for (const char *c = assignment; eq && c < eq; ++c)
+        if (*c == '.')
+            dot = c;
+    if (!eq || !dot)
         return hs_fail(err, HS_EINPUT, "command line: '%s': expected section.key=value",
                        assignment);
-    char section[64], name[64];
+    char section[128], name[64];
     snprintf(section, sizeof section, "%.*s", (int)(dot - assignment), assignment);
     snprintf(name, sizeof name, "%.*s", (int)(eq - dot - 1), dot + 1);
     const char *value = eq + 1;
     while (isspace((unsigned char)*value))
         ++value;
     const int k = hs_keyset_find(ks, section, name);
+    if (k < 0 && !known_section(ks, section) && ks->hook)
+        return ks->hook(ks, section, name, value, -1, ".", err);
     if (k < 0) {
         char list[512];
         if (!known_section(ks, section)) {
@@ -336,11 +355,11 @@ hs_status hs_keyset_override(hs_keyset *ks, const char *assignment, hs_error *er
             return hs_fail(err, HS_EINPUT, "command line: [%s]: unknown section; known: %s",
                            section, list);
         }
-        list_keys(ks, section, list, sizeof list);
+        hs_keyset_list_keys(ks, section, list, sizeof list);
         return hs_fail(err, HS_EINPUT, "command line: [%s] %s: unknown key; [%s] takes %s", section,
                        name, section, list);
     }
-    return set_value(ks, k, value, ".", -1, err);
+    return hs_keyset_set(ks, k, value, ".", -1, err);
 }
 
 static size_t format_value(const hs_key *key, const void *target, char *buf, size_t size)
@@ -389,9 +408,9 @@ char *hs_keyset_echo(const hs_keyset *ks)
         char value[HS_PATH_MAX + 64], line[HS_PATH_MAX + 256];
         format_value(key, ks->target, value, sizeof value);
         int len = 0;
-        if (strcmp(section, key->section) != 0) {
-            len += snprintf(line, sizeof line, "%s[%s]\n", k ? "\n" : "", key->section);
-            section = key->section;
+        if (strcmp(section, section_of(ks, (int)k)) != 0) {
+            section = section_of(ks, (int)k);
+            len += snprintf(line, sizeof line, "%s[%s]\n", k ? "\n" : "", section);
         }
         const char *unit = key->type == HS_KEY_REAL ? hs_dim_si(key->dim) : "";
         len += snprintf(line + len, sizeof line - (size_t)len, "%s = %s%s%s\n", key->name, value,
