@@ -63,6 +63,29 @@ adapter_src = files(
   'src/adapters/apollonius.cpp',
   'src/adapters/levelset.cpp',
 )
+physics_src = files(
+  'src/physics/eos.c',
+  'src/physics/riemann_exact.c',
+)
+solver_src = files(
+  'src/solver/fields.c',
+  'src/solver/init.c',
+  'src/solver/boundary.c',
+  'src/solver/thermo.c',
+  'src/solver/viscosity.c',
+  'src/solver/timestep.c',
+  'src/solver/pdv.c',
+  'src/solver/accelerate.c',
+  'src/solver/flux.c',
+  'src/solver/tallies.c',
+  'src/solver/plic.c',
+  'src/solver/remap_cells.c',
+  'src/solver/remap_momentum.c',
+  'src/solver/remap.c',
+  'src/solver/guard.c',
+  'src/solver/diagnostics.c',
+  'src/solver/hydro.c',
+)
 io_src = files(
   'src/io/h5.c',
   'src/io/micro_h5.c',
@@ -79,7 +102,7 @@ adapters_lib = static_library('hotspot_adapters', adapter_src,
 
 deps = [m_dep, gsl_dep, hdf5_dep, hdf5_hl_dep, inih_dep, plplot_dep, cjson_dep, omp_dep]
 
-hotspot_lib = static_library('hotspot', core_src + micro_src + io_src,
+hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src,
   include_directories : inc,
   dependencies : deps,
   link_with : adapters_lib)

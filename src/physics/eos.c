@@ -37,7 +37,10 @@ static const double EOS_QUAD_EPSREL = 1e-13; /* per table interval */
 
 /* ---- Hugoniot reference, as functions of eta ---------------------------- */
 
-static inline double mg_eta(const hs_eos *eos, double rho) { return 1.0 - eos->rho0 / rho; }
+static inline double mg_eta(const hs_eos *eos, double rho)
+{
+    return 1.0 - eos->rho0 / rho;
+}
 
 static inline double hugoniot_p(const hs_eos *eos, double eta) /* (H1) */
 {
@@ -82,8 +85,9 @@ static hs_status integrate(const hs_eos *eos, double a, double b, gsl_integratio
     const int st = gsl_integration_qag(&f, a, b, epsabs, EOS_QUAD_EPSREL, EOS_QUAD_LIMIT,
                                        GSL_INTEG_GAUSS21, w, result, &abserr);
     if (st != GSL_SUCCESS)
-        return hs_fail(err, HS_ERUN, "eos mie-gruneisen: isentrope quadrature on eta in [%g, %g]: %s",
-                       a, b, gsl_strerror(st));
+        return hs_fail(err, HS_ERUN,
+                       "eos mie-gruneisen: isentrope quadrature on eta in [%g, %g]: %s", a, b,
+                       gsl_strerror(st));
     return HS_OK;
 }
 
@@ -289,7 +293,10 @@ static hs_hugoniot gas_hugoniot(const hs_eos *eos, double up, double p0)
 
 /* ---- the interface ------------------------------------------------------- */
 
-static inline bool is_gas(const hs_eos *eos) { return eos->kind == HS_EOS_IDEAL_GAS; }
+static inline bool is_gas(const hs_eos *eos)
+{
+    return eos->kind == HS_EOS_IDEAL_GAS;
+}
 
 double hs_eos_pressure(const hs_eos *eos, double rho, double e)
 {

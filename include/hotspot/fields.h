@@ -1,0 +1,65 @@
+/* The solver's state: struct-of-arrays on the staggered mesh (DESIGN §8).
+ * Cell arrays (density, energy, stress, fractions, tallies) have
+ * (nx + 2G) x (ny + 2G) entries, node arrays (velocities) (nx + 1 + 2G) x
+ * (ny + 1 + 2G), both with ghost width G and row-major j (y) slow. Face
+ * arrays share the node layout: x-face (i, j) is the left face of cell
+ * (i, j), y-face (i, j) its bottom face. Time levels show in names: *_0 at
+ * the start of a step, *_1 after the Lagrangian step. */
+#ifndef HOTSPOT_FIELDS_H
+#define HOTSPOT_FIELDS_H
+
+#include <stddef.h>
+
+#include "hotspot/mesh.h"
+
+enum { HS_GHOST = 2 };
+
+/* Below this material fraction a cell is void for the thermodynamics (its
+ * mass is kept). */
+#define HS_VF_MIN 1e-6
+
+typedef struct {
+    hs_mesh mesh;
+    size_t sx, sy;   /* cell array strides: row length and rows */
+    size_t snx, sny; /* node array row length and rows */
+
+    /* cells */
+    double *rho;      /* mixture density m / V (kg/m^3), CloverLeaf's density0 */
+    double *vf;       /* material volume fraction phi */
+    double *e;        /* material specific internal energy (J/kg) */
+    double *p, *q;    /* material pressure, artificial viscosity (Pa) */
+    double *c;        /* material sound speed (m/s) */
+    double *sxx, *syy, *sxy; /* deviatoric stress (Pa); szz = -(sxx + syy) */
+    double *eps_p;           /* equivalent plastic strain */
+    double *heat_visc, *heat_plastic; /* specific heat tallies (J/kg) */
+    double *p_peak;  /* peak pressure seen by the material (Pa) */
+    double *shocked; /* mass-weighted shocked flag in [0, 1] */
+    /* after the Lagrangian step */
+    double *rho_1, *vf_1, *e_1, *vol_1; /* vol_1: Lagrangian cell volume */
+    /* remap scratch */
+    double *pre_vol, *post_vol, *pre_mass, *post_mass, *mat_vol;
+    double *normal_x, *normal_y, *alpha; /* PLIC line per mixed cell */
+
+    /* nodes */
+    double *u_0, *v_0, *u_1, *v_1;
+    double *node_flux, *node_mass_pre, *node_mass_post, *mom_flux;
+
+    /* faces */
+    double *vol_flux_x, *vol_flux_y, *mass_flux_x, *mass_flux_y, *mat_flux_x, *mat_flux_y;
+    double *ener_flux, *tally_flux; /* per sweep, reused */
+} hs_fields;
+
+static inline size_t hs_c(const hs_fields *f, long i, long j)
+{
+    return (size_t)(j + HS_GHOST) * f->sx + (size_t)(i + HS_GHOST);
+}
+
+static inline size_t hs_n(const hs_fields *f, long i, long j)
+{
+    return (size_t)(j + HS_GHOST) * f->snx + (size_t)(i + HS_GHOST);
+}
+
+int hs_fields_alloc(hs_fields *f, const hs_mesh *m);
+void hs_fields_free(hs_fields *f);
+
+#endif

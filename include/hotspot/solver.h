@@ -1,0 +1,92 @@
+/* The 2D Lagrange-remap hydrocode (DESIGN §8): staggered mesh, one material
+ * (Mie-Grueneisen HNS or an ideal gas) with void, Youngs PLIC interfaces,
+ * a CloverLeaf-style step (Mallinson et al. 2013) extended to solids:
+ * stress divergence of sigma = -(p + q) I + S. Each stage is a function in
+ * its own file; hs_hydro_step (src/solver/hydro.c) calls them in order. */
+#ifndef HOTSPOT_SOLVER_H
+#define HOTSPOT_SOLVER_H
+
+#include <stdbool.h>
+
+#include "hotspot/config.h"
+#include "hotspot/eos.h"
+#include "hotspot/error.h"
+#include "hotspot/fields.h"
+
+typedef struct {
+    int bc_x, bc_bottom, bc_top; /* hs_bc */
+    double cfl, q_quad, q_lin;
+    int remap;      /* hs_remap_order */
+    int interfaces; /* hs_interface_method */
+    int strength;   /* hs_strength_name */
+    double up;      /* piston velocity: lab velocity = solver velocity + up */
+} hs_solver_params;
+
+typedef struct {
+    hs_fields f;
+    hs_eos eos;
+    hs_solver_params par;
+    double t, dt, dt_prev;
+    long step;
+    bool x_first;  /* sweep order of this step's remap (alternates) */
+    double dt_min; /* guard: a step below this has collapsed */
+} hs_solver;
+
+/* The initial state: material at (rho0, T0) moving at -up, the given void
+ * fraction (or none), then the [region.*] states in file order. */
+hs_status hs_solver_init(hs_solver *s, const hs_config *cfg, const hs_mesh *mesh,
+                         const double *void_fraction, hs_error *err);
+void hs_solver_free(hs_solver *s);
+
+/* One time step of at most dt_max; a guard failure returns HS_ERUN naming
+ * step, time, cell and field, with the state left as the failed step made
+ * it. */
+hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err);
+
+/* Stages (one file each). */
+void hs_thermo(hs_solver *s, const double *rho, const double *vf, const double *e);
+void hs_halo_cells(hs_solver *s, double *const *arrays, const int *odd, size_t n);
+void hs_halo_nodes(hs_solver *s, double *u, double *v);
+void hs_viscosity(hs_solver *s);
+double hs_timestep(const hs_solver *s);
+void hs_pdv(hs_solver *s, bool predict);
+void hs_accelerate(hs_solver *s);
+void hs_fluxes(hs_solver *s);
+void hs_remap(hs_solver *s);
+void hs_tallies(hs_solver *s);
+hs_status hs_guard(const hs_solver *s, hs_error *err);
+
+/* Diagnostics. */
+typedef struct {
+    double mass, kinetic, internal; /* per unit depth: kg/m, J/m */
+    double momentum_x, momentum_y;  /* kg/s per m, solver frame */
+} hs_budget;
+hs_budget hs_solver_budget(const hs_solver *s);
+
+/* Mean height of the shock front (lab velocity up/2 crossing, per column),
+ * and of the free surface (top of the material); NaN when not found. */
+double hs_shock_front(const hs_solver *s);
+double hs_free_surface(const hs_solver *s);
+
+/* Cell-centred output fields, [ny][nx], lab frame, never NaN. */
+typedef enum {
+    HS_OUT_DENSITY,
+    HS_OUT_TEMPERATURE,
+    HS_OUT_PRESSURE,
+    HS_OUT_VOID_FRACTION,
+    HS_OUT_EQ_PLASTIC_STRAIN,
+    HS_OUT_VELOCITY_X,
+    HS_OUT_VELOCITY_Y,
+    HS_OUT_HEAT_PLASTIC,
+    HS_OUT_HEAT_VISCOUS,
+    HS_OUT_PEAK_PRESSURE,
+    HS_OUT_SHOCKED,
+    HS_OUT_COUNT
+} hs_output_field;
+const char *hs_output_name(hs_output_field f);
+void hs_solver_output(const hs_solver *s, hs_output_field which, double *out);
+
+/* Build the EOS of a [material] section. */
+hs_status hs_eos_from_config(hs_eos *eos, const hs_material_config *m, hs_error *err);
+
+#endif

@@ -1,0 +1,62 @@
+/* Allocation of the solver's fields (include/hotspot/fields.h). */
+#include "hotspot/fields.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    double **slot;
+    int on_nodes;
+} field_slot;
+
+static size_t slots(hs_fields *f, field_slot *out)
+{
+    double **cells[] = {&f->rho,       &f->vf,        &f->e,        &f->p,
+                        &f->q,         &f->c,         &f->sxx,      &f->syy,
+                        &f->sxy,       &f->eps_p,     &f->heat_visc, &f->heat_plastic,
+                        &f->p_peak,    &f->shocked,   &f->rho_1,    &f->vf_1,
+                        &f->e_1,       &f->vol_1,     &f->pre_vol,  &f->post_vol,
+                        &f->pre_mass,  &f->post_mass, &f->mat_vol,  &f->normal_x,
+                        &f->normal_y,  &f->alpha};
+    double **nodes[] = {&f->u_0,         &f->v_0,          &f->u_1,         &f->v_1,
+                        &f->node_flux,   &f->node_mass_pre, &f->node_mass_post, &f->mom_flux,
+                        &f->vol_flux_x,  &f->vol_flux_y,   &f->mass_flux_x, &f->mass_flux_y,
+                        &f->mat_flux_x,  &f->mat_flux_y,   &f->ener_flux,   &f->tally_flux};
+    size_t n = 0;
+    for (size_t k = 0; k < sizeof cells / sizeof cells[0]; ++k)
+        out[n++] = (field_slot){cells[k], 0};
+    for (size_t k = 0; k < sizeof nodes / sizeof nodes[0]; ++k)
+        out[n++] = (field_slot){nodes[k], 1};
+    return n;
+}
+
+int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
+{
+    memset(f, 0, sizeof *f);
+    f->mesh = *m;
+    f->sx = m->nx + 2 * HS_GHOST;
+    f->sy = m->ny + 2 * HS_GHOST;
+    f->snx = m->nx + 1 + 2 * HS_GHOST;
+    f->sny = m->ny + 1 + 2 * HS_GHOST;
+    field_slot s[64];
+    const size_t n = slots(f, s);
+    for (size_t k = 0; k < n; ++k) {
+        const size_t count = s[k].on_nodes ? f->snx * f->sny : f->sx * f->sy;
+        *s[k].slot = calloc(count, sizeof(double));
+        if (!*s[k].slot) {
+            hs_fields_free(f);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+void hs_fields_free(hs_fields *f)
+{
+    field_slot s[64];
+    const size_t n = slots(f, s);
+    for (size_t k = 0; k < n; ++k) {
+        free(*s[k].slot);
+        *s[k].slot = NULL;
+    }
+}

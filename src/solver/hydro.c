@@ -1,0 +1,57 @@
+/* The time step, as the algorithm reads (CloverLeaf's hydro loop, Benson
+ * 1992): equation of state, viscosity, time step; Lagrangian predictor,
+ * acceleration, corrector; tallies; remap back to the fixed mesh; guards. */
+#include <math.h>
+
+#include "hotspot/solver.h"
+
+static void halo(hs_solver *s, double *a, double *b, double *c)
+{
+    double *const arrays[] = {a, b, c};
+    static const int odd[] = {0, 0, 0};
+    hs_halo_cells(s, arrays, odd, c ? 3 : b ? 2 : 1);
+}
+
+static void reset(hs_solver *s)
+{
+    hs_fields *f = &s->f;
+    const size_t cells = f->sx * f->sy, nodes = f->snx * f->sny;
+    for (size_t k = 0; k < cells; ++k) {
+        f->rho[k] = f->rho_1[k];
+        f->vf[k] = f->vf_1[k];
+        f->e[k] = f->e_1[k];
+    }
+    for (size_t n = 0; n < nodes; ++n) {
+        f->u_0[n] = f->u_1[n];
+        f->v_0[n] = f->v_1[n];
+    }
+}
+
+hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
+{
+    hs_fields *f = &s->f;
+    hs_thermo(s, f->rho, f->vf, f->e);
+    halo(s, f->p, f->c, NULL);
+    hs_viscosity(s);
+    halo(s, f->q, NULL, NULL);
+    s->dt = fmin(hs_timestep(s), dt_max);
+    if (!(s->dt > s->dt_min))
+        return hs_fail(err, HS_ERUN, "step %ld, t = %.6g s: the time step collapsed to %.3g s",
+                       s->step, s->t, s->dt);
+
+    hs_pdv(s, true);
+    hs_thermo(s, f->rho_1, f->vf_1, f->e_1);
+    halo(s, f->p, f->vf_1, NULL);
+    hs_accelerate(s);
+    hs_fluxes(s);
+    hs_pdv(s, false);
+    hs_tallies(s);
+    halo(s, f->rho_1, f->vf_1, f->e_1);
+
+    hs_remap(s);
+    reset(s);
+    s->t += s->dt;
+    s->dt_prev = s->dt;
+    s->step += 1;
+    return hs_guard(s, err);
+}

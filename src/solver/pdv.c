@@ -1,0 +1,62 @@
+/* PdV: the Lagrangian volume change of each cell and the work it does
+ * (CloverLeaf's PdV kernel). Predictor: half a step with the old
+ * velocities; corrector: the whole step with the face volume fluxes of
+ * hs_fluxes (time-centred velocities), so the remap starts from exactly the
+ * volume the energy saw.
+ *
+ * With void in the cell (DESIGN §8, void closure): compression closes void
+ * first; expansion opens void once the material has relaxed to zero
+ * pressure (dV_m = p V_m / (rho c^2), a first-order relaxation). Only the
+ * material's volume change does work: de = -(p + q) dV_m / m, and the part
+ * done by q is tallied as viscous (shock and jet) heating. */
+#include <math.h>
+
+#include "hotspot/solver.h"
+
+void hs_pdv(hs_solver *s, bool predict)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const double dx = f->mesh.dx, V = dx * dx, dt = s->dt;
+    const double *restrict u = f->u_0, *restrict v = f->v_0;
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < ny; ++j)
+        for (long i = 0; i < nx; ++i) {
+            const size_t k = hs_c(f, i, j);
+            double dV;
+            if (predict) {
+                const double ur = u[hs_n(f, i + 1, j)] + u[hs_n(f, i + 1, j + 1)];
+                const double ul = u[hs_n(f, i, j)] + u[hs_n(f, i, j + 1)];
+                const double vt = v[hs_n(f, i, j + 1)] + v[hs_n(f, i + 1, j + 1)];
+                const double vb = v[hs_n(f, i, j)] + v[hs_n(f, i + 1, j)];
+                dV = 0.25 * dt * dx * ((ur - ul) + (vt - vb));
+            } else {
+                dV = (f->vol_flux_x[hs_n(f, i + 1, j)] - f->vol_flux_x[hs_n(f, i, j)]) +
+                     (f->vol_flux_y[hs_n(f, i, j + 1)] - f->vol_flux_y[hs_n(f, i, j)]);
+            }
+            const double m = f->rho[k] * V, phi = f->vf[k];
+            double Vm = phi * V, e1 = f->e[k];
+            if (phi > HS_VF_MIN) {
+                const double voids = V - Vm;
+                double dVm = dV;
+                if (voids > 1e-12 * V) {
+                    if (dV < 0.0) {
+                        dVm = fmin(0.0, dV + voids);
+                    } else {
+                        const double stiffness = (m / Vm) * f->c[k] * f->c[k];
+                        if (stiffness > 0.0)
+                            dVm = fmin(dV, fmax(0.0, f->p[k] * Vm / stiffness));
+                    }
+                }
+                e1 -= (f->p[k] + f->q[k]) * dVm / m;
+                if (!predict)
+                    f->heat_visc[k] -= f->q[k] * dVm / m;
+                Vm += dVm;
+            }
+            const double vol = V + dV;
+            f->vol_1[k] = vol;
+            f->rho_1[k] = m / vol;
+            f->vf_1[k] = Vm / vol;
+            f->e_1[k] = e1;
+        }
+}

@@ -1,0 +1,182 @@
+/* One directional sweep of the cell remap (CloverLeaf's advec_cell, with
+ * volume fractions): the Lagrangian cells are swept back onto the fixed
+ * mesh through the face volume fluxes. The material volume crossing a face
+ * is the donor's PLIC-truncated share of the swept slab (Youngs 1982); the
+ * mass is that volume times the donor's material density, van Leer limited
+ * in pure material; energy is mass-weighted, van Leer limited; tallies and
+ * stresses are mass-weighted donor cell. A pore moving with the flow
+ * neither heats nor loses mass (DESIGN §8, numerical pitfalls). */
+#include <math.h>
+
+#include "hotspot/plic.h"
+#include "remap.h"
+
+/* Van Leer's limited slope term for a donor value (CloverLeaf's form). */
+static inline double limited(double up, double donor, double down, double sigma)
+{
+    const double duw = donor - up, ddw = down - donor;
+    if (duw * ddw <= 0.0)
+        return 0.0;
+    const double auw = fabs(duw), adw = fabs(ddw);
+    const double lim = fmin(fmin(auw, adw), ((1.0 + sigma) * auw + (2.0 - sigma) * adw) / 6.0);
+    return (1.0 - sigma) * (ddw > 0.0 ? lim : -lim);
+}
+
+static void volumes(hs_solver *s, const hs_sweep *w, bool first)
+{
+    hs_fields *f = &s->f;
+    const double V = f->mesh.dx * f->mesh.dx;
+    for (long b = -1; b <= w->n_across; ++b)
+        for (long a = -HS_GHOST; a < w->n_along + HS_GHOST; ++a) {
+            const size_t k = sweep_cell(f, w, a, b);
+            const double dF = w->flux[sweep_face(f, w, a + 1, b)] - w->flux[sweep_face(f, w, a, b)];
+            if (first) {
+                long i, j;
+                sweep_ij(w, a, b, &i, &j);
+                const double dfx = f->vol_flux_x[hs_n(f, i + 1, j)] - f->vol_flux_x[hs_n(f, i, j)];
+                const double dfy = f->vol_flux_y[hs_n(f, i, j + 1)] - f->vol_flux_y[hs_n(f, i, j)];
+                f->pre_vol[k] = V + (dfx + dfy);
+                f->post_vol[k] = f->pre_vol[k] - dF;
+            } else {
+                f->pre_vol[k] = V + dF;
+                f->post_vol[k] = V;
+            }
+        }
+}
+
+static void interfaces(hs_solver *s, const hs_sweep *w)
+{
+    hs_fields *f = &s->f;
+    const double dx = f->mesh.dx;
+    const long lo = -HS_GHOST, hi_a = w->n_along + HS_GHOST - 1;
+    for (long b = -1; b <= w->n_across; ++b)
+        for (long a = lo; a <= hi_a; ++a) {
+            const size_t k = sweep_cell(f, w, a, b);
+            const double phi = f->vf_1[k];
+            if (phi <= HS_VF_MIN || phi >= 1.0 - HS_VF_MIN)
+                continue;
+            double block[9];
+            for (int db = -1; db <= 1; ++db)
+                for (int da = -1; da <= 1; ++da) {
+                    const long aa = a + da < lo ? lo : a + da > hi_a ? hi_a : a + da;
+                    const long bb = b + db < -1 ? -1 : b + db > w->n_across ? w->n_across : b + db;
+                    /* hs_plic_normal takes x along columns and y along rows */
+                    block[3 * (db + 1) + (da + 1)] = f->vf_1[sweep_cell(f, w, aa, bb)];
+                }
+            double na, nb;
+            hs_plic_normal(block, dx, dx, &na, &nb);
+            if (na == 0.0 && nb == 0.0)
+                na = 1.0;
+            f->normal_x[k] = na;
+            f->normal_y[k] = nb;
+            f->alpha[k] = hs_plic_alpha(na, nb, f->pre_vol[k] / dx, dx, phi);
+        }
+}
+
+static inline long clamp_cell(long a, long n) { return a < -HS_GHOST ? -HS_GHOST : a > n + 1 ? n + 1 : a; }
+
+static void face_fluxes(hs_solver *s, const hs_sweep *w)
+{
+    hs_fields *f = &s->f;
+    const double dx = f->mesh.dx;
+    const bool second_order = s->par.remap == HS_REMAP_VANLEER;
+    const bool plic = s->par.interfaces == HS_INTERFACE_PLIC;
+    for (long b = -1; b <= w->n_across; ++b)
+        for (long a = -HS_GHOST; a <= w->n_along + HS_GHOST; ++a) {
+            const size_t face = sweep_face(f, w, a, b);
+            const double F = w->flux[face];
+            const long donor = clamp_cell(F > 0.0 ? a - 1 : a, w->n_along);
+            const long up = clamp_cell(F > 0.0 ? a - 2 : a + 1, w->n_along);
+            const long down = clamp_cell(F > 0.0 ? a : a - 1, w->n_along);
+            const size_t d = sweep_cell(f, w, donor, b);
+            const double phi = f->vf_1[d];
+            double mat;
+            if (phi <= HS_VF_MIN) {
+                mat = 0.0;
+            } else if (phi >= 1.0 - HS_VF_MIN) {
+                mat = F;
+            } else if (!plic) {
+                mat = phi * F;
+            } else {
+                const double width = f->pre_vol[d] / dx, delta = fmin(fabs(F) / dx, width);
+                const double x0 = F > 0.0 ? width - delta : 0.0;
+                const double area = hs_plic_area(f->normal_x[d], f->normal_y[d], f->alpha[d], x0,
+                                                 x0 + delta, 0.0, dx);
+                mat = copysign(fmin(fmax(area, 0.0), fmin(fabs(F), phi * f->pre_vol[d])), F);
+            }
+            double mass = 0.0, ener = 0.0;
+            if (mat != 0.0) {
+                const size_t u = sweep_cell(f, w, up, b), v = sweep_cell(f, w, down, b);
+                const double rho_d = f->rho_1[d] / phi;
+                double lim_rho = 0.0, lim_e = 0.0;
+                const bool smooth = second_order && phi >= 1.0 - HS_VF_MIN &&
+                                    f->vf_1[u] > HS_VF_MIN && f->vf_1[v] > HS_VF_MIN;
+                if (smooth) {
+                    const double sigma = fabs(F) / f->pre_vol[d];
+                    lim_rho = limited(f->rho_1[u] / f->vf_1[u], rho_d, f->rho_1[v] / f->vf_1[v],
+                                      sigma);
+                }
+                mass = mat * (rho_d + lim_rho);
+                if (smooth) {
+                    const double sigma_m = fabs(mass) / (f->rho_1[d] * f->pre_vol[d]);
+                    lim_e = limited(f->e_1[u], f->e_1[d], f->e_1[v], fmin(sigma_m, 1.0));
+                }
+                ener = mass * (f->e_1[d] + lim_e);
+            }
+            w->mat_flux[face] = mat;
+            w->mass_flux[face] = mass;
+            f->ener_flux[face] = ener;
+        }
+}
+
+/* A mass-weighted donor-cell field: fluxes first, then the update. */
+static void remap_tally(hs_solver *s, const hs_sweep *w, double *t)
+{
+    hs_fields *f = &s->f;
+    for (long b = 0; b < w->n_across; ++b)
+        for (long a = 0; a <= w->n_along; ++a) {
+            const size_t face = sweep_face(f, w, a, b);
+            const double F = w->flux[face];
+            const long donor = F > 0.0 ? a - 1 : a;
+            f->tally_flux[face] = w->mass_flux[face] * t[sweep_cell(f, w, donor, b)];
+        }
+    for (long b = 0; b < w->n_across; ++b)
+        for (long a = 0; a < w->n_along; ++a) {
+            const size_t k = sweep_cell(f, w, a, b);
+            if (!(f->post_mass[k] > 1e-300)) {
+                t[k] = 0.0;
+                continue;
+            }
+            const double in = f->tally_flux[sweep_face(f, w, a, b)];
+            const double out = f->tally_flux[sweep_face(f, w, a + 1, b)];
+            t[k] = (t[k] * f->pre_mass[k] + in - out) / f->post_mass[k];
+        }
+}
+
+void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
+{
+    hs_fields *f = &s->f;
+    volumes(s, w, first);
+    if (s->par.interfaces == HS_INTERFACE_PLIC)
+        interfaces(s, w);
+    face_fluxes(s, w);
+    for (long b = 0; b < w->n_across; ++b)
+        for (long a = 0; a < w->n_along; ++a) {
+            const size_t k = sweep_cell(f, w, a, b);
+            const size_t lf = sweep_face(f, w, a, b), rf = sweep_face(f, w, a + 1, b);
+            const double pre_mass = f->rho_1[k] * f->pre_vol[k];
+            const double post_mass = pre_mass + w->mass_flux[lf] - w->mass_flux[rf];
+            const double mat = f->vf_1[k] * f->pre_vol[k] + w->mat_flux[lf] - w->mat_flux[rf];
+            f->pre_mass[k] = pre_mass;
+            f->post_mass[k] = post_mass;
+            f->e_1[k] = post_mass > 1e-300
+                            ? (f->e_1[k] * pre_mass + f->ener_flux[lf] - f->ener_flux[rf]) / post_mass
+                            : 0.0;
+            f->rho_1[k] = post_mass / f->post_vol[k];
+            f->vf_1[k] = fmin(fmax(mat / f->post_vol[k], 0.0), 1.0);
+        }
+    double *tallies[] = {f->heat_visc, f->heat_plastic, f->p_peak, f->shocked,
+                         f->eps_p,     f->sxx,          f->syy,    f->sxy};
+    for (size_t q = 0; q < sizeof tallies / sizeof tallies[0]; ++q)
+        remap_tally(s, w, tallies[q]);
+}

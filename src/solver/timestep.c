@@ -1,0 +1,33 @@
+/* The time step (DESIGN §8): CFL on the longitudinal wave speed, with the
+ * viscous stiffening sqrt(c^2 + 2 q / rho) of CloverLeaf's calc_dt, plus
+ * the flow speed at the cell's nodes; no more than 1.5 x the last step. */
+#include <math.h>
+
+#include "hotspot/solver.h"
+
+double hs_timestep(const hs_solver *s)
+{
+    const hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const double dx = f->mesh.dx;
+    double dt = INFINITY;
+#pragma omp parallel for schedule(static) reduction(min : dt)
+    for (long j = 0; j < ny; ++j)
+        for (long i = 0; i < nx; ++i) {
+            const size_t k = hs_c(f, i, j);
+            double speed = 0.0;
+            const size_t nodes[4] = {hs_n(f, i, j), hs_n(f, i + 1, j), hs_n(f, i, j + 1),
+                                     hs_n(f, i + 1, j + 1)};
+            for (int q = 0; q < 4; ++q)
+                speed = fmax(speed, hypot(f->u_0[nodes[q]], f->v_0[nodes[q]]));
+            if (f->vf[k] > HS_VF_MIN) {
+                const double rho_m = f->rho[k] / f->vf[k];
+                speed += sqrt(f->c[k] * f->c[k] + 2.0 * f->q[k] / rho_m);
+            }
+            if (speed > 0.0)
+                dt = fmin(dt, s->par.cfl * dx / speed);
+        }
+    if (s->dt_prev > 0.0)
+        dt = fmin(dt, 1.5 * s->dt_prev);
+    return dt;
+}
