@@ -2,7 +2,7 @@
 # runs in CI (suite 'fast'); long studies go in suite 'fine'.
 unit_tests = [
   'units', 'config', 'distribution', 'packing', 'apollonius', 'circle_area',
-  'voxelize', 'micro_h5', 'eos', 'plic', 'riemann',
+  'voxelize', 'micro_h5', 'eos', 'plic', 'riemann', 'sod', 'piston',
 ]
 foreach t : unit_tests
   exe = executable('test_' + t, 'test_' + t + '.c',

@@ -2,7 +2,12 @@
  * advec_mom): node masses before and after from the cell masses and the
  * face mass fluxes, dual-face mass fluxes averaged from the four faces
  * around, and the velocity carried by them van Leer limited. Both velocity
- * components are remapped along each sweep direction. */
+ * components are remapped along each sweep direction.
+ *
+ * The remap conserves momentum but not kinetic energy: what a node loses
+ * beyond the kinetic energy its dual faces carry is returned to the
+ * internal energy of its cells (DeBar's fix; Benson 1992 sec. 6.4), so that
+ * total energy is conserved and a shock heats as the Hugoniot says. */
 #include <math.h>
 
 #include "remap.h"
@@ -49,6 +54,49 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel)
         }
 }
 
+static double node_ke(const hs_fields *f, size_t n, double mass)
+{
+    return 0.5 * mass * (f->u_1[n] * f->u_1[n] + f->v_1[n] * f->v_1[n]);
+}
+
+/* Return the kinetic energy the sweep dissipated at each node to its cells. */
+static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double *ke_pre)
+{
+    hs_fields *f = &s->f;
+    const bool periodic = w->dir == 0 ? s->par.bc_x == HS_BC_PERIODIC
+                                      : s->par.bc_bottom == HS_BC_PERIODIC;
+    const long last = periodic ? w->n_along - 1 : w->n_along;
+    for (long b = 0; b <= w->n_across; ++b)
+        for (long a = -1; a <= w->n_along; ++a) {
+            const size_t n = sweep_node(f, w, a, b);
+            const double F = f->node_flux[n];
+            const double mu = f->tally_flux[n], mv = f->mom_flux[n];
+            f->mom_flux[n] = F != 0.0 ? 0.5 * (mu * mu + mv * mv) / F : 0.0;
+        }
+    for (long b = 0; b <= w->n_across; ++b)
+        for (long a = 0; a <= last; ++a) {
+            const size_t n = sweep_node(f, w, a, b);
+            const double lost = ke_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] -
+                                f->mom_flux[n] - node_ke(f, n, f->node_mass_post[n]);
+            size_t cells[4];
+            double mass = 0.0;
+            int count = 0;
+            for (int db = -1; db <= 0; ++db)
+                for (int da = -1; da <= 0; ++da) {
+                    const long ca = a + da, cb = b + db;
+                    if (ca < 0 || cb < 0 || ca >= w->n_along || cb >= w->n_across)
+                        continue;
+                    const size_t k = sweep_cell(f, w, ca, cb);
+                    if (f->vf_1[k] <= HS_VF_MIN)
+                        continue;
+                    cells[count++] = k;
+                    mass += f->post_mass[k];
+                }
+            for (int q = 0; q < count && mass > 0.0; ++q)
+                f->e_1[cells[q]] += lost / mass;
+        }
+}
+
 void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
 {
     hs_fields *f = &s->f;
@@ -69,6 +117,18 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
             f->node_mass_pre[n] = f->node_mass_post[n] - f->node_flux[sweep_node(f, w, a - 1, b)] +
                                   f->node_flux[n];
         }
+    double *ke_pre = f->ener_flux;
+    for (long b = 0; b <= w->n_across; ++b)
+        for (long a = 0; a <= w->n_along; ++a) {
+            const size_t n = sweep_node(f, w, a, b);
+            ke_pre[n] = node_ke(f, n, f->node_mass_pre[n]);
+        }
     carry(s, w, f->u_1);
+    for (long b = 0; b <= w->n_across; ++b)
+        for (long a = -1; a <= w->n_along; ++a) {
+            const size_t n = sweep_node(f, w, a, b);
+            f->tally_flux[n] = f->mom_flux[n];
+        }
     carry(s, w, f->v_1);
+    return_kinetic_energy(s, w, ke_pre);
 }
