@@ -93,6 +93,7 @@ io_src = files(
   'src/io/csv.c',
   'src/io/plot.c',
   'src/io/outputs.c',
+  'src/io/run_h5.c',
 )
 
 adapters_lib = static_library('hotspot_adapters', adapter_src,
@@ -118,6 +119,7 @@ cli_src = files(
   'src/cli/cmd_pack.c',
   'src/cli/cmd_slab.c',
   'src/cli/cmd_bench.c',
+  'src/cli/cmd_run.c',
   'src/cli/options.c',
 )
 hotspot_exe = executable('hotspot', cli_src,

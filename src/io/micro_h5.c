@@ -15,20 +15,11 @@
             goto done;                                                                             \
     } while (0)
 
-hs_status hs_micro_write_h5(const char *path, const hs_micro *m, const char *config_text,
-                            hs_error *err)
+hs_status hs_micro_write_groups(hid_t file, const hs_micro *m, bool with_void, hs_error *err)
 {
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    hid_t file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (file < 0)
-        return hs_fail(err, HS_ERUN, "%s: cannot create HDF5 file", path);
     hid_t micro = -1, mesh = -1, fields = -1;
     double *rows = NULL;
     hs_status st = HS_OK;
-    TRY(hs_h5_attr_text(file, "program", "hotspot", err));
-    TRY(hs_h5_attr_text(file, "version", HOTSPOT_VERSION, err));
-    TRY(hs_h5_attr_text(file, "config", config_text ? config_text : "", err));
-
     micro = H5Gcreate2(file, "microstructure", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     TRY(hs_h5_attr_double(micro, "width_m", m->width, err));
     TRY(hs_h5_attr_double(micro, "height_m", m->height, err));
@@ -37,7 +28,8 @@ hs_status hs_micro_write_h5(const char *path, const hs_micro *m, const char *con
     TRY(hs_h5_attr_double(micro, "porosity_resolved", m->porosity_resolved, err));
     TRY(hs_h5_attr_double(micro, "porosity_voxel", m->porosity_voxel, err));
     TRY(hs_h5_attr_long(micro, "seed", (long)m->seed, err));
-    TRY(hs_h5_attr_text(micro, "distribution", m->dist.text ? m->dist.text : "(pore list)", err));
+    TRY(hs_h5_attr_text(micro, "distribution",
+                        m->dist.text ? m->dist.text : m->n ? "(pore list)" : "(none)", err));
     TRY(hs_h5_attr_long(micro, "pores_placed", (long)m->n, err));
     TRY(hs_h5_attr_long(micro, "trials", (long)m->trials, err));
     TRY(hs_h5_attr_long(micro, "rejected", (long)m->rejected, err));
@@ -55,7 +47,8 @@ hs_status hs_micro_write_h5(const char *path, const hs_micro *m, const char *con
         rows[3 * k + 2] = m->pores[k].r;
     }
     TRY(hs_h5_write_matrix(micro, "pores", rows, m->n, 3, err));
-    TRY(hs_h5_write_matrix(micro, "nearest_gap_m", m->nearest_gap, m->n, 0, err));
+    if (m->nearest_gap)
+        TRY(hs_h5_write_matrix(micro, "nearest_gap_m", m->nearest_gap, m->n, 0, err));
     double hist[HS_SIZE_BINS * 4];
     for (size_t b = 0; b < m->stats.n_bins; ++b) {
         hist[4 * b] = m->stats.bin_lo[b];
@@ -63,7 +56,8 @@ hs_status hs_micro_write_h5(const char *path, const hs_micro *m, const char *con
         hist[4 * b + 2] = m->stats.count[b];
         hist[4 * b + 3] = m->stats.expected[b];
     }
-    TRY(hs_h5_write_matrix(micro, "size_histogram", hist, m->stats.n_bins, 4, err));
+    if (m->stats.n_bins)
+        TRY(hs_h5_write_matrix(micro, "size_histogram", hist, m->stats.n_bins, 4, err));
 
     mesh = H5Gcreate2(file, "mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     TRY(hs_h5_attr_long(mesh, "nx", (long)m->mesh.nx, err));
@@ -72,7 +66,7 @@ hs_status hs_micro_write_h5(const char *path, const hs_micro *m, const char *con
     TRY(hs_h5_attr_doubles(mesh, "origin_m", m->mesh.origin, 2, err));
 
     fields = H5Gcreate2(file, "fields", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (m->void_fraction)
+    if (with_void && m->void_fraction)
         TRY(hs_h5_write_matrix(fields, "void_fraction", m->void_fraction, m->mesh.ny, m->mesh.nx,
                                err));
 done:
@@ -83,6 +77,29 @@ done:
         H5Gclose(mesh);
     if (micro >= 0)
         H5Gclose(micro);
+    return st;
+}
+
+hs_status hs_h5_root_attrs(hid_t file, const char *config_text, hs_error *err)
+{
+    hs_status st = hs_h5_attr_text(file, "program", "hotspot", err);
+    if (st == HS_OK)
+        st = hs_h5_attr_text(file, "version", HOTSPOT_VERSION, err);
+    if (st == HS_OK)
+        st = hs_h5_attr_text(file, "config", config_text ? config_text : "", err);
+    return st;
+}
+
+hs_status hs_micro_write_h5(const char *path, const hs_micro *m, const char *config_text,
+                            hs_error *err)
+{
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    hid_t file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file < 0)
+        return hs_fail(err, HS_ERUN, "%s: cannot create HDF5 file", path);
+    hs_status st = hs_h5_root_attrs(file, config_text, err);
+    if (st == HS_OK)
+        st = hs_micro_write_groups(file, m, true, err);
     if (H5Fclose(file) < 0 && st == HS_OK)
         st = hs_fail(err, HS_ERUN, "%s: cannot close HDF5 file", path);
     if (st != HS_OK)

@@ -6,9 +6,12 @@
  *
  * With void in the cell (DESIGN §8, void closure): compression closes void
  * first; expansion opens void once the material has relaxed to zero
- * pressure (dV_m = p V_m / (rho c^2), a first-order relaxation). Only the
- * material's volume change does work: de = -(p + q) dV_m / m, and the part
- * done by q is tallied as viscous (shock and jet) heating. */
+ * pressure (dV_m = p V_m / (rho c^2), a first-order relaxation). The work
+ * matches the nodal forces, which a mixed cell exerts with phi (p + q)
+ * (accelerate.c): de = -phi (p + q) dV / m, so total energy is conserved
+ * and the work of a closing pore is dissipated where it closes. Everything
+ * beyond the material's isentropic work p dV_m (q, and void closure) is
+ * tallied as viscous (shock and jet) heating. */
 #include <math.h>
 
 #include "hotspot/solver.h"
@@ -48,9 +51,11 @@ void hs_pdv(hs_solver *s, bool predict)
                             dVm = fmin(dV, fmax(0.0, f->p[k] * Vm / stiffness));
                     }
                 }
-                e1 -= (f->p[k] + f->q[k]) * dVm / m;
+                const double weight = voids > 1e-12 * V ? phi : 1.0;
+                const double work = weight * (f->p[k] + f->q[k]) * dV;
+                e1 -= work / m;
                 if (!predict)
-                    f->heat_visc[k] -= f->q[k] * dVm / m;
+                    f->heat_visc[k] += (f->p[k] * dVm - work) / m;
                 Vm += dVm;
             }
             const double vol = V + dV;

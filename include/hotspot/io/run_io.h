@@ -1,0 +1,41 @@
+/* The run file (DESIGN §10): root attributes, the microstructure and mesh,
+ * /fields/void_fraction (initial geometry), /snapshots/NNNNNN with the cell
+ * fields, /history (one row per step) and a status attribute; an XDMF time
+ * series beside it. Snapshots are written as the run goes, so a failed run
+ * keeps its last good one. */
+#ifndef HOTSPOT_IO_RUN_IO_H
+#define HOTSPOT_IO_RUN_IO_H
+
+#include <hdf5.h>
+
+#include "hotspot/error.h"
+#include "hotspot/microstructure.h"
+
+enum { HS_MAX_SNAPSHOTS = 10000, HS_HISTORY_COLUMNS = 7 };
+
+typedef struct {
+    hid_t file, snapshots;
+    hs_mesh mesh;
+    size_t n_snapshots;
+    double times[HS_MAX_SNAPSHOTS];
+} hs_run_file;
+
+/* micro: the microstructure (pores may be none); void0: [ny][nx]. */
+hs_status hs_run_file_open(hs_run_file *rf, const char *path, const char *config_text,
+                           const hs_micro *micro, const double *void0, hs_error *err);
+
+/* One snapshot: n fields named names[k], each [ny][nx]. */
+hs_status hs_run_file_snapshot(hs_run_file *rf, double time, long step, double shock_front,
+                               const char *const *names, const double *const *fields, size_t n,
+                               hs_error *err);
+
+/* History rows (step, time_s, dt_s, mass_kg, kinetic_J, internal_J,
+ * shock_front_m), the status text ("ok" or what failed), then close. */
+hs_status hs_run_file_close(hs_run_file *rf, const double *history, size_t rows,
+                            const char *status, hs_error *err);
+
+/* The XDMF time series of a closed run file. */
+hs_status hs_run_file_xdmf(const hs_run_file *rf, const char *xdmf_path, const char *h5_name,
+                           const char *const *names, size_t n, hs_error *err);
+
+#endif
