@@ -30,7 +30,8 @@ expect 0 "" -- "$exe" --help
 expect 0 "" -- "$exe" pack --help
 expect 0 "" -- "$exe" sample --help
 expect 2 "unknown command" -- "$exe" frobnicate
-expect 1 "not built yet" -- "$exe" run x.ini
+expect 1 "not built yet" -- "$exe" reduce x.h5
+expect 2 "cannot open" -- "$exe" run x.ini
 
 # sample: CSV with a unit header, N rows, deterministic for a seed
 "$exe" sample "$src/distributions/hns-damm.ini" -n 50 --seed 3 > s1.csv && ok || bad "sample ran"
@@ -99,6 +100,46 @@ badcase big_cell "big_cell.ini:2: [mesh] cell: 3e-05 m is larger than the slab" 
 cell = 30 um"
 badcase odd_cell "not a whole number" "[mesh]
 cell = 7 nm"
+
+# hotspot run: a small single-pore scene, and its bad input.
+cat > pore.ini <<INI
+[slab]
+width = 0.2 um
+height = 0.3 um
+[pores]
+distribution = none
+[mesh]
+cell = 10 nm
+[run]
+end = shock
+snapshots = 3
+[region.pore]
+shape = circle
+cx = 0.1 um
+cy = 0.12 um
+r = 25 nm
+material = void
+INI
+"$exe" run pore.ini -o pore.h5 > run.out && ok || bad "run ran: $(cat run.out)"
+for f in pore.h5 pore.xdmf pore.config.ini; do [ -s "$f" ] && ok || bad "run wrote $f"; done
+grep -q "shock reached the free surface" run.out && ok || bad "run detected the shock arrival"
+runbad() {  # NAME NEEDLE OVERRIDE...
+  local name=$1 needle=$2
+  shift 2
+  expect 2 "$needle" -- "$exe" run pore.ini -o "out/$name.h5" "$@"
+  [ -z "$(ls out)" ] && ok || bad "$name: something was written: $(ls out)"
+}
+runbad cfl0 "[run] cfl: 0 is out of range; accepted 0 < cfl <= 1" run.cfl=0
+runbad cfl_big "[run] cfl" run.cfl=1.5
+runbad strength "[run] strength" run.strength=hydro
+runbad strength_name "[run] strength: 'plastic' is not one of none|hydro|sgl" run.strength=plastic
+runbad eos_name "[material] name: 'water' is not one of hns|ideal-gas" material.name=water
+runbad rho0 "[material] rho0" material.rho0=0
+runbad c0 "[material] c0" material.c0=-1
+runbad s_neg "[material] s" material.s=-0.5
+runbad outside "reaches outside the slab" region.pore.cx=1um
+runbad coarse "needs at least [mesh] resolve" mesh.cell=20nm
+runbad no_impact "end = shock needs [impact] up > 0" impact.up=0
 
 # Overrides on the command line, and their errors.
 "$exe" pack small.ini -o over.h5 pores.seed=9 > /dev/null && ok || bad "override accepted"

@@ -141,8 +141,14 @@ int main(void)
     expect_error("[region.a]\nshape = circle\ncx = 1 um\ncx = 2 um\n", "bad.ini:4", "set twice");
     expect_error("[region.a]\nshape = circle\ncx = 1 um\ncy = 1 um\n", "[region.a] shape",
                  "circle needs r");
-    expect_error("[region.a]\nshape = rectangle\nx0 = 0\nx1 = 20 um\ny0 = 0\ny1 = 1 um\n",
+    expect_error("[region.a]\nshape = rectangle\nx0 = 20 um\nx1 = 30 um\ny0 = 0\ny1 = 1 um\n",
                  "[region.a] shape", "reaches outside the slab");
+    expect_error("[region.a]\nshape = circle\ncx = 0.05 um\ncy = 1 um\nr = 0.1 um\n"
+                 "material = void\n",
+                 "[region.a] shape", "a pore must lie inside it");
+    expect_error("[region.a]\nshape = rectangle\nx0 = 0\nx1 = 1 um\ny0 = 0\ny1 = 1 um\n"
+                 "velocity_r = -1\n",
+                 "[region.a] velocity_r", "applies to circles only");
     expect_error("[region.a]\nshape = circle\ncx = 1 um\ncy = 1 um\nr = 0.1 um\n"
                  "material = ideal-gas\n",
                  "bad.ini:6: [region.a] material", "one material per run");

@@ -26,6 +26,7 @@ typedef struct {
     double cx, cy, r;               /* circle, m */
     int material;                   /* hs_material_name */
     double density, pressure, temperature, velocity_x, velocity_y;
+    double velocity_r; /* circles: radial speed from the centre (negative: inward) */
 } hs_region;
 
 /* [material]: the one material of a run (with void); NaN: built-in value. */

@@ -150,6 +150,8 @@ static const hs_key region_keys[] = {
      ROFF(velocity_x), NULL},
     {"region", "velocity_y", HS_KEY_REAL, HS_DIM_VELOCITY, "", -INFINITY, INFINITY, 0, NULL,
      ROFF(velocity_y), NULL},
+    {"region", "velocity_r", HS_KEY_REAL, HS_DIM_VELOCITY, "", -INFINITY, INFINITY, 0, NULL,
+     ROFF(velocity_r), "circles: radial velocity (negative inward)"},
 };
 enum { N_REGION_KEYS = sizeof region_keys / sizeof region_keys[0] };
 
@@ -307,20 +309,27 @@ static hs_status check_region(const hs_config *cfg, size_t r, hs_error *err)
     } else {
         bx0 = g->cx - g->r, bx1 = g->cx + g->r, by0 = g->cy - g->r, by1 = g->cy + g->r;
     }
-    if (bx0 < -tol || bx1 > W + tol || by0 < -tol || by1 > H + tol)
+    const bool partly = bx0 < -tol || bx1 > W + tol || by0 < -tol || by1 > H + tol;
+    const bool misses = bx1 <= 0.0 || bx0 >= W || by1 <= 0.0 || by0 >= H;
+    if (misses || (partly && g->material == HS_MATERIAL_VOID))
         return hs_keyset_fail(ks, shape_key, err,
                               "the region [%g, %g] x [%g, %g] m reaches outside the slab "
-                              "[0, %g] x [0, %g] m",
-                              bx0, bx1, by0, by1, W, H);
+                              "[0, %g] x [0, %g] m%s",
+                              bx0, bx1, by0, by1, W, H,
+                              misses ? "" : " (a pore must lie inside it)");
     const int mat_key = hs_keyset_find(ks, "region", "material");
     if (g->material != FILL_MATERIAL && g->material != HS_MATERIAL_VOID &&
         g->material != cfg->material.name)
         return hs_keyset_fail(ks, mat_key, err,
                               "one material per run (with void): [material] name is %s",
                               cfg->material.name == HS_MATERIAL_HNS ? "hns" : "ideal-gas");
-    const char *state[] = {"density", "pressure", "temperature", "velocity_x", "velocity_y"};
+    const char *state[] = {"density",    "pressure",   "temperature",
+                           "velocity_x", "velocity_y", "velocity_r"};
+    if (!isnan(g->velocity_r) && g->shape != HS_SHAPE_CIRCLE)
+        return hs_keyset_fail(ks, hs_keyset_find(ks, "region", "velocity_r"), err,
+                              "applies to circles only");
     if (g->material == HS_MATERIAL_VOID)
-        for (int q = 0; q < 5; ++q)
+        for (int q = 0; q < 6; ++q)
             if (hs_keyset_given(ks, hs_keyset_find(ks, "region", state[q])))
                 return hs_keyset_fail(ks, hs_keyset_find(ks, "region", state[q]), err,
                                       "void has no state; remove it or set a material");

@@ -75,7 +75,7 @@ static void apply_region(hs_solver *s, const hs_region *g, int fill_material)
                 f->e[c] = e;
             }
         }
-    if (isnan(g->velocity_x) && isnan(g->velocity_y))
+    if (isnan(g->velocity_x) && isnan(g->velocity_y) && isnan(g->velocity_r))
         return;
     for (long j = 0; j <= (long)m->ny; ++j)
         for (long i = 0; i <= (long)m->nx; ++i) {
@@ -87,6 +87,11 @@ static void apply_region(hs_solver *s, const hs_region *g, int fill_material)
                 f->u_0[n] = g->velocity_x;
             if (!isnan(g->velocity_y))
                 f->v_0[n] = g->velocity_y - s->par.up;
+            const double r = hypot(x - g->cx, y - g->cy);
+            if (!isnan(g->velocity_r) && r > 0.0) {
+                f->u_0[n] = g->velocity_r * (x - g->cx) / r;
+                f->v_0[n] = g->velocity_r * (y - g->cy) / r - s->par.up;
+            }
         }
 }
 
