@@ -7,7 +7,10 @@
  * The remap conserves momentum but not kinetic energy: what a node loses
  * beyond the kinetic energy its dual faces carry is returned to the
  * internal energy of its cells (DeBar's fix; Benson 1992 sec. 6.4), so that
- * total energy is conserved and a shock heats as the Hugoniot says. */
+ * total energy is conserved and a shock heats as the Hugoniot says. A node
+ * that gains kinetic energy (limited fluxes can steepen a profile) takes it
+ * from its cells, but never more than half their thermal energy above the
+ * 0 K isentrope, so cold material stays above absolute zero. */
 #include <math.h>
 
 #include "remap.h"
@@ -76,10 +79,10 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
     for (long b = 0; b <= w->n_across; ++b)
         for (long a = 0; a <= last; ++a) {
             const size_t n = sweep_node(f, w, a, b);
-            const double lost = ke_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] -
-                                f->mom_flux[n] - node_ke(f, n, f->node_mass_post[n]);
+            double lost = ke_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] - f->mom_flux[n] -
+                          node_ke(f, n, f->node_mass_post[n]);
             size_t cells[4];
-            double mass = 0.0;
+            double mass = 0.0, thermal = 0.0, heat[4];
             int count = 0;
             for (int db = -1; db <= 0; ++db)
                 for (int da = -1; da <= 0; ++da) {
@@ -89,11 +92,25 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
                     const size_t k = sweep_cell(f, w, ca, cb);
                     if (f->vf_1[k] <= HS_VF_MIN)
                         continue;
+                    heat[count] = 0.0;
+                    if (lost < 0.0) {
+                        const double rho_m = f->rho_1[k] / f->vf_1[k];
+                        const double cold = hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0);
+                        heat[count] = f->post_mass[k] * fmax(0.0, f->e_1[k] - cold);
+                        thermal += heat[count];
+                    }
                     cells[count++] = k;
                     mass += f->post_mass[k];
                 }
-            for (int q = 0; q < count && mass > 0.0; ++q)
-                f->e_1[cells[q]] += lost / mass;
+            if (lost >= 0.0) {
+                for (int q = 0; q < count && mass > 0.0; ++q)
+                    f->e_1[cells[q]] += lost / mass;
+            } else if (thermal > 0.0) {
+                /* each cell gives in proportion to its heat, at most half of it */
+                lost = fmax(lost, -0.5 * thermal);
+                for (int q = 0; q < count; ++q)
+                    f->e_1[cells[q]] += lost * heat[q] / thermal / f->post_mass[cells[q]];
+            }
         }
 }
 

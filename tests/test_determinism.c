@@ -1,0 +1,53 @@
+/* Determinism (DESIGN §12): the same configuration gives bitwise identical
+ * fields on a rerun with the same thread count, and (every loop writes its
+ * own cells; sums run in a fixed order) with a different one. */
+#include <stdlib.h>
+#include <string.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "solver_scene.h"
+
+static double *run(int threads)
+{
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+    const char *ov[] = {"slab.width=0.2 um", "slab.height=0.3 um", "mesh.cell=5 nm",
+                        "region.pore.shape=circle", "region.pore.cx=0.1 um",
+                        "region.pore.cy=0.12 um", "region.pore.r=30 nm",
+                        "region.pore.material=void", NULL};
+    hs_config cfg;
+    if (scene_config(&cfg, ov))
+        return NULL;
+    hs_mesh m;
+    hs_error err;
+    CHECK_OK(hs_mesh_make(&m, 0.2e-6, 0.3e-6, 5e-9, &err), err);
+    hs_solver s;
+    CHECK_OK(hs_solver_init(&s, &cfg, &m, NULL, &err), err);
+    CHECK_OK(scene_run(&s, 0.05e-9, &err), err);
+    const size_t cells = hs_mesh_cells(&m);
+    double *out = malloc((size_t)HS_OUT_COUNT * cells * sizeof *out);
+    for (int k = 0; k < HS_OUT_COUNT; ++k)
+        hs_solver_output(&s, (hs_output_field)k, out + (size_t)k * cells);
+    hs_solver_free(&s);
+    return out;
+}
+
+int main(void)
+{
+    const size_t bytes = (size_t)HS_OUT_COUNT * 40 * 60 * sizeof(double);
+    double *a = run(2), *b = run(2), *c = run(1);
+    CHECK(a && b && c, "runs completed");
+    if (a && b && c) {
+        CHECK(memcmp(a, b, bytes) == 0, "same threads: bitwise identical");
+        CHECK(memcmp(a, c, bytes) == 0, "1 and 2 threads: bitwise identical");
+    }
+    free(a);
+    free(b);
+    free(c);
+    return check_report("determinism");
+}
