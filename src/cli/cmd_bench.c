@@ -1,5 +1,6 @@
-/* hotspot bench pack [CONFIG.ini] [-n N ...]: wall time of sampling, packing
- * and the CGAL proof for N pores, the slab scaled (15:25 aspect) so that N
+/* hotspot bench pack | solver: packing and hydrocode benchmarks.
+ * pack [CONFIG.ini] [-n N ...]: wall time of sampling, packing and the CGAL
+ * proof for N pores, the slab scaled (15:25 aspect) so that N
  * pores of the distribution make the configured porosity. The expected pore
  * area E[pi d^2 / 4] = pi/4 int_0^1 Q(p)^2 dp comes from GSL quadrature. */
 #include <gsl/gsl_errno.h>
@@ -11,6 +12,10 @@
 
 #include "cli.h"
 #include "hotspot/clock.h"
+#include "hotspot/solver.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 static double quantile_squared(double p, void *params)
 {
@@ -33,12 +38,90 @@ static void usage(FILE *out)
 {
     fprintf(out, "usage: hotspot bench pack [CONFIG.ini] [-n N ...]\n"
                  "  Time sampling, packing and the CGAL non-overlap proof for N pores\n"
-                 "  (default N = 1e4, 1e5, 1e6) on one core; voxelization is not timed.\n");
+                 "  (default N = 1e4, 1e5, 1e6) on one core; voxelization is not timed.\n"
+                 "usage: hotspot bench solver [-s STEPS]\n"
+                 "  Grind time (ns per cell per step) of the hydrocode on a pore-free\n"
+                 "  1000 x 1000 piston problem and on the default slab, 1 and 2 threads.\n");
+}
+
+/* Grind time of `steps` steps after 3 warm-up steps. */
+static double grind(const hs_config *cfg, const hs_mesh *mesh, const double *vf, int threads,
+                    long steps, hs_error *err)
+{
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+    hs_solver s;
+    if (hs_solver_init(&s, cfg, mesh, vf, err) != HS_OK)
+        return NAN;
+    double wall = NAN;
+    for (long k = 0; k < steps + 3; ++k) {
+        if (k == 3)
+            wall = hs_now();
+        if (hs_hydro_step(&s, 1.0, err) != HS_OK) {
+            hs_solver_free(&s);
+            return NAN;
+        }
+    }
+    wall = hs_now() - wall;
+    hs_solver_free(&s);
+    return 1e9 * wall / ((double)steps * (double)hs_mesh_cells(mesh));
+}
+
+static int bench_solver(int argc, char **argv)
+{
+    hs_error err = {HS_OK, ""};
+    long steps = 20;
+    for (int k = 2; k < argc; ++k) {
+        if (strcmp(argv[k], "-s") == 0 && k + 1 < argc && atol(argv[k + 1]) > 0) {
+            steps = atol(argv[++k]);
+        } else {
+            hs_fail(&err, HS_EINPUT, "unexpected argument %s (see hotspot bench --help)",
+                    argv[k]);
+            return hs_cli_fail("bench", &err);
+        }
+    }
+    hs_config flat, slab;
+    char *flat_over[] = {"pores.distribution=none", "slab.width=20 um", "slab.height=20 um"};
+    if (hs_cli_config(NULL, flat_over, 3, &flat, &err) != HS_OK ||
+        hs_cli_config(NULL, NULL, 0, &slab, &err) != HS_OK)
+        return hs_cli_fail("bench", &err);
+    hs_mesh flat_mesh;
+    if (hs_mesh_make(&flat_mesh, flat.slab.width, flat.slab.height, flat.mesh.cell, &err) != HS_OK)
+        return hs_cli_fail("bench", &err);
+    hs_micro m;
+    if (hs_micro_build(&slab, NULL, &m, &err) != HS_OK)
+        return hs_cli_fail("bench", &err);
+    printf("hotspot bench solver: strength none, %ld steps after 3 warm-up steps\n", steps);
+    printf("%-34s %12s %12s\n", "problem", "1 thread", "2 threads");
+    const struct {
+        const char *name;
+        const hs_config *cfg;
+        const hs_mesh *mesh;
+        const double *vf;
+    } cases[] = {{"pore-free piston, 1000 x 1000", &flat, &flat_mesh, NULL},
+                 {"default slab, 750 x 1250", &slab, &m.mesh, m.void_fraction}};
+    for (size_t c = 0; c < 2; ++c) {
+        const double g1 = grind(cases[c].cfg, cases[c].mesh, cases[c].vf, 1, steps, &err);
+        const double g2 = grind(cases[c].cfg, cases[c].mesh, cases[c].vf, 2, steps, &err);
+        if (isnan(g1) || isnan(g2)) {
+            hs_micro_free(&m);
+            return hs_cli_fail("bench", &err);
+        }
+        printf("%-34s %9.1f ns %9.1f ns   (speed-up %.2f)\n", cases[c].name, g1, g2, g1 / g2);
+        fflush(stdout);
+    }
+    hs_micro_free(&m);
+    return 0;
 }
 
 int hs_cmd_bench(int argc, char **argv)
 {
     hs_error err = {HS_OK, ""};
+    if (argc >= 2 && strcmp(argv[1], "solver") == 0)
+        return bench_solver(argc, argv);
     if (argc < 2 || strcmp(argv[1], "pack") != 0) {
         if (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
             usage(stdout);

@@ -12,19 +12,23 @@ static void halo(hs_solver *s, double *a, double *b, double *c)
     hs_halo_cells(s, arrays, odd, c ? 3 : b ? 2 : 1);
 }
 
+static void swap(double **a, double **b)
+{
+    double *t = *a;
+    *a = *b;
+    *b = t;
+}
+
+/* The remapped state becomes the state of the next step (CloverLeaf's
+ * reset_field), by exchanging the time levels rather than copying. */
 static void reset(hs_solver *s)
 {
     hs_fields *f = &s->f;
-    const size_t cells = f->sx * f->sy, nodes = f->snx * f->sny;
-    for (size_t k = 0; k < cells; ++k) {
-        f->rho[k] = f->rho_1[k];
-        f->vf[k] = f->vf_1[k];
-        f->e[k] = f->e_1[k];
-    }
-    for (size_t n = 0; n < nodes; ++n) {
-        f->u_0[n] = f->u_1[n];
-        f->v_0[n] = f->v_1[n];
-    }
+    swap(&f->rho, &f->rho_1);
+    swap(&f->vf, &f->vf_1);
+    swap(&f->e, &f->e_1);
+    swap(&f->u_0, &f->u_1);
+    swap(&f->v_0, &f->v_1);
 }
 
 hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)

@@ -26,6 +26,7 @@ static void volumes(hs_solver *s, const hs_sweep *w, bool first)
 {
     hs_fields *f = &s->f;
     const double V = f->mesh.dx * f->mesh.dx;
+#pragma omp parallel for schedule(static)
     for (long b = -1; b <= w->n_across; ++b)
         for (long a = -HS_GHOST; a < w->n_along + HS_GHOST; ++a) {
             const size_t k = sweep_cell(f, w, a, b);
@@ -49,6 +50,7 @@ static void interfaces(hs_solver *s, const hs_sweep *w)
     hs_fields *f = &s->f;
     const double dx = f->mesh.dx;
     const long lo = -HS_GHOST, hi_a = w->n_along + HS_GHOST - 1;
+#pragma omp parallel for schedule(static)
     for (long b = -1; b <= w->n_across; ++b)
         for (long a = lo; a <= hi_a; ++a) {
             const size_t k = sweep_cell(f, w, a, b);
@@ -81,6 +83,7 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
     const double dx = f->mesh.dx;
     const bool second_order = s->par.remap == HS_REMAP_VANLEER;
     const bool plic = s->par.interfaces == HS_INTERFACE_PLIC;
+#pragma omp parallel for schedule(static)
     for (long b = -1; b <= w->n_across; ++b)
         for (long a = -HS_GHOST; a <= w->n_along + HS_GHOST; ++a) {
             const size_t face = sweep_face(f, w, a, b);
@@ -133,6 +136,7 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
 static void remap_tally(hs_solver *s, const hs_sweep *w, double *t)
 {
     hs_fields *f = &s->f;
+#pragma omp parallel for schedule(static)
     for (long b = 0; b < w->n_across; ++b)
         for (long a = 0; a <= w->n_along; ++a) {
             const size_t face = sweep_face(f, w, a, b);
@@ -140,6 +144,7 @@ static void remap_tally(hs_solver *s, const hs_sweep *w, double *t)
             const long donor = F > 0.0 ? a - 1 : a;
             f->tally_flux[face] = w->mass_flux[face] * t[sweep_cell(f, w, donor, b)];
         }
+#pragma omp parallel for schedule(static)
     for (long b = 0; b < w->n_across; ++b)
         for (long a = 0; a < w->n_along; ++a) {
             const size_t k = sweep_cell(f, w, a, b);
@@ -160,6 +165,7 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
     if (s->par.interfaces == HS_INTERFACE_PLIC)
         interfaces(s, w);
     face_fluxes(s, w);
+#pragma omp parallel for schedule(static)
     for (long b = 0; b < w->n_across; ++b)
         for (long a = 0; a < w->n_along; ++a) {
             const size_t k = sweep_cell(f, w, a, b);
@@ -175,8 +181,10 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
             f->rho_1[k] = post_mass / f->post_vol[k];
             f->vf_1[k] = fmin(fmax(mat / f->post_vol[k], 0.0), 1.0);
         }
-    double *tallies[] = {f->heat_visc, f->heat_plastic, f->p_peak, f->shocked,
-                         f->eps_p,     f->sxx,          f->syy,    f->sxy};
-    for (size_t q = 0; q < sizeof tallies / sizeof tallies[0]; ++q)
+    /* without strength the stresses, plastic strain and plastic heat stay 0 */
+    double *tallies[] = {f->heat_visc, f->p_peak, f->shocked, f->heat_plastic,
+                         f->eps_p,     f->sxx,    f->syy,     f->sxy};
+    const size_t n_tallies = s->par.strength == HS_STRENGTH_NONE ? 3 : 8;
+    for (size_t q = 0; q < n_tallies; ++q)
         remap_tally(s, w, tallies[q]);
 }

@@ -10,7 +10,7 @@
  * total energy is conserved and a shock heats as the Hugoniot says. A node
  * that gains kinetic energy (limited fluxes can steepen a profile) takes it
  * from its cells, but never more than half their thermal energy above the
- * 0 K isentrope, so cold material stays above absolute zero. */
+ * 0 K isentrope in one sweep, so cold material stays above absolute zero. */
 #include <math.h>
 
 #include "remap.h"
@@ -29,6 +29,7 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel)
 {
     hs_fields *f = &s->f;
     const bool second_order = s->par.remap == HS_REMAP_VANLEER;
+#pragma omp parallel for schedule(static)
     for (long b = 0; b <= w->n_across; ++b)
         for (long a = -1; a <= w->n_along; ++a) {
             const size_t n = sweep_node(f, w, a, b);
@@ -45,6 +46,7 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel)
                                  : vel[nd];
             f->mom_flux[n] = v * F;
         }
+#pragma omp parallel for schedule(static)
     for (long b = 0; b <= w->n_across; ++b)
         for (long a = 0; a <= w->n_along; ++a) {
             const size_t n = sweep_node(f, w, a, b);
@@ -62,13 +64,40 @@ static double node_ke(const hs_fields *f, size_t n, double mass)
     return 0.5 * mass * (f->u_1[n] * f->u_1[n] + f->v_1[n] * f->v_1[n]);
 }
 
-/* Return the kinetic energy the sweep dissipated at each node to its cells. */
+/* Map a cell index across a periodic direction; false if outside. */
+static inline bool wrap(long *c, long n, bool periodic)
+{
+    if (*c >= 0 && *c < n)
+        return true;
+    if (!periodic)
+        return false;
+    *c += *c < 0 ? n : -n;
+    return true;
+}
+
+/* Thermal energy of a cell above the 0 K isentrope (J per unit depth). */
+static double cell_heat(const hs_solver *s, size_t k)
+{
+    const hs_fields *f = &s->f;
+    const double rho_m = f->rho_1[k] / f->vf_1[k];
+    const double cold = hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0);
+    return f->post_mass[k] * fmax(0.0, f->e_1[k] - cold);
+}
+
+/* Return the kinetic energy the sweep dissipated at each node to its cells:
+ * per node the energy per unit mass to add (gain) or the share of heat to
+ * take (take), then each cell gathers from its four nodes (no races). */
 static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double *ke_pre)
 {
     hs_fields *f = &s->f;
-    const bool periodic = w->dir == 0 ? s->par.bc_x == HS_BC_PERIODIC
-                                      : s->par.bc_bottom == HS_BC_PERIODIC;
-    const long last = periodic ? w->n_along - 1 : w->n_along;
+    const bool per_a = w->dir == 0 ? s->par.bc_x == HS_BC_PERIODIC
+                                   : s->par.bc_bottom == HS_BC_PERIODIC;
+    const bool per_b = w->dir == 0 ? s->par.bc_bottom == HS_BC_PERIODIC
+                                   : s->par.bc_x == HS_BC_PERIODIC;
+    const long last_a = per_a ? w->n_along - 1 : w->n_along;
+    const long last_b = per_b ? w->n_across - 1 : w->n_across;
+    double *gain = f->node_mass_pre, *take = f->node_flux;
+#pragma omp parallel for schedule(static)
     for (long b = 0; b <= w->n_across; ++b)
         for (long a = -1; a <= w->n_along; ++a) {
             const size_t n = sweep_node(f, w, a, b);
@@ -76,47 +105,56 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             const double mu = f->tally_flux[n], mv = f->mom_flux[n];
             f->mom_flux[n] = F != 0.0 ? 0.5 * (mu * mu + mv * mv) / F : 0.0;
         }
-    for (long b = 0; b <= w->n_across; ++b)
-        for (long a = 0; a <= last; ++a) {
+#pragma omp parallel for schedule(static)
+    for (long b = 0; b <= last_b; ++b)
+        for (long a = 0; a <= last_a; ++a) {
             const size_t n = sweep_node(f, w, a, b);
-            double lost = ke_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] - f->mom_flux[n] -
-                          node_ke(f, n, f->node_mass_post[n]);
-            size_t cells[4];
-            double mass = 0.0, thermal = 0.0, heat[4];
-            int count = 0;
+            const double lost = ke_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] -
+                                f->mom_flux[n] - node_ke(f, n, f->node_mass_post[n]);
+            double mass = 0.0, thermal = 0.0;
             for (int db = -1; db <= 0; ++db)
                 for (int da = -1; da <= 0; ++da) {
-                    const long ca = a + da, cb = b + db;
-                    if (ca < 0 || cb < 0 || ca >= w->n_along || cb >= w->n_across)
+                    long ca = a + da, cb = b + db;
+                    if (!wrap(&ca, w->n_along, per_a) || !wrap(&cb, w->n_across, per_b))
                         continue;
                     const size_t k = sweep_cell(f, w, ca, cb);
                     if (f->vf_1[k] <= HS_VF_MIN)
                         continue;
-                    heat[count] = 0.0;
-                    if (lost < 0.0) {
-                        const double rho_m = f->rho_1[k] / f->vf_1[k];
-                        const double cold = hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0);
-                        heat[count] = f->post_mass[k] * fmax(0.0, f->e_1[k] - cold);
-                        thermal += heat[count];
-                    }
-                    cells[count++] = k;
                     mass += f->post_mass[k];
+                    if (lost < 0.0)
+                        thermal += cell_heat(s, k);
                 }
-            if (lost >= 0.0) {
-                for (int q = 0; q < count && mass > 0.0; ++q)
-                    f->e_1[cells[q]] += lost / mass;
-            } else if (thermal > 0.0) {
-                /* each cell gives in proportion to its heat, at most half of it */
-                lost = fmax(lost, -0.5 * thermal);
-                for (int q = 0; q < count; ++q)
-                    f->e_1[cells[q]] += lost * heat[q] / thermal / f->post_mass[cells[q]];
-            }
+            gain[n] = lost >= 0.0 && mass > 0.0 ? lost / mass : 0.0;
+            /* a node that gained kinetic energy takes it from its cells'
+             * heat, each in proportion; an eighth at most per node, so a
+             * cell (four nodes) keeps at least half its heat */
+            take[n] = lost < 0.0 && thermal > 0.0 ? fmax(lost, -0.125 * thermal) / thermal : 0.0;
+        }
+#pragma omp parallel for schedule(static)
+    for (long cb = 0; cb < w->n_across; ++cb)
+        for (long ca = 0; ca < w->n_along; ++ca) {
+            const size_t k = sweep_cell(f, w, ca, cb);
+            if (f->vf_1[k] <= HS_VF_MIN)
+                continue;
+            double add = 0.0, heat = -1.0;
+            for (long nb = cb; nb <= cb + 1; ++nb)
+                for (long na = ca; na <= ca + 1; ++na) {
+                    const size_t n = sweep_node(f, w, na > last_a ? 0 : na, nb > last_b ? 0 : nb);
+                    add += gain[n];
+                    if (take[n] != 0.0) {
+                        if (heat < 0.0)
+                            heat = cell_heat(s, k) / f->post_mass[k];
+                        add += take[n] * heat;
+                    }
+                }
+            f->e_1[k] += add;
         }
 }
 
 void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
 {
     hs_fields *f = &s->f;
+#pragma omp parallel for schedule(static)
     for (long b = 0; b <= w->n_across; ++b)
         for (long a = -HS_GHOST; a <= w->n_along + 1; ++a) {
             const size_t n = sweep_node(f, w, a, b);
@@ -125,6 +163,7 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
                         w->mass_flux[sweep_face(f, w, a + 1, b - 1)] +
                         w->mass_flux[sweep_face(f, w, a + 1, b)]);
         }
+#pragma omp parallel for schedule(static)
     for (long b = 0; b <= w->n_across; ++b)
         for (long a = -1; a <= w->n_along + 1; ++a) {
             const size_t n = sweep_node(f, w, a, b);
@@ -135,12 +174,14 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
                                   f->node_flux[n];
         }
     double *ke_pre = f->ener_flux;
+#pragma omp parallel for schedule(static)
     for (long b = 0; b <= w->n_across; ++b)
         for (long a = 0; a <= w->n_along; ++a) {
             const size_t n = sweep_node(f, w, a, b);
             ke_pre[n] = node_ke(f, n, f->node_mass_pre[n]);
         }
     carry(s, w, f->u_1);
+#pragma omp parallel for schedule(static)
     for (long b = 0; b <= w->n_across; ++b)
         for (long a = -1; a <= w->n_along; ++a) {
             const size_t n = sweep_node(f, w, a, b);
