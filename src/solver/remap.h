@@ -35,6 +35,23 @@ static inline size_t sweep_node(const hs_fields *f, const hs_sweep *w, long a, l
     return w->dir == 0 ? hs_n(f, a, b) : hs_n(f, b, a);
 }
 
+/* Loops over a box of (a, b) run along memory whatever the direction: rows
+ * j outer (shared among threads), i inner. */
+typedef struct {
+    long o0, o1, i0, i1;
+} sweep_box;
+
+static inline sweep_box sweep_box_of(const hs_sweep *w, long a0, long a1, long b0, long b1)
+{
+    return w->dir == 0 ? (sweep_box){b0, b1, a0, a1} : (sweep_box){a0, a1, b0, b1};
+}
+
+static inline void sweep_ab(const hs_sweep *w, long o, long in, long *a, long *b)
+{
+    *a = w->dir == 0 ? in : o;
+    *b = w->dir == 0 ? o : in;
+}
+
 void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first);
 void hs_sweep_momentum(hs_solver *s, const hs_sweep *w);
 

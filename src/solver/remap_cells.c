@@ -26,9 +26,12 @@ static void volumes(hs_solver *s, const hs_sweep *w, bool first)
 {
     hs_fields *f = &s->f;
     const double V = f->mesh.dx * f->mesh.dx;
+    const sweep_box box1 = sweep_box_of(w, -HS_GHOST, (w->n_along + HS_GHOST) - 1, -1, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = -1; b <= w->n_across; ++b)
-        for (long a = -HS_GHOST; a < w->n_along + HS_GHOST; ++a) {
+    for (long o = box1.o0; o <= box1.o1; ++o)
+        for (long in = box1.i0; in <= box1.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t k = sweep_cell(f, w, a, b);
             const double dF = w->flux[sweep_face(f, w, a + 1, b)] - w->flux[sweep_face(f, w, a, b)];
             if (first) {
@@ -50,9 +53,12 @@ static void interfaces(hs_solver *s, const hs_sweep *w)
     hs_fields *f = &s->f;
     const double dx = f->mesh.dx;
     const long lo = -HS_GHOST, hi_a = w->n_along + HS_GHOST - 1;
+    const sweep_box box2 = sweep_box_of(w, lo, hi_a, -1, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = -1; b <= w->n_across; ++b)
-        for (long a = lo; a <= hi_a; ++a) {
+    for (long o = box2.o0; o <= box2.o1; ++o)
+        for (long in = box2.i0; in <= box2.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t k = sweep_cell(f, w, a, b);
             const double phi = f->vf_1[k];
             if (phi <= HS_VF_MIN || phi >= 1.0 - HS_VF_MIN)
@@ -83,9 +89,12 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
     const double dx = f->mesh.dx;
     const bool second_order = s->par.remap == HS_REMAP_VANLEER;
     const bool plic = s->par.interfaces == HS_INTERFACE_PLIC;
+    const sweep_box box3 = sweep_box_of(w, -HS_GHOST, w->n_along + HS_GHOST, -1, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = -1; b <= w->n_across; ++b)
-        for (long a = -HS_GHOST; a <= w->n_along + HS_GHOST; ++a) {
+    for (long o = box3.o0; o <= box3.o1; ++o)
+        for (long in = box3.i0; in <= box3.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t face = sweep_face(f, w, a, b);
             const double F = w->flux[face];
             const long donor = clamp_cell(F > 0.0 ? a - 1 : a, w->n_along);
@@ -136,17 +145,23 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
 static void remap_tally(hs_solver *s, const hs_sweep *w, double *t)
 {
     hs_fields *f = &s->f;
+    const sweep_box box4 = sweep_box_of(w, 0, w->n_along, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b < w->n_across; ++b)
-        for (long a = 0; a <= w->n_along; ++a) {
+    for (long o = box4.o0; o <= box4.o1; ++o)
+        for (long in = box4.i0; in <= box4.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t face = sweep_face(f, w, a, b);
             const double F = w->flux[face];
             const long donor = F > 0.0 ? a - 1 : a;
             f->tally_flux[face] = w->mass_flux[face] * t[sweep_cell(f, w, donor, b)];
         }
+    const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b < w->n_across; ++b)
-        for (long a = 0; a < w->n_along; ++a) {
+    for (long o = box5.o0; o <= box5.o1; ++o)
+        for (long in = box5.i0; in <= box5.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t k = sweep_cell(f, w, a, b);
             if (!(f->post_mass[k] > 1e-300)) {
                 t[k] = 0.0;
@@ -165,9 +180,12 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
     if (s->par.interfaces == HS_INTERFACE_PLIC)
         interfaces(s, w);
     face_fluxes(s, w);
+    const sweep_box box6 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b < w->n_across; ++b)
-        for (long a = 0; a < w->n_along; ++a) {
+    for (long o = box6.o0; o <= box6.o1; ++o)
+        for (long in = box6.i0; in <= box6.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t k = sweep_cell(f, w, a, b);
             const size_t lf = sweep_face(f, w, a, b), rf = sweep_face(f, w, a + 1, b);
             const double pre_mass = f->rho_1[k] * f->pre_vol[k];

@@ -29,9 +29,12 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel)
 {
     hs_fields *f = &s->f;
     const bool second_order = s->par.remap == HS_REMAP_VANLEER;
+    const sweep_box box1 = sweep_box_of(w, -1, w->n_along, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b <= w->n_across; ++b)
-        for (long a = -1; a <= w->n_along; ++a) {
+    for (long o = box1.o0; o <= box1.o1; ++o)
+        for (long in = box1.i0; in <= box1.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             const double F = f->node_flux[n];
             const long donor = F > 0.0 ? a : a + 1;
@@ -46,9 +49,12 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel)
                                  : vel[nd];
             f->mom_flux[n] = v * F;
         }
+    const sweep_box box2 = sweep_box_of(w, 0, w->n_along, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b <= w->n_across; ++b)
-        for (long a = 0; a <= w->n_along; ++a) {
+    for (long o = box2.o0; o <= box2.o1; ++o)
+        for (long in = box2.i0; in <= box2.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             const double post = f->node_mass_post[n];
             if (!(post > 1e-300))
@@ -97,17 +103,23 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
     const long last_a = per_a ? w->n_along - 1 : w->n_along;
     const long last_b = per_b ? w->n_across - 1 : w->n_across;
     double *gain = f->node_mass_pre, *take = f->node_flux;
+    const sweep_box box3 = sweep_box_of(w, -1, w->n_along, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b <= w->n_across; ++b)
-        for (long a = -1; a <= w->n_along; ++a) {
+    for (long o = box3.o0; o <= box3.o1; ++o)
+        for (long in = box3.i0; in <= box3.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             const double F = f->node_flux[n];
             const double mu = f->tally_flux[n], mv = f->mom_flux[n];
             f->mom_flux[n] = F != 0.0 ? 0.5 * (mu * mu + mv * mv) / F : 0.0;
         }
+    const sweep_box box4 = sweep_box_of(w, 0, last_a, 0, last_b);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b <= last_b; ++b)
-        for (long a = 0; a <= last_a; ++a) {
+    for (long o = box4.o0; o <= box4.o1; ++o)
+        for (long in = box4.i0; in <= box4.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             const double lost = ke_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] -
                                 f->mom_flux[n] - node_ke(f, n, f->node_mass_post[n]);
@@ -130,9 +142,12 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
              * cell (four nodes) keeps at least half its heat */
             take[n] = lost < 0.0 && thermal > 0.0 ? fmax(lost, -0.125 * thermal) / thermal : 0.0;
         }
+    const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
-    for (long cb = 0; cb < w->n_across; ++cb)
-        for (long ca = 0; ca < w->n_along; ++ca) {
+    for (long o = box5.o0; o <= box5.o1; ++o)
+        for (long in = box5.i0; in <= box5.i1; ++in) {
+            long ca, cb;
+            sweep_ab(w, o, in, &ca, &cb);
             const size_t k = sweep_cell(f, w, ca, cb);
             if (f->vf_1[k] <= HS_VF_MIN)
                 continue;
@@ -154,18 +169,24 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
 void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
 {
     hs_fields *f = &s->f;
+    const sweep_box box6 = sweep_box_of(w, -HS_GHOST, w->n_along + 1, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b <= w->n_across; ++b)
-        for (long a = -HS_GHOST; a <= w->n_along + 1; ++a) {
+    for (long o = box6.o0; o <= box6.o1; ++o)
+        for (long in = box6.i0; in <= box6.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             f->node_flux[n] =
                 0.25 * (w->mass_flux[sweep_face(f, w, a, b - 1)] + w->mass_flux[sweep_face(f, w, a, b)] +
                         w->mass_flux[sweep_face(f, w, a + 1, b - 1)] +
                         w->mass_flux[sweep_face(f, w, a + 1, b)]);
         }
+    const sweep_box box7 = sweep_box_of(w, -1, w->n_along + 1, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b <= w->n_across; ++b)
-        for (long a = -1; a <= w->n_along + 1; ++a) {
+    for (long o = box7.o0; o <= box7.o1; ++o)
+        for (long in = box7.i0; in <= box7.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             f->node_mass_post[n] =
                 0.25 * (f->post_mass[sweep_cell(f, w, a - 1, b - 1)] + f->post_mass[sweep_cell(f, w, a, b - 1)] +
@@ -174,16 +195,22 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
                                   f->node_flux[n];
         }
     double *ke_pre = f->ener_flux;
+    const sweep_box box8 = sweep_box_of(w, 0, w->n_along, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b <= w->n_across; ++b)
-        for (long a = 0; a <= w->n_along; ++a) {
+    for (long o = box8.o0; o <= box8.o1; ++o)
+        for (long in = box8.i0; in <= box8.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             ke_pre[n] = node_ke(f, n, f->node_mass_pre[n]);
         }
     carry(s, w, f->u_1);
+    const sweep_box box9 = sweep_box_of(w, -1, w->n_along, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b <= w->n_across; ++b)
-        for (long a = -1; a <= w->n_along; ++a) {
+    for (long o = box9.o0; o <= box9.o1; ++o)
+        for (long in = box9.i0; in <= box9.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             f->tally_flux[n] = f->mom_flux[n];
         }
