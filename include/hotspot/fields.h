@@ -37,7 +37,7 @@ typedef struct {
     /* after the Lagrangian step */
     double *rho_1, *vf_1, *e_1, *vol_1; /* vol_1: Lagrangian cell volume */
     /* remap scratch */
-    double *pre_vol, *post_vol, *pre_mass, *post_mass, *mat_vol;
+    double *pre_vol, *post_vol, *pre_mass, *post_mass, *heat; /* heat: scratch */
     double *normal_x, *normal_y, *alpha; /* PLIC line per mixed cell */
 
     /* nodes */

@@ -81,13 +81,54 @@ static inline bool wrap(long *c, long n, bool periodic)
     return true;
 }
 
-/* Thermal energy of a cell above the 0 K isentrope (J per unit depth). */
-static double cell_heat(const hs_solver *s, size_t k)
+/* Sum over the material cells around node (a, b) of weight (times scale
+ * if given). */
+static double node_material_sum(const hs_solver *s, const hs_sweep *w, long a, long b,
+                                bool per_a, bool per_b, const double *weight,
+                                const double *scale)
 {
     const hs_fields *f = &s->f;
-    const double rho_m = f->rho_1[k] / f->vf_1[k];
-    const double cold = hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0);
-    return f->post_mass[k] * fmax(0.0, f->e_1[k] - cold);
+    double sum = 0.0;
+    for (int db = -1; db <= 0; ++db)
+        for (int da = -1; da <= 0; ++da) {
+            long ca = a + da, cb = b + db;
+            if (!wrap(&ca, w->n_along, per_a) || !wrap(&cb, w->n_across, per_b))
+                continue;
+            const size_t k = sweep_cell(f, w, ca, cb);
+            if (f->vf_1[k] > HS_VF_MIN)
+                sum += weight[k] * (scale ? scale[k] : 1.0);
+        }
+    return sum;
+}
+
+/* Specific thermal energy above the 0 K isentrope of the material cells
+ * next to a node that must take energy back (the only ones that need it:
+ * the EOS call is not cheap). */
+static void cell_heat(hs_solver *s, const hs_sweep *w, const double *take, long last_a,
+                      long last_b)
+{
+    hs_fields *f = &s->f;
+    const sweep_box box = sweep_box_of(w, 0, w->n_along - 1, 0, w->n_across - 1);
+#pragma omp parallel for schedule(static)
+    for (long o = box.o0; o <= box.o1; ++o)
+        for (long in = box.i0; in <= box.i1; ++in) {
+            long ca, cb;
+            sweep_ab(w, o, in, &ca, &cb);
+            const size_t k = sweep_cell(f, w, ca, cb);
+            f->heat[k] = 0.0;
+            if (f->vf_1[k] <= HS_VF_MIN)
+                continue;
+            bool needed = false;
+            for (long nb = cb; nb <= cb + 1; ++nb)
+                for (long na = ca; na <= ca + 1; ++na)
+                    needed = needed || take[sweep_node(f, w, na > last_a ? 0 : na,
+                                                       nb > last_b ? 0 : nb)] < 0.0;
+            if (!needed)
+                continue;
+            const double rho_m = f->rho_1[k] / f->vf_1[k];
+            const double cold = hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0);
+            f->heat[k] = fmax(0.0, f->e_1[k] - cold);
+        }
 }
 
 /* Return the kinetic energy the sweep dissipated at each node to its cells:
@@ -123,24 +164,25 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             const size_t n = sweep_node(f, w, a, b);
             const double lost = ke_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] -
                                 f->mom_flux[n] - node_ke(f, n, f->node_mass_post[n]);
-            double mass = 0.0, thermal = 0.0;
-            for (int db = -1; db <= 0; ++db)
-                for (int da = -1; da <= 0; ++da) {
-                    long ca = a + da, cb = b + db;
-                    if (!wrap(&ca, w->n_along, per_a) || !wrap(&cb, w->n_across, per_b))
-                        continue;
-                    const size_t k = sweep_cell(f, w, ca, cb);
-                    if (f->vf_1[k] <= HS_VF_MIN)
-                        continue;
-                    mass += f->post_mass[k];
-                    if (lost < 0.0)
-                        thermal += cell_heat(s, k);
-                }
+            const double mass = node_material_sum(s, w, a, b, per_a, per_b, f->post_mass, NULL);
             gain[n] = lost >= 0.0 && mass > 0.0 ? lost / mass : 0.0;
-            /* a node that gained kinetic energy takes it from its cells'
-             * heat, each in proportion; an eighth at most per node, so a
-             * cell (four nodes) keeps at least half its heat */
-            take[n] = lost < 0.0 && thermal > 0.0 ? fmax(lost, -0.125 * thermal) / thermal : 0.0;
+            take[n] = lost < 0.0 ? lost : 0.0;
+        }
+    cell_heat(s, w, take, last_a, last_b);
+    /* a node that gained kinetic energy takes it from its cells' heat, each
+     * in proportion; an eighth at most per node, so a cell (four nodes)
+     * keeps at least half its heat */
+#pragma omp parallel for schedule(static)
+    for (long o = box4.o0; o <= box4.o1; ++o)
+        for (long in = box4.i0; in <= box4.i1; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
+            const size_t n = sweep_node(f, w, a, b);
+            if (take[n] == 0.0)
+                continue;
+            const double thermal =
+                node_material_sum(s, w, a, b, per_a, per_b, f->post_mass, f->heat);
+            take[n] = thermal > 0.0 ? fmax(take[n], -0.125 * thermal) / thermal : 0.0;
         }
     const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
@@ -151,16 +193,11 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             const size_t k = sweep_cell(f, w, ca, cb);
             if (f->vf_1[k] <= HS_VF_MIN)
                 continue;
-            double add = 0.0, heat = -1.0;
+            double add = 0.0;
             for (long nb = cb; nb <= cb + 1; ++nb)
                 for (long na = ca; na <= ca + 1; ++na) {
                     const size_t n = sweep_node(f, w, na > last_a ? 0 : na, nb > last_b ? 0 : nb);
-                    add += gain[n];
-                    if (take[n] != 0.0) {
-                        if (heat < 0.0)
-                            heat = cell_heat(s, k) / f->post_mass[k];
-                        add += take[n] * heat;
-                    }
+                    add += gain[n] + take[n] * f->heat[k];
                 }
             f->e_1[k] += add;
         }

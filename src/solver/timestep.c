@@ -15,11 +15,14 @@ double hs_timestep(const hs_solver *s)
     for (long j = 0; j < ny; ++j)
         for (long i = 0; i < nx; ++i) {
             const size_t k = hs_c(f, i, j);
-            double speed = 0.0;
+            double speed2 = 0.0;
             const size_t nodes[4] = {hs_n(f, i, j), hs_n(f, i + 1, j), hs_n(f, i, j + 1),
                                      hs_n(f, i + 1, j + 1)};
-            for (int q = 0; q < 4; ++q)
-                speed = fmax(speed, hypot(f->u_0[nodes[q]], f->v_0[nodes[q]]));
+            for (int q = 0; q < 4; ++q) {
+                const double u = f->u_0[nodes[q]], v = f->v_0[nodes[q]];
+                speed2 = fmax(speed2, u * u + v * v);
+            }
+            double speed = sqrt(speed2);
             if (f->vf[k] > HS_VF_MIN) {
                 const double rho_m = f->rho[k] / f->vf[k];
                 speed += sqrt(f->c[k] * f->c[k] + 2.0 * f->q[k] / rho_m);
