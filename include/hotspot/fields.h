@@ -46,7 +46,10 @@ typedef struct {
 
     /* faces */
     double *vol_flux_x, *vol_flux_y, *mass_flux_x, *mass_flux_y, *mat_flux_x, *mat_flux_y;
-    double *ener_flux, *tally_flux; /* per sweep, reused */
+    /* per-sweep scratch in the node layout: energy and tally fluxes of the
+     * cell sweep, then (remap_momentum.c) the nodes' kinetic energy before
+     * the sweep and the x-momentum fluxes */
+    double *ener_flux, *tally_flux;
 } hs_fields;
 
 static inline size_t hs_c(const hs_fields *f, long i, long j)

@@ -5,13 +5,13 @@
  * velocity vanishes on the wall nodes. */
 #include "hotspot/solver.h"
 
-/* Fill the x ghosts of one cell array for rows j0..j1. */
-static void cells_x(const hs_solver *s, double *a, int odd, double void_value, long j0, long j1)
+/* Fill the x ghosts of one cell array for rows j0..j1 (x has no void
+ * boundary). */
+static void cells_x(const hs_solver *s, double *a, int odd, long j0, long j1)
 {
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx;
     const double sign = odd ? -1.0 : 1.0;
-    (void)void_value;
     for (long j = j0; j <= j1; ++j)
         for (long k = 1; k <= HS_GHOST; ++k) {
             double *lo = &a[hs_c(f, -k, j)], *hi = &a[hs_c(f, nx - 1 + k, j)];
@@ -76,7 +76,7 @@ void hs_halo_cells(hs_solver *s, double *const *arrays, const int *odd, size_t n
     const double V = s->f.mesh.dx * s->f.mesh.dx;
     for (size_t q = 0; q < n; ++q) {
         const double void_value = (odd[q] & 4) ? V : 0.0;
-        cells_x(s, arrays[q], odd[q] & 1, void_value, 0, ny - 1);
+        cells_x(s, arrays[q], odd[q] & 1, 0, ny - 1);
         cells_y(s, arrays[q], odd[q] & 2, void_value);
     }
 }
