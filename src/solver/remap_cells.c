@@ -141,35 +141,37 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
         }
 }
 
-/* A mass-weighted donor-cell field: fluxes first, then the update. */
-static void remap_tally(hs_solver *s, const hs_sweep *w, double *t)
+/* Mass-weighted donor-cell fields, up to three at a time: fluxes first
+ * (into scratch face arrays the cell update no longer needs), then the
+ * update. */
+static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int n)
 {
     hs_fields *f = &s->f;
-    const sweep_box box4 = sweep_box_of(w, 0, w->n_along, 0, (w->n_across) - 1);
+    double *flux[3] = {f->tally_flux, f->ener_flux, w->mat_flux};
+    const sweep_box faces = sweep_box_of(w, 0, w->n_along, 0, w->n_across - 1);
 #pragma omp parallel for schedule(static)
-    for (long o = box4.o0; o <= box4.o1; ++o)
-        for (long in = box4.i0; in <= box4.i1; ++in) {
+    for (long o = faces.o0; o <= faces.o1; ++o)
+        for (long in = faces.i0; in <= faces.i1; ++in) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
             const size_t face = sweep_face(f, w, a, b);
-            const double F = w->flux[face];
-            const long donor = F > 0.0 ? a - 1 : a;
-            f->tally_flux[face] = w->mass_flux[face] * t[sweep_cell(f, w, donor, b)];
+            const size_t donor = sweep_cell(f, w, w->flux[face] > 0.0 ? a - 1 : a, b);
+            for (int q = 0; q < n; ++q)
+                flux[q][face] = w->mass_flux[face] * t[q][donor];
         }
-    const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
+    const sweep_box cells = sweep_box_of(w, 0, w->n_along - 1, 0, w->n_across - 1);
 #pragma omp parallel for schedule(static)
-    for (long o = box5.o0; o <= box5.o1; ++o)
-        for (long in = box5.i0; in <= box5.i1; ++in) {
+    for (long o = cells.o0; o <= cells.o1; ++o)
+        for (long in = cells.i0; in <= cells.i1; ++in) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
             const size_t k = sweep_cell(f, w, a, b);
-            if (!(f->post_mass[k] > 1e-300)) {
-                t[k] = 0.0;
-                continue;
-            }
-            const double in = f->tally_flux[sweep_face(f, w, a, b)];
-            const double out = f->tally_flux[sweep_face(f, w, a + 1, b)];
-            t[k] = (t[k] * f->pre_mass[k] + in - out) / f->post_mass[k];
+            const size_t lf = sweep_face(f, w, a, b), rf = sweep_face(f, w, a + 1, b);
+            const double post = f->post_mass[k];
+            for (int q = 0; q < n; ++q)
+                t[q][k] = post > 1e-300
+                              ? (t[q][k] * f->pre_mass[k] + flux[q][lf] - flux[q][rf]) / post
+                              : 0.0;
         }
 }
 
@@ -202,7 +204,7 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
     /* without strength the stresses, plastic strain and plastic heat stay 0 */
     double *tallies[] = {f->heat_visc, f->p_peak, f->shocked, f->heat_plastic,
                          f->eps_p,     f->sxx,    f->syy,     f->sxy};
-    const size_t n_tallies = s->par.strength == HS_STRENGTH_NONE ? 3 : 8;
-    for (size_t q = 0; q < n_tallies; ++q)
-        remap_tally(s, w, tallies[q]);
+    const int n_tallies = s->par.strength == HS_STRENGTH_NONE ? 3 : 8;
+    for (int q = 0; q < n_tallies; q += 3)
+        remap_tallies(s, w, tallies + q, n_tallies - q < 3 ? n_tallies - q : 3);
 }
