@@ -29,7 +29,9 @@ typedef struct {
     double t, dt, dt_prev;
     long step;
     bool x_first;  /* sweep order of this step's remap (alternates) */
-    double dt_min; /* guard: a step below this has collapsed */
+    double dt_min;    /* guard: a step below this has collapsed */
+    double node_mass_min; /* nodes lighter than this are void: they carry no force */
+    double rho_min;       /* no material below this density: it cavitates (pdv.c) */
 } hs_solver;
 
 /* The initial state: material at (rho0, T0) moving at -up, the given void
@@ -51,6 +53,7 @@ void hs_viscosity(hs_solver *s);
 double hs_timestep(const hs_solver *s);
 void hs_pdv(hs_solver *s, bool predict);
 void hs_accelerate(hs_solver *s);
+void hs_void_velocities(hs_solver *s, double *u, double *v);
 void hs_fluxes(hs_solver *s);
 void hs_remap(hs_solver *s);
 void hs_tallies(hs_solver *s);

@@ -2,7 +2,13 @@
  * update; CloverLeaf's accelerate kernel generalised from -grad p): each
  * node takes a quarter of its four cells' mass and the forces of their
  * stresses sigma = phi (-(p + q) I + S) on the half faces it owns. Mixed
- * cells push with phi (p + q): void carries no pressure. */
+ * cells push with phi (p + q): void carries no pressure. A node lighter
+ * than node_mass_min (a millionth of a full node) is void: it would take
+ * any force as a huge acceleration, so it takes none, and its velocity is
+ * the mean of its material neighbours' (hs_void_velocities), so that the
+ * void next to a surface moves with it. */
+#include <stdbool.h>
+
 #include "hotspot/solver.h"
 
 void hs_accelerate(hs_solver *s)
@@ -20,7 +26,7 @@ void hs_accelerate(hs_solver *s)
             const size_t c = hs_c(f, i - 1, j), d = hs_c(f, i, j);
             const double mass = 0.25 * V * (rho[a] + rho[b] + rho[c] + rho[d]);
             const size_t n = hs_n(f, i, j);
-            if (!(mass > 1e-300)) {
+            if (!(mass >= s->node_mass_min)) {
                 f->u_1[n] = f->u_0[n];
                 f->v_1[n] = f->v_0[n];
                 continue;
@@ -36,5 +42,44 @@ void hs_accelerate(hs_solver *s)
             f->u_1[n] = f->u_0[n] + dt * fx / mass;
             f->v_1[n] = f->v_0[n] + dt * fy / mass;
         }
+    hs_void_velocities(s, f->u_1, f->v_1);
     hs_halo_nodes(s, f->u_1, f->v_1);
+}
+
+static inline bool light(const hs_fields *f, double min, long i, long j)
+{
+    const double *rho = f->rho;
+    const double mass = 0.25 * f->mesh.dx * f->mesh.dx *
+                        (rho[hs_c(f, i - 1, j - 1)] + rho[hs_c(f, i, j - 1)] +
+                         rho[hs_c(f, i - 1, j)] + rho[hs_c(f, i, j)]);
+    return !(mass >= min);
+}
+
+void hs_void_velocities(hs_solver *s, double *u, double *v)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const double min = s->node_mass_min;
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j <= ny; ++j)
+        for (long i = 0; i <= nx; ++i) {
+            if (!light(f, min, i, j))
+                continue;
+            double su = 0.0, sv = 0.0;
+            int count = 0;
+            for (long dj = -1; dj <= 1; ++dj)
+                for (long di = -1; di <= 1; ++di) {
+                    const long ii = i + di, jj = j + dj;
+                    if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii > nx || jj > ny ||
+                        light(f, min, ii, jj))
+                        continue;
+                    su += u[hs_n(f, ii, jj)];
+                    sv += v[hs_n(f, ii, jj)];
+                    ++count;
+                }
+            if (count > 0) {
+                u[hs_n(f, i, j)] = su / count;
+                v[hs_n(f, i, j)] = sv / count;
+            }
+        }
 }

@@ -38,10 +38,15 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
     halo(s, f->p, f->c, NULL);
     hs_viscosity(s);
     halo(s, f->q, NULL, NULL);
-    s->dt = fmin(hs_timestep(s), dt_max);
-    if (!(s->dt > s->dt_min))
-        return hs_fail(err, HS_ERUN, "step %ld, t = %.6g s: the time step collapsed to %.3g s",
-                       s->step, s->t, s->dt);
+    const double dt_cfl = hs_timestep(s);
+    if (s->step == 0)
+        s->dt_min = 1e-4 * dt_cfl;
+    s->dt = fmin(dt_cfl, dt_max);
+    if (!(dt_cfl > s->dt_min))
+        return hs_fail(err, HS_ERUN,
+                       "step %ld, t = %.6g s: the time step collapsed to %.3g s (under 1e-4 of "
+                       "the first)",
+                       s->step, s->t, dt_cfl);
 
     hs_pdv(s, true);
     hs_thermo(s, f->rho_1, f->vf_1, f->e_1);

@@ -5,13 +5,19 @@
  * volume the energy saw.
  *
  * With void in the cell (DESIGN §8, void closure): compression closes void
- * first; expansion opens void once the material has relaxed to zero
- * pressure (dV_m = p V_m / (rho c^2), a first-order relaxation). The work
- * matches the nodal forces, which a mixed cell exerts with phi (p + q)
- * (accelerate.c): de = -phi (p + q) dV / m, so total energy is conserved
- * and the work of a closing pore is dissipated where it closes. Everything
- * beyond the material's isentropic work p dV_m (q, and void closure) is
- * tallied as viscous (shock and jet) heating. */
+ * first, and the work matches the nodal forces, which a mixed cell exerts
+ * with phi (p + q) (accelerate.c): de = -phi (p + q) dV / m, so the work of
+ * a closing pore is dissipated where it closes and energy is conserved. In
+ * expansion the material relaxes to zero pressure (dV_m = p V_m / (rho
+ * c^2), first order), the rest opens void, and the material does its own
+ * isentropic work p dV_m: material next to void is never stretched into
+ * deep tension (a spray of HNS at half its density is not a continuum) and
+ * never cooled below its isentrope. The mismatch with the forces, (phi dV -
+ * dV_m) p, is small because p is near zero there. Everything beyond the
+ * isentropic work (q, void closure) is tallied as viscous (shock and jet)
+ * heating. No material is stretched below rho_min (the lowest density the
+ * EOS is tabulated for, rho0 / 1.5 for HNS): past it the cell cavitates,
+ * void opens, and a pure cell becomes a mixed one. */
 #include <math.h>
 
 #include "hotspot/solver.h"
@@ -41,18 +47,25 @@ void hs_pdv(hs_solver *s, bool predict)
             double Vm = phi * V, e1 = f->e[k];
             if (phi > HS_VF_MIN) {
                 const double voids = V - Vm;
-                double dVm = dV;
+                double dVm = dV, work = (f->p[k] + f->q[k]) * dV;
                 if (voids > 1e-12 * V) {
                     if (dV < 0.0) {
+                        /* void closes first; the work matches the forces */
                         dVm = fmin(0.0, dV + voids);
+                        work = phi * (f->p[k] + f->q[k]) * dV;
                     } else {
+                        /* the material relaxes to zero pressure, then void opens */
                         const double stiffness = (m / Vm) * f->c[k] * f->c[k];
                         if (stiffness > 0.0)
                             dVm = fmin(dV, fmax(0.0, f->p[k] * Vm / stiffness));
+                        work = f->p[k] * dVm;
                     }
                 }
-                const double weight = voids > 1e-12 * V ? phi : 1.0;
-                const double work = weight * (f->p[k] + f->q[k]) * dV;
+                if (dV > 0.0 && s->rho_min > 0.0 && dVm > m / s->rho_min - Vm) {
+                    /* cavitation: no material below the EOS's lowest density */
+                    dVm = fmax(0.0, m / s->rho_min - Vm);
+                    work = f->p[k] * dVm;
+                }
                 e1 -= work / m;
                 if (!predict)
                     f->heat_visc[k] += (f->p[k] * dVm - work) / m;

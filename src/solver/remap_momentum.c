@@ -57,7 +57,7 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel)
             sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             const double post = f->node_mass_post[n];
-            if (!(post > 1e-300))
+            if (!(post >= s->node_mass_min))
                 continue;
             vel[n] = (vel[n] * f->node_mass_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] -
                       f->mom_flux[n]) /
