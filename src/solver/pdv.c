@@ -9,11 +9,12 @@
  * with phi (p + q) (accelerate.c): de = -phi (p + q) dV / m, so the work of
  * a closing pore is dissipated where it closes and energy is conserved. In
  * expansion the material relaxes to zero pressure (dV_m = p V_m / (rho
- * c^2), first order), the rest opens void, and the material does its own
- * isentropic work p dV_m: material next to void is never stretched into
- * deep tension (a spray of HNS at half its density is not a continuum) and
- * never cooled below its isentrope. The mismatch with the forces, (phi dV -
- * dV_m) p, is small because p is near zero there. Everything beyond the
+ * c^2), first order) and the rest opens void, so material next to void is
+ * never stretched into deep tension (a spray of HNS at half its density is
+ * not a continuum); the work is again the one that matches the forces,
+ * phi p dV, but never more than half the heat above the 0 K isentrope and
+ * never less than the material's own p dV_m, so a cell that opens and
+ * closes does not pump heat into its material. Everything beyond the
  * isentropic work (q, void closure) is tallied as viscous (shock and jet)
  * heating. No material is stretched below rho_min (the lowest density the
  * EOS is tabulated for, rho0 / 1.5 for HNS): past it the cell cavitates,
@@ -58,7 +59,14 @@ void hs_pdv(hs_solver *s, bool predict)
                         const double stiffness = (m / Vm) * f->c[k] * f->c[k];
                         if (stiffness > 0.0)
                             dVm = fmin(dV, fmax(0.0, f->p[k] * Vm / stiffness));
-                        work = f->p[k] * dVm;
+                        if (s->rho_min > 0.0)
+                            dVm = fmin(dVm, fmax(0.0, m / s->rho_min - Vm));
+                        /* the work that matches the forces, but never more
+                         * than half the heat above the 0 K isentrope */
+                        const double cold = hs_eos_energy_from_temperature(
+                            &s->eos, m / (Vm + dVm), 0.0);
+                        const double spare = 0.5 * m * fmax(0.0, e1 - cold);
+                        work = fmax(f->p[k] * dVm, fmin(phi * f->p[k] * dV, spare));
                     }
                 }
                 if (dV > 0.0 && s->rho_min > 0.0 && dVm > m / s->rho_min - Vm) {
