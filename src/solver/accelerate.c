@@ -3,7 +3,7 @@
  * node takes a quarter of its four cells' mass and the forces of their
  * stresses sigma = phi (-(p + q) I + S) on the half faces it owns. Mixed
  * cells push with phi (p + q): void carries no pressure. A node lighter
- * than node_mass_min (a millionth of a full node) is void: it would take
+ * than node_mass_min (a thousandth of a full node) is void: it would take
  * any force as a huge acceleration, so it takes none, and its velocity is
  * the mean of its material neighbours' (hs_void_velocities), so that the
  * void next to a surface moves with it. */

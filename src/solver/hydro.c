@@ -59,6 +59,8 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
 
     hs_remap(s);
     reset(s);
+    hs_void_velocities(s, f->u_0, f->v_0);
+    hs_halo_nodes(s, f->u_0, f->v_0);
     s->t += s->dt;
     s->dt_prev = s->dt;
     s->step += 1;

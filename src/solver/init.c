@@ -112,7 +112,7 @@ hs_status hs_solver_init(hs_solver *s, const hs_config *cfg, const hs_mesh *mesh
                                 cfg->run.remap,   cfg->run.interfaces, cfg->run.strength,
                                 cfg->impact.up};
     s->x_first = true;
-    s->node_mass_min = 1e-6 * 0.25 * s->eos.rho0 * mesh->dx * mesh->dx;
+    s->node_mass_min = 1e-3 * 0.25 * s->eos.rho0 * mesh->dx * mesh->dx;
     s->rho_min = s->eos.kind == HS_EOS_MIE_GRUNEISEN ? s->eos.rho0 / (1.0 - s->eos.eta_min) : 0.0;
     hs_fields *f = &s->f;
     const double rho0 = s->eos.rho0;
