@@ -39,6 +39,9 @@ void hs_cli_args_free(hs_cli_args *a);
 hs_status hs_cli_config(const char *path, char **overrides, int n_overrides, hs_config *cfg,
                         hs_error *err);
 
+/* The stem of an output path: "run/micro.h5" -> "run/micro". */
+void hs_cli_stem(const char *path, char *stem, size_t size);
+
 /* Write a built microstructure's outputs under stem (stem.h5, stem.xdmf,
  * stem.pores.csv, stem.sizes.csv, stem.slab.png, stem.sizes.png,
  * stem.config.ini), all or nothing. */

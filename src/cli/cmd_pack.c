@@ -21,15 +21,6 @@ static void usage(FILE *out)
         hs_keyset_describe(cfg.keys.keys, cfg.keys.n, out);
 }
 
-/* The stem of an output path: "run/micro.h5" -> "run/micro". */
-static void stem_of(const char *path, char *stem, size_t size)
-{
-    snprintf(stem, size, "%s", path);
-    const size_t n = strlen(stem);
-    if (n > 3 && strcmp(stem + n - 3, ".h5") == 0)
-        stem[n - 3] = '\0';
-}
-
 int hs_cmd_pack(int argc, char **argv)
 {
     hs_error err = {HS_OK, ""};
@@ -52,7 +43,7 @@ int hs_cmd_pack(int argc, char **argv)
     if (hs_micro_build(&cfg, &opt, &m, &err) != HS_OK)
         return hs_cli_fail("pack", &err);
     char stem[HS_PATH_MAX];
-    stem_of(output, stem, sizeof stem);
+    hs_cli_stem(output, stem, sizeof stem);
     st = hs_cli_write_micro(stem, &m, &cfg, &err);
     if (st == HS_OK) {
         printf("hotspot pack: %s -> %s.h5\n", config, stem);

@@ -92,9 +92,7 @@ int hs_cmd_run(int argc, char **argv)
     hs_config cfg;
     st = hs_cli_config(args.config, args.overrides, args.n_overrides, &cfg, &err);
     char stem[HS_PATH_MAX];
-    snprintf(stem, sizeof stem, "%s", args.output ? args.output : "run.h5");
-    if (strlen(stem) > 3 && strcmp(stem + strlen(stem) - 3, ".h5") == 0)
-        stem[strlen(stem) - 3] = '\0';
+    hs_cli_stem(args.output ? args.output : "run.h5", stem, sizeof stem);
     hs_cli_args_free(&args);
     if (st != HS_OK)
         return hs_cli_fail("run", &err);

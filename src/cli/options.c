@@ -67,6 +67,14 @@ hs_status hs_cli_config(const char *path, char **overrides, int n_overrides, hs_
     return st;
 }
 
+void hs_cli_stem(const char *path, char *stem, size_t size)
+{
+    snprintf(stem, size, "%s", path);
+    const size_t n = strlen(stem);
+    if (n > 3 && strcmp(stem + n - 3, ".h5") == 0)
+        stem[n - 3] = '\0';
+}
+
 static const char *base_name(const char *path)
 {
     const char *slash = strrchr(path, '/');
