@@ -207,6 +207,10 @@ static void test_ideal_gas(void)
     const double rho = 2.0, e = 3e5, p = hs_eos_pressure(&gas, rho, e);
     CHECK_REL(p, 0.4 * rho * e, 1e-15);
     CHECK_REL(hs_eos_sound_speed2(&gas, rho, e), gas.gamma * p / rho, 1e-14);
+    double p2, c2;
+    hs_eos_state(&gas, rho, e, &p2, &c2);
+    CHECK_REL(p2, p, 1e-15);
+    CHECK_REL(c2, gas.gamma * p / rho, 1e-14);
     CHECK_REL(hs_eos_temperature(&gas, rho, e), e / gas.cv, 1e-15);
 
     const double p0 = 1e5, e0 = p0 / ((gas.gamma - 1.0) * gas.rho0);
@@ -321,6 +325,23 @@ static void test_table_vs_direct(const hs_eos *eos)
     printf("  table vs direct quadrature: max |dT| = %.3g K\n", worst);
 }
 
+/* The solver's fused call equals the separate functions. */
+static void test_state(const hs_eos *eos)
+{
+    const double rel[] = {0.67, 0.9, 1.0, 1.1, 1.3, 1.9};
+    const double es[] = {-2e5, 0.0, 1e5, 3e6};
+    for (size_t a = 0; a < sizeof rel / sizeof rel[0]; ++a)
+        for (size_t b = 0; b < sizeof es / sizeof es[0]; ++b) {
+            const double rho = rel[a] * eos->rho0;
+            double p, c2;
+            hs_eos_state(eos, rho, es[b], &p, &c2);
+            CHECK(fabs(p - hs_eos_pressure(eos, rho, es[b])) <=
+                      1e-13 * fabs(hs_eos_pressure(eos, rho, es[b])) + 1e-6,
+                  "hs_eos_state p at rho %.1f, e %.3g", rho, es[b]);
+            CHECK_REL(c2, hs_eos_sound_speed2(eos, rho, es[b]), 1e-12);
+        }
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -339,6 +360,7 @@ int main(void)
     test_ideal_gas();
     test_bad_parameters();
     test_table_vs_direct(&hns);
+    test_state(&hns);
 
     hs_eos_free(&hns);
     return check_report("eos");

@@ -33,6 +33,9 @@ double hs_eos_pressure(const hs_eos *eos, double rho, double e);
 double hs_eos_dp_de(const hs_eos *eos, double rho, double e);   /* at fixed rho */
 double hs_eos_dp_drho(const hs_eos *eos, double rho, double e); /* at fixed e */
 double hs_eos_sound_speed2(const hs_eos *eos, double rho, double e);
+/* Pressure and squared sound speed in one call (the solver's hot loop);
+ * equal to hs_eos_pressure and hs_eos_sound_speed2 (tested). */
+void hs_eos_state(const hs_eos *eos, double rho, double e, double *p, double *c2);
 double hs_eos_temperature(const hs_eos *eos, double rho, double e);
 double hs_eos_energy_from_temperature(const hs_eos *eos, double rho, double T);
 double hs_eos_energy_from_pressure(const hs_eos *eos, double rho, double p);

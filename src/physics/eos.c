@@ -320,6 +320,23 @@ double hs_eos_sound_speed2(const hs_eos *eos, double rho, double e)
     return hs_eos_dp_drho(eos, rho, e) + p / (rho * rho) * hs_eos_dp_de(eos, rho, e);
 }
 
+void hs_eos_state(const hs_eos *eos, double rho, double e, double *p, double *c2)
+{
+    if (is_gas(eos)) {
+        const double g1 = eos->gamma - 1.0;
+        *p = g1 * rho * e;
+        *c2 = g1 * e + *p / (rho * rho) * g1 * rho;
+        return;
+    }
+    /* mg_pressure and mg_dp_drho sharing eta and p_h */
+    const double eta = mg_eta(eos, rho), g = eos->gamma0, r0 = eos->rho0;
+    const double d = 1.0 - eos->s * eta, k = r0 * eos->c0 * eos->c0 / (d * d);
+    const double p_h = k * eta, dp_h = k * (1.0 + eos->s * eta) / d;
+    *p = p_h + g * r0 * (e - hugoniot_e(eos, p_h, eta));
+    const double dp_drho = (dp_h * (1.0 - 0.5 * g * eta) - 0.5 * g * p_h) * r0 / (rho * rho);
+    *c2 = dp_drho + *p / (rho * rho) * g * r0;
+}
+
 double hs_eos_temperature(const hs_eos *eos, double rho, double e)
 {
     return is_gas(eos) ? e / eos->cv : mg_temperature(eos, rho, e);

@@ -19,8 +19,8 @@ void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict 
             const size_t k = hs_c(f, i, j);
             if (vf[k] > HS_VF_MIN) {
                 const double rho_m = rho[k] / vf[k];
-                p[k] = hs_eos_pressure(&s->eos, rho_m, e[k]);
-                const double c2 = hs_eos_sound_speed2(&s->eos, rho_m, e[k]);
+                double c2;
+                hs_eos_state(&s->eos, rho_m, e[k], &p[k], &c2);
                 c[k] = sqrt(fmax(c2, 0.0));
             } else {
                 p[k] = 0.0;
