@@ -66,6 +66,7 @@ adapter_src = files(
 physics_src = files(
   'src/physics/eos.c',
   'src/physics/riemann_exact.c',
+  'src/physics/strength.c',
 )
 solver_src = files(
   'src/solver/fields.c',

@@ -3,15 +3,24 @@
 unit_tests = [
   'units', 'config', 'distribution', 'packing', 'apollonius', 'circle_area',
   'voxelize', 'micro_h5', 'eos', 'plic', 'riemann', 'sod', 'piston', 'pore_advection', 'pore_collapse', 'noh', 'determinism',
+  'strength',
 ]
+test_exes = {}
 foreach t : unit_tests
   exe = executable('test_' + t, 'test_' + t + '.c',
     dependencies : hotspot_dep,
     link_language : 'cpp')
   test(t, exe, suite : 'fast', timeout : 300, workdir : meson.current_build_dir())
+  test_exes += {t : exe}
 endforeach
 
 test('cli', find_program('test_cli.sh'),
   args : [hotspot_exe.full_path(), meson.project_source_root()],
   depends : hotspot_exe,
   suite : 'fast', timeout : 600, workdir : meson.current_build_dir())
+
+# The fine tier: `meson test -C build --suite fine` (not in CI).
+test('noh-fine', test_exes['noh'],
+  args : ['fine'], suite : 'fine', timeout : 1200, workdir : meson.current_build_dir())
+# plain `meson test` (and .ci/test) runs the fast tier only
+add_test_setup('fast', exclude_suites : ['fine'], is_default : true)
