@@ -76,6 +76,7 @@ solver_src = files(
   'src/solver/viscosity.c',
   'src/solver/timestep.c',
   'src/solver/pdv.c',
+  'src/solver/stress.c',
   'src/solver/accelerate.c',
   'src/solver/flux.c',
   'src/solver/tallies.c',

@@ -131,7 +131,14 @@ runbad() {  # NAME NEEDLE OVERRIDE...
 }
 runbad cfl0 "[run] cfl: 0 is out of range; accepted 0 < cfl <= 1" run.cfl=0
 runbad cfl_big "[run] cfl" run.cfl=1.5
-runbad strength "[run] strength" run.strength=hydro
+runbad strength_gas "[run] strength: a gas has no strength" run.strength=sgl material.name=ideal-gas
+runbad G0 "[material] G0" material.G0=-1GPa
+runbad Y_A "[material] Y_A" material.Y_A=-1MPa
+runbad Y_P "[material] Y_P" material.Y_P=-5MPa
+runbad C1 "[material] C1" material.C1=0
+runbad C2 "[material] C2" material.C2=-1
+runbad U_K "[material] U_K" material.U_K=-3K
+runbad T_m0 "[material] T_m0" material.T_m0=0K
 runbad strength_name "[run] strength: 'plastic' is not one of none|hydro|sgl" run.strength=plastic
 runbad eos_name "[material] name: 'water' is not one of hns|ideal-gas" material.name=water
 runbad rho0 "[material] rho0" material.rho0=0

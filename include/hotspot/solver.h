@@ -12,6 +12,7 @@
 #include "hotspot/eos.h"
 #include "hotspot/error.h"
 #include "hotspot/fields.h"
+#include "hotspot/strength.h"
 
 typedef struct {
     int bc_x, bc_bottom, bc_top; /* hs_bc */
@@ -25,6 +26,7 @@ typedef struct {
 typedef struct {
     hs_fields f;
     hs_eos eos;
+    hs_strength str;
     hs_solver_params par;
     double t, dt, dt_prev;
     long step;
@@ -32,6 +34,7 @@ typedef struct {
     double dt_min;    /* guard: a step below this has collapsed */
     double node_mass_min; /* nodes lighter than this are void: they carry no force */
     double rho_min;       /* no material below this density: it cavitates (pdv.c) */
+    double plastic_work;  /* plastic work done so far, J per m of depth (stress.c) */
 } hs_solver;
 
 /* The initial state: material at (rho0, T0) moving at -up, the given void
@@ -55,6 +58,7 @@ void hs_pdv(hs_solver *s, bool predict);
 void hs_accelerate(hs_solver *s);
 void hs_void_velocities(hs_solver *s, double *u, double *v);
 void hs_fluxes(hs_solver *s);
+void hs_stress(hs_solver *s);
 void hs_remap(hs_solver *s);
 void hs_tallies(hs_solver *s);
 hs_status hs_guard(const hs_solver *s, hs_error *err);

@@ -81,12 +81,12 @@ static const hs_key config_keys[] = {
     MAT(gamma0, HS_DIM_NONE, 0, 0, "Grueneisen parameter, Gamma rho = Gamma0 rho0"),
     MAT(cv, HS_DIM_SPECIFIC_HEAT, 0, HS_KEY_MIN_OPEN, "specific heat"),
     MAT(T0, HS_DIM_TEMPERATURE, 0, HS_KEY_MIN_OPEN, "reference temperature"),
-    MAT(G0, HS_DIM_PRESSURE, 0, 0, "shear modulus"),
+    MAT(G0, HS_DIM_PRESSURE, 0, HS_KEY_MIN_OPEN, "shear modulus"),
     MAT(Y_A, HS_DIM_PRESSURE, 0, 0, "athermal yield strength"),
     MAT(T_m0, HS_DIM_TEMPERATURE, 0, HS_KEY_MIN_OPEN, "melt temperature at rho0"),
     MAT(C1, HS_DIM_RATE, 0, HS_KEY_MIN_OPEN, "SGL rate constant"),
     MAT(C2, HS_DIM_VISCOSITY, 0, 0, "SGL drag coefficient"),
-    MAT(Y_P, HS_DIM_PRESSURE, 0, 0, "SGL Peierls stress"),
+    MAT(Y_P, HS_DIM_PRESSURE, 0, HS_KEY_MIN_OPEN, "SGL Peierls stress"),
     MAT(U_K, HS_DIM_TEMPERATURE, 0, 0, "SGL kink-pair energy / k"),
     {"material", "gamma", HS_KEY_REAL, HS_DIM_NONE, "", 1, INFINITY, HS_KEY_MIN_OPEN, NULL,
      OFF(material.gamma), "ideal gas: ratio of specific heats"},
@@ -360,9 +360,9 @@ hs_status hs_config_validate(hs_config *cfg, hs_error *err)
         if (!(cfg->run.end_time > 0.0))
             return hs_keyset_fail(ks, end_key, err, "%s: accepted end > 0 s", cfg->run.end);
     }
-    if (cfg->run.strength != HS_STRENGTH_NONE)
+    if (cfg->run.strength != HS_STRENGTH_NONE && cfg->material.name == HS_MATERIAL_IDEAL_GAS)
         return hs_keyset_fail(ks, hs_config_key(cfg, "run", "strength"), err,
-                              "hydro and sgl are not built yet; accepted: none");
+                              "a gas has no strength; accepted with name = ideal-gas: none");
     if (cfg->material.name == HS_MATERIAL_IDEAL_GAS && hs_keyset_given(ks, hs_config_key(cfg, "material", "c0")))
         return hs_keyset_fail(ks, hs_config_key(cfg, "material", "c0"), err,
                               "does not apply to name = ideal-gas (it takes rho0, cv, T0, gamma)");

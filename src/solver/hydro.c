@@ -54,6 +54,7 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
     hs_accelerate(s);
     hs_fluxes(s);
     hs_pdv(s, false);
+    hs_stress(s);
     hs_tallies(s);
     halo(s, f->rho_1, f->vf_1, f->e_1);
 

@@ -111,6 +111,9 @@ hs_status hs_solver_init(hs_solver *s, const hs_config *cfg, const hs_mesh *mesh
                                 cfg->run.cfl,     cfg->run.q_quad,     cfg->run.q_lin,
                                 cfg->run.remap,   cfg->run.interfaces, cfg->run.strength,
                                 cfg->impact.up};
+    const hs_material_config *mc = &cfg->material;
+    s->str = (hs_strength){cfg->run.strength, mc->G0, mc->Y_A, mc->T_m0, s->eos.gamma0,
+                           s->eos.rho0, mc->C1, mc->C2, mc->Y_P, mc->U_K};
     s->x_first = true;
     s->node_mass_min = 1e-3 * 0.25 * s->eos.rho0 * mesh->dx * mesh->dx;
     s->rho_min = s->eos.kind == HS_EOS_MIE_GRUNEISEN ? s->eos.rho0 / (1.0 - s->eos.eta_min) : 0.0;

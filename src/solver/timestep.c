@@ -10,6 +10,8 @@ double hs_timestep(const hs_solver *s)
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
     const double dx = f->mesh.dx;
+    /* the longitudinal modulus K + 4G/3 with strength */
+    const double shear = s->par.strength == HS_STRENGTH_NONE ? 0.0 : 4.0 / 3.0 * s->str.G0;
     double dt = INFINITY;
 #pragma omp parallel for schedule(static) reduction(min : dt)
     for (long j = 0; j < ny; ++j)
@@ -25,7 +27,7 @@ double hs_timestep(const hs_solver *s)
             double speed = sqrt(speed2);
             if (f->vf[k] > HS_VF_MIN) {
                 const double rho_m = f->rho[k] / f->vf[k];
-                speed += sqrt(f->c[k] * f->c[k] + 2.0 * f->q[k] / rho_m);
+                speed += sqrt(f->c[k] * f->c[k] + shear / rho_m + 2.0 * f->q[k] / rho_m);
             }
             if (speed > 0.0)
                 dt = fmin(dt, s->par.cfl * dx / speed);

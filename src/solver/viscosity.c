@@ -8,7 +8,10 @@
  * r_l, r_r the neighbours' jumps over this one. A linear velocity field
  * (smooth compression, e.g. the converging flow of Noh's problem) gets no
  * q; a shock does. A mixed cell whose void will not close in a step
- * compresses void, not material, and gets no q (void closure, DESIGN §8). */
+ * compresses void, not material, and gets no q (void closure, DESIGN §8).
+ * With strength the linear term scales with the longitudinal sound speed
+ * sqrt(c^2 + 4 G / (3 rho)), the speed of the waves it damps (without it
+ * the elastic precursor rings past the HEL by 3%). */
 #include <math.h>
 
 #include "hotspot/solver.h"
@@ -37,6 +40,7 @@ void hs_viscosity(hs_solver *s)
     const double dx = f->mesh.dx, dt = s->dt_prev;
     const double *restrict u = f->u_0, *restrict v = f->v_0;
     double *restrict q = f->q;
+    const double shear = s->par.strength == HS_STRENGTH_NONE ? 0.0 : 4.0 / 3.0 * s->str.G0;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < ny; ++j)
         for (long i = 0; i < nx; ++i) {
@@ -49,7 +53,8 @@ void hs_viscosity(hs_solver *s)
             const double div = (du + dv) / dx;
             if (div >= 0.0 || 1.0 - phi > -div * dt)
                 continue;
-            const double rho_m = f->rho[k] / phi, c = f->c[k];
+            /* the signal speed of the linear term: longitudinal in a solid */
+            const double rho_m = f->rho[k] / phi, c = sqrt(f->c[k] * f->c[k] + shear / rho_m);
             double sum = 0.0;
             if (du < 0.0) {
                 const double psi = limiter(jump(f, u, v, 0, i - 1, j), du, jump(f, u, v, 0, i + 1, j));

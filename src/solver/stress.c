@@ -1,0 +1,58 @@
+/* The deviatoric stress update (Wilkins 1964; DESIGN §8): after the
+ * corrector, each material cell takes the velocity gradient of the
+ * time-centred nodal velocities, and its deviator S goes through the
+ * hypoelastic Jaumann predictor and the implicit return of its strength
+ * model (src/physics/strength.c). The energy equation gets the deviatoric
+ * work of the stress the forces used this step, S^n : D dt / rho_m (the
+ * same phi S pushed the nodes in accelerate.c, so total energy is
+ * conserved); the part dissipated by plasticity is tallied in heat_plastic
+ * and the equivalent plastic strain grows. Void and near-void cells carry
+ * no deviator. A no-op for strength `none`. */
+#include "hotspot/solver.h"
+#include "hotspot/strength.h"
+
+void hs_stress(hs_solver *s)
+{
+    if (s->par.strength == HS_STRENGTH_NONE)
+        return;
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const double h = 0.5 / f->mesh.dx, dt = s->dt;
+    const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
+    const double *restrict u1 = f->u_1, *restrict v1 = f->v_1;
+    double work = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : work)
+    for (long j = 0; j < ny; ++j)
+        for (long i = 0; i < nx; ++i) {
+            const size_t k = hs_c(f, i, j);
+            const double phi = f->vf_1[k];
+            if (phi <= HS_VF_MIN) {
+                f->sxx[k] = f->syy[k] = f->sxy[k] = 0.0;
+                continue;
+            }
+            const size_t n00 = hs_n(f, i, j), n10 = hs_n(f, i + 1, j);
+            const size_t n01 = hs_n(f, i, j + 1), n11 = hs_n(f, i + 1, j + 1);
+            /* time-centred velocities, halved into h = 1 / (2 dx) */
+            const double ua = 0.5 * (u0[n00] + u1[n00]), ub = 0.5 * (u0[n10] + u1[n10]);
+            const double uc = 0.5 * (u0[n01] + u1[n01]), ud = 0.5 * (u0[n11] + u1[n11]);
+            const double va = 0.5 * (v0[n00] + v1[n00]), vb = 0.5 * (v0[n10] + v1[n10]);
+            const double vc = 0.5 * (v0[n01] + v1[n01]), vd = 0.5 * (v0[n11] + v1[n11]);
+            const double l_xx = h * ((ub + ud) - (ua + uc)), l_xy = h * ((uc + ud) - (ua + ub));
+            const double l_yx = h * ((vb + vd) - (va + vc)), l_yy = h * ((vc + vd) - (va + vb));
+            const double rho_m = f->rho_1[k] / phi;
+            double S[3] = {f->sxx[k], f->syy[k], f->sxy[k]};
+            /* S^n : D; S is traceless, so S : D = S : D' */
+            const double w_dev =
+                dt * (S[0] * l_xx + S[1] * l_yy + S[2] * (l_xy + l_yx)) / rho_m;
+            const double T = hs_eos_temperature(&s->eos, rho_m, f->e_1[k]);
+            const hs_return r = hs_strength_update(&s->str, S, l_xx, l_xy, l_yx, l_yy, dt, T, rho_m);
+            f->sxx[k] = S[0];
+            f->syy[k] = S[1];
+            f->sxy[k] = S[2];
+            f->e_1[k] += w_dev;
+            f->heat_plastic[k] += r.work / rho_m;
+            f->eps_p[k] += r.dep;
+            work += r.work * phi * f->vol_1[k];
+        }
+    s->plastic_work += work;
+}
