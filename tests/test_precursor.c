@@ -3,7 +3,8 @@
  * waves: an elastic precursor at the longitudinal speed sqrt((K + 4G/3) /
  * rho0) carrying the Hugoniot elastic limit, and a slower plastic wave
  * behind it. Measured: the precursor speed (a line fitted to its front)
- * within 2%, and the longitudinal stress p - S_yy on the precursor plateau
+ * within 2% of that and within 0.5% of the HEL's own elastic shock speed
+ * (its Rayleigh line), and the longitudinal stress p - S_yy on the precursor plateau
  * within 3% of the uniaxial-strain HEL for Y_A and G0 (EOS pressure at the
  * yield strain Y_A / (2 G0), plus 2/3 Y_A). With strength `none` the same
  * piston makes one wave (the control). */
@@ -53,7 +54,10 @@ static void run(const char *strength, double up)
     const double rho_hel = rho0 / (1.0 - Y / (2.0 * G));
     double p_l = hs_eos_pressure(&s.eos, rho_hel, 0.0) + 2.0 / 3.0 * Y;
     p_l = hs_eos_pressure(&s.eos, rho_hel, 0.5 * p_l * (1.0 / rho0 - 1.0 / rho_hel)) + 2.0 / 3.0 * Y;
-    const double u_hel = p_l / (rho0 * c_l);
+    /* the precursor is a weak elastic shock: its Rayleigh line to the HEL
+     * gives U = sqrt(P_L / (rho0 eps)) (c_L + 1.8% here) and u = U eps */
+    const double eps_y = 1.0 - rho0 / rho_hel, U_hel = sqrt(p_l / (rho0 * eps_y));
+    const double u_hel = U_hel * eps_y;
 
     double *vy = malloc(hs_mesh_cells(&m) * sizeof *vy);
     double st = 0, sy = 0, stt = 0, sty = 0;
@@ -91,11 +95,13 @@ static void run(const char *strength, double up)
         }
     }
     const double plateau = n ? sum_pl / n : NAN, v_plateau = n ? sum_v / n : NAN;
-    printf("%s, Up = %.0f m/s, %d cells: precursor %.1f m/s (c_L %.1f), fronts at %.2f and "
+    printf("%s, Up = %.0f m/s, %d cells: precursor %.1f m/s (c_L %.1f, HEL shock %.1f), fronts at %.2f and "
            "%.2f um, plateau p - Syy %.4g Pa (HEL %.4g), lab v %.2f m/s (u_HEL %.2f)\n",
-           strength, up, ny, speed, c_l, 1e6 * y_el, 1e6 * y_pl, plateau, p_l, v_plateau, u_hel);
+           strength, up, ny, speed, c_l, U_hel, 1e6 * y_el, 1e6 * y_pl, plateau, p_l, v_plateau, u_hel);
     if (strcmp(strength, "hydro") == 0) {
         CHECK(fabs(speed / c_l - 1.0) < 0.02, "precursor speed %.1f vs c_L %.1f", speed, c_l);
+        CHECK(fabs(speed / U_hel - 1.0) < 0.005, "precursor speed %.1f vs the HEL's %.1f", speed,
+              U_hel);
         CHECK(y_el - y_pl > 0.06 * y_el, "two waves: elastic front %.3g, plastic front %.3g", y_el,
               y_pl);
         CHECK(fabs(plateau / p_l - 1.0) < 0.03, "HEL %.4g vs %.4g", plateau, p_l);

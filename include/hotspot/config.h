@@ -66,6 +66,7 @@ typedef struct {
         double end_time;       /* s, NaN: when the shock reaches the free surface */
         long snapshots, threads, max_steps;
         double q_quad, q_lin; /* artificial viscosity coefficients */
+        double hourglass;     /* Flanagan-Belytschko viscous hourglass coefficient */
         int remap;            /* hs_remap_order */
         int interfaces;       /* hs_interface_method */
     } run;

@@ -34,6 +34,7 @@ typedef struct {
     double *heat_visc, *heat_plastic; /* specific heat tallies (J/kg) */
     double *p_peak;  /* peak pressure seen by the material (Pa) */
     double *shocked; /* mass-weighted shocked flag in [0, 1] */
+    double *hg_u, *hg_v; /* hourglass force amplitude per cell (N/m), accelerate.c */
     /* after the Lagrangian step */
     double *rho_1, *vf_1, *e_1, *vol_1; /* vol_1: Lagrangian cell volume */
     /* remap scratch */

@@ -16,7 +16,7 @@
 
 typedef struct {
     int bc_x, bc_bottom, bc_top; /* hs_bc */
-    double cfl, q_quad, q_lin;
+    double cfl, q_quad, q_lin, hourglass;
     int remap;      /* hs_remap_order */
     int interfaces; /* hs_interface_method */
     int strength;   /* hs_strength_name */

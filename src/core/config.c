@@ -108,6 +108,8 @@ static const hs_key config_keys[] = {
      "quadratic artificial viscosity coefficient"},
     {"run", "q_lin", HS_KEY_REAL, HS_DIM_NONE, "0.15", 0, 100, 0, NULL, OFF(run.q_lin),
      "linear artificial viscosity coefficient"},
+    {"run", "hourglass", HS_KEY_REAL, HS_DIM_NONE, "0.1", 0, 1, 0, NULL, OFF(run.hourglass),
+     "viscous hourglass control with strength (Flanagan-Belytschko; 0: off)"},
     {"run", "remap", HS_KEY_CHOICE, HS_DIM_NONE, "vanleer", NAN, NAN, 0, remap_choices,
      OFF(run.remap), "remap order: vanleer (second) or donor (first)"},
     {"run", "interfaces", HS_KEY_CHOICE, HS_DIM_NONE, "plic", NAN, NAN, 0, interface_choices,

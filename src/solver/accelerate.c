@@ -7,9 +7,45 @@
  * any force as a huge acceleration, so it takes none, and its velocity is
  * the mean of its material neighbours' (hs_void_velocities), so that the
  * void next to a surface moves with it. */
+#include <math.h>
 #include <stdbool.h>
 
 #include "hotspot/solver.h"
+
+/* Viscous hourglass control (Flanagan & Belytschko, Int. J. Numer. Meth.
+ * Eng. 17 (1981) 679) for solids: one-point stress integration leaves the
+ * checkerboard velocity mode (+1, -1, +1, -1 around a square cell) without
+ * resistance, and shear stress drives it (a pore in a viscous solid grows a
+ * checkerboard in a few hundred steps). Each cell resists the mode's
+ * amplitude h = (u_a - u_b + u_d - u_c) / 4 with a force of amplitude
+ * kappa phi rho_m c_L dx h on its nodes; the work it does is heat
+ * (hs_stress). Off without strength: the remap damps the mode in a fluid. */
+static void hourglass_forces(hs_solver *s)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const double dx = f->mesh.dx, kappa = s->par.hourglass, shear = 4.0 / 3.0 * s->str.G0;
+    const bool periodic_x = s->par.bc_x == HS_BC_PERIODIC;
+    const bool periodic_y = s->par.bc_bottom == HS_BC_PERIODIC;
+#pragma omp parallel for schedule(static)
+    for (long j = -1; j <= ny; ++j)
+        for (long i = -1; i <= nx; ++i) {
+            const size_t k = hs_c(f, i, j);
+            f->hg_u[k] = f->hg_v[k] = 0.0;
+            /* ghost cells push only across periodic edges */
+            if (((i < 0 || i >= nx) && !periodic_x) || ((j < 0 || j >= ny) && !periodic_y))
+                continue;
+            const double phi = f->vf[k];
+            if (phi <= HS_VF_MIN)
+                continue;
+            const double rho_m = f->rho[k] / phi;
+            const double coef = kappa * phi * rho_m * sqrt(f->c[k] * f->c[k] + shear / rho_m) * dx;
+            const size_t a = hs_n(f, i, j), b = hs_n(f, i + 1, j);
+            const size_t c = hs_n(f, i, j + 1), d = hs_n(f, i + 1, j + 1);
+            f->hg_u[k] = coef * 0.25 * (f->u_0[a] - f->u_0[b] + f->u_0[d] - f->u_0[c]);
+            f->hg_v[k] = coef * 0.25 * (f->v_0[a] - f->v_0[b] + f->v_0[d] - f->v_0[c]);
+        }
+}
 
 void hs_accelerate(hs_solver *s)
 {
@@ -19,6 +55,10 @@ void hs_accelerate(hs_solver *s)
     const double *restrict rho = f->rho, *restrict phi = f->vf_1;
     const double *restrict p = f->p, *restrict q = f->q;
     const double *restrict sxx = f->sxx, *restrict syy = f->syy, *restrict sxy = f->sxy;
+    const bool hourglass = s->par.strength != HS_STRENGTH_NONE && s->par.hourglass > 0.0;
+    if (hourglass)
+        hourglass_forces(s);
+    const double *restrict hu = f->hg_u, *restrict hv = f->hg_v;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j <= ny; ++j)
         for (long i = 0; i <= nx; ++i) {
@@ -37,8 +77,13 @@ void hs_accelerate(hs_solver *s)
             const double yc = phi[c] * (syy[c] - p[c] - q[c]), yd = phi[d] * (syy[d] - p[d] - q[d]);
             const double ta = phi[a] * sxy[a], tb = phi[b] * sxy[b];
             const double tc = phi[c] * sxy[c], td = phi[d] * sxy[d];
-            const double fx = 0.5 * dx * ((xd - xc) + (xb - xa)) + 0.5 * dx * ((td - tb) + (tc - ta));
-            const double fy = 0.5 * dx * ((yd - yb) + (yc - ya)) + 0.5 * dx * ((td - tc) + (tb - ta));
+            double fx = 0.5 * dx * ((xd - xc) + (xb - xa)) + 0.5 * dx * ((td - tb) + (tc - ta));
+            double fy = 0.5 * dx * ((yd - yb) + (yc - ya)) + 0.5 * dx * ((td - tc) + (tb - ta));
+            if (hourglass) {
+                /* this node is corner d of cell a, c of b, b of c, a of d */
+                fx -= (hu[a] - hu[b] - hu[c] + hu[d]);
+                fy -= (hv[a] - hv[b] - hv[c] + hv[d]);
+            }
             f->u_1[n] = f->u_0[n] + dt * fx / mass;
             f->v_1[n] = f->v_0[n] + dt * fy / mass;
         }

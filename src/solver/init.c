@@ -108,7 +108,7 @@ hs_status hs_solver_init(hs_solver *s, const hs_config *cfg, const hs_mesh *mesh
                        mesh->ny);
     }
     s->par = (hs_solver_params){cfg->slab.bc_x,   cfg->slab.bc_bottom, cfg->slab.bc_top,
-                                cfg->run.cfl,     cfg->run.q_quad,     cfg->run.q_lin,
+                                cfg->run.cfl,     cfg->run.q_quad,     cfg->run.q_lin, cfg->run.hourglass,
                                 cfg->run.remap,   cfg->run.interfaces, cfg->run.strength,
                                 cfg->impact.up};
     const hs_material_config *mc = &cfg->material;

@@ -6,7 +6,8 @@
  * work of the stress the forces used this step, S^n : D dt / rho_m (the
  * same phi S pushed the nodes in accelerate.c, so total energy is
  * conserved); the part dissipated by plasticity is tallied in heat_plastic
- * and the equivalent plastic strain grows. Void and near-void cells carry
+ * and the equivalent plastic strain grows; the work of the hourglass
+ * forces is heat too (tallied as viscous). Void and near-void cells carry
  * no deviator. A no-op for strength `none`. */
 #include "hotspot/solver.h"
 #include "hotspot/strength.h"
@@ -17,7 +18,7 @@ void hs_stress(hs_solver *s)
         return;
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
-    const double h = 0.5 / f->mesh.dx, dt = s->dt;
+    const double h = 0.5 / f->mesh.dx, dt = s->dt, V = f->mesh.dx * f->mesh.dx;
     const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
     const double *restrict u1 = f->u_1, *restrict v1 = f->v_1;
     double work = 0.0;
@@ -32,7 +33,7 @@ void hs_stress(hs_solver *s)
             }
             const size_t n00 = hs_n(f, i, j), n10 = hs_n(f, i + 1, j);
             const size_t n01 = hs_n(f, i, j + 1), n11 = hs_n(f, i + 1, j + 1);
-            /* time-centred velocities, halved into h = 1 / (2 dx) */
+            /* time-centred velocities (the work); h = 1 / (2 dx) */
             const double ua = 0.5 * (u0[n00] + u1[n00]), ub = 0.5 * (u0[n10] + u1[n10]);
             const double uc = 0.5 * (u0[n01] + u1[n01]), ud = 0.5 * (u0[n11] + u1[n11]);
             const double va = 0.5 * (v0[n00] + v1[n00]), vb = 0.5 * (v0[n10] + v1[n10]);
@@ -44,12 +45,24 @@ void hs_stress(hs_solver *s)
             /* S^n : D; S is traceless, so S : D = S : D' */
             const double w_dev =
                 dt * (S[0] * l_xx + S[1] * l_yy + S[2] * (l_xy + l_yx)) / rho_m;
+            /* the constitutive update takes the new velocities: with the
+             * time-centred ones the force-stress pair is unstable (growth
+             * sqrt(1 + (omega dt)^2 / 2) per step for a shear wave of
+             * frequency omega); with the new ones it is symplectic */
+            const double n_xx = h * ((u1[n10] + u1[n11]) - (u1[n00] + u1[n01]));
+            const double n_xy = h * ((u1[n01] + u1[n11]) - (u1[n00] + u1[n10]));
+            const double n_yx = h * ((v1[n10] + v1[n11]) - (v1[n00] + v1[n01]));
+            const double n_yy = h * ((v1[n01] + v1[n11]) - (v1[n00] + v1[n10]));
             const double T = hs_eos_temperature(&s->eos, rho_m, f->e_1[k]);
-            const hs_return r = hs_strength_update(&s->str, S, l_xx, l_xy, l_yx, l_yy, dt, T, rho_m);
+            const hs_return r = hs_strength_update(&s->str, S, n_xx, n_xy, n_yx, n_yy, dt, T, rho_m);
             f->sxx[k] = S[0];
             f->syy[k] = S[1];
             f->sxy[k] = S[2];
-            f->e_1[k] += w_dev;
+            /* the work of the hourglass forces (accelerate.c) is heat */
+            const double h_u = 0.5 * (ua - ub + ud - uc), h_v = 0.5 * (va - vb + vd - vc);
+            const double w_hg = 2.0 * (f->hg_u[k] * h_u + f->hg_v[k] * h_v) * dt / (f->rho[k] * V);
+            f->e_1[k] += w_dev + w_hg;
+            f->heat_visc[k] += w_hg;
             f->heat_plastic[k] += r.work / rho_m;
             f->eps_p[k] += r.dep;
             work += r.work * phi * f->vol_1[k];
