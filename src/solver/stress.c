@@ -42,9 +42,11 @@ void hs_stress(hs_solver *s)
             const double l_yx = h * ((vb + vd) - (va + vc)), l_yy = h * ((vc + vd) - (va + vb));
             const double rho_m = f->rho_1[k] / phi;
             double S[3] = {f->sxx[k], f->syy[k], f->sxy[k]};
-            /* S^n : D; S is traceless, so S : D = S : D' */
+            /* S^n : D (S is traceless, so S : D = S : D'), over the fixed
+             * cell and with the phi that the forces used: per unit mass
+             * phi S : D dt / (m / V) */
             const double w_dev =
-                dt * (S[0] * l_xx + S[1] * l_yy + S[2] * (l_xy + l_yx)) / rho_m;
+                phi * dt * (S[0] * l_xx + S[1] * l_yy + S[2] * (l_xy + l_yx)) / f->rho[k];
             /* the constitutive update takes the new velocities: with the
              * time-centred ones the force-stress pair is unstable (growth
              * sqrt(1 + (omega dt)^2 / 2) per step for a shear wave of
