@@ -97,6 +97,9 @@ io_src = files(
   'src/io/outputs.c',
   'src/io/run_h5.c',
 )
+study_src = files(
+  'src/study/collapse.c',
+)
 
 adapters_lib = static_library('hotspot_adapters', adapter_src,
   include_directories : inc,
@@ -105,7 +108,7 @@ adapters_lib = static_library('hotspot_adapters', adapter_src,
 
 deps = [m_dep, gsl_dep, hdf5_dep, hdf5_hl_dep, inih_dep, plplot_dep, cjson_dep, omp_dep]
 
-hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src,
+hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src + study_src,
   include_directories : inc,
   dependencies : deps,
   link_with : adapters_lib)
@@ -121,6 +124,7 @@ cli_src = files(
   'src/cli/cmd_pack.c',
   'src/cli/cmd_slab.c',
   'src/cli/cmd_bench.c',
+  'src/cli/cmd_study.c',
   'src/cli/cmd_run.c',
   'src/cli/options.c',
 )

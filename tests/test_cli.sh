@@ -148,6 +148,15 @@ runbad outside "reaches outside the slab" region.pore.cx=1um
 runbad coarse "needs at least [mesh] resolve" mesh.cell=20nm
 runbad no_impact "end = shock needs [impact] up > 0" impact.up=0
 
+# The single-pore collapse study, coarse.
+"$exe" study collapse -o col --up 750 --models none,sgl mesh.cell=10nm > col.out && ok || bad "study collapse ran: $(cat col.out)"
+for f in col/collapse.csv col/slopes.csv col/collapse.png; do [ -s "$f" ] && ok || bad "study wrote $f"; done
+[ "$(grep -c . col/slopes.csv)" -eq 3 ] && ok || bad "two runs in slopes.csv"
+grep -q "^sgl,750," col/slopes.csv && ok || bad "sgl row in slopes.csv"
+expect 2 "--models none,plastic: 'plastic' is not one of none|hydro|sgl" -- "$exe" study collapse -o col_bad --models none,plastic
+expect 2 "--up" -- "$exe" study collapse -o col_bad --up 0
+[ ! -e col_bad ] && ok || bad "a refused study wrote nothing"
+
 # Overrides on the command line, and their errors.
 "$exe" pack small.ini -o over.h5 pores.seed=9 > /dev/null && ok || bad "override accepted"
 grep -q "^seed = 9" over.config.ini && ok || bad "override echoed in the resolved config"

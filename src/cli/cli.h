@@ -15,6 +15,7 @@ int hs_cmd_pack(int argc, char **argv);
 int hs_cmd_slab(int argc, char **argv);
 int hs_cmd_bench(int argc, char **argv);
 int hs_cmd_run(int argc, char **argv);
+int hs_cmd_study(int argc, char **argv);
 
 /* Print "hotspot CMD: message" on stderr and return the exit code. */
 int hs_cli_fail(const char *cmd, const hs_error *err);

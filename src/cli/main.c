@@ -14,11 +14,11 @@ static const command commands[] = {
     {"sample", hs_cmd_sample, "DIST.ini [-n N] [--seed S]      diameters to stdout (CSV)"},
     {"pack", hs_cmd_pack, "CONFIG.ini [-o micro.h5]        pores + voxels + stats"},
     {"slab", hs_cmd_slab, "[CONFIG.ini] [-o DIR]           the main job"},
-    {"run", hs_cmd_run, "CONFIG.ini [-o run.h5]          one simulation (strength none)"},
+    {"run", hs_cmd_run, "CONFIG.ini [-o run.h5]          one simulation"},
     {"reduce", NULL, "run.h5 [-o DIR]                 histograms, potency (not built yet)"},
     {"compare", NULL, "a.h5 b.h5 [-o DIR]              Hydro vs SGL (not built yet)"},
     {"bench", hs_cmd_bench, "pack [CONFIG.ini] [-n N ...]     packing benchmark"},
-    {"study", NULL, "convergence|stability CONFIG    studies (not built yet)"},
+    {"study", hs_cmd_study, "collapse [CONFIG.ini] [-o DIR]   single-pore collapse study"},
 };
 
 static void usage(FILE *out)

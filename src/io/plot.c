@@ -1,4 +1,4 @@
-/* Microstructure figures with PLplot (pngcairo). */
+/* Figures with PLplot (pngcairo): the microstructure and line plots. */
 #include "hotspot/io/plot.h"
 
 #include <math.h>
@@ -34,6 +34,7 @@ static hs_status begin(const char *path, int width_px, int height_px, hs_error *
     plscol0(15, 0, 0, 0);    /* axes and text */
     plscol0(1, 200, 30, 30); /* red */
     plscol0(9, 30, 60, 200); /* blue */
+    plscol0(3, 20, 140, 40); /* green */
     plinit();
     plcol0(15);
     return HS_OK;
@@ -117,6 +118,80 @@ hs_status hs_plot_sizes(const char *path, const hs_micro *m, hs_error *err)
     snprintf(title, sizeof title, "%zu pores placed (blue) vs target (red), KS D = %.4f", m->n,
              s->ks_distance);
     pllab("pore diameter (nm)", "pores per bin", title);
+    plend();
+    return HS_OK;
+}
+
+static double axis_value(double v, int log_axis)
+{
+    return log_axis ? (v > 0.0 ? log10(v) : NAN) : v;
+}
+
+hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plot_series *series,
+                        size_t n_series, hs_error *err)
+{
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (size_t s = 0; s < n_series; ++s)
+        for (size_t k = 0; k < series[s].n; ++k) {
+            const double x = axis_value(series[s].x[k], axes->log_x);
+            const double y = axis_value(series[s].y[k], axes->log_y);
+            if (!isfinite(x) || !isfinite(y))
+                continue;
+            x0 = fmin(x0, x), x1 = fmax(x1, x), y0 = fmin(y0, y), y1 = fmax(y1, y);
+        }
+    if (!(x1 > x0))
+        x1 = x0 + 1.0;
+    if (!(y1 > y0))
+        y1 = y0 + 1.0;
+    if (!isfinite(x0) || !isfinite(y0))
+        return hs_fail(err, HS_ERUN, "%s: nothing to plot", path);
+    const double pad = 0.05 * (y1 - y0);
+    hs_status st = begin(path, 1000, 700, err);
+    if (st != HS_OK)
+        return st;
+    plenv(x0, x1, axes->log_y ? y0 - pad : fmin(0.0, y0), y1 + 3.0 * pad, 0,
+          (axes->log_x ? 10 : 0) + (axes->log_y ? 20 : 0));
+    double *xs = NULL, *ys = NULL;
+    size_t cap = 0;
+    for (size_t s = 0; s < n_series; ++s) {
+        if (series[s].n > cap) {
+            cap = series[s].n;
+            double *nx = realloc(xs, cap * sizeof *xs), *ny = nx ? realloc(ys, cap * sizeof *ys) : NULL;
+            if (!nx || !ny) {
+                free(nx ? nx : xs);
+                plend();
+                return hs_fail(err, HS_ERUN, "%s: out of memory", path);
+            }
+            xs = nx, ys = ny;
+        }
+        size_t n = 0;
+        for (size_t k = 0; k < series[s].n; ++k) {
+            const double x = axis_value(series[s].x[k], axes->log_x);
+            const double y = axis_value(series[s].y[k], axes->log_y);
+            if (isfinite(x) && isfinite(y))
+                xs[n] = x, ys[n++] = y;
+        }
+        plcol0(series[s].colour);
+        pllsty(series[s].style >= 1 && series[s].style <= 8 ? series[s].style : 1);
+        plwidth(2.0);
+        if (n > 0)
+            plline((PLINT)n, xs, ys);
+        /* legend entry: a short line and the label, top right, one per row */
+        const double lx0 = x0 + 0.62 * (x1 - x0), lx1 = x0 + 0.68 * (x1 - x0);
+        const double ly = y1 + 2.5 * pad - (double)s * 0.045 * (y1 - y0 + 3.0 * pad);
+        const double lx[2] = {lx0, lx1}, lyy[2] = {ly, ly};
+        plline(2, lx, lyy);
+        pllsty(1);
+        plwidth(1.0);
+        plcol0(15);
+        plschr(0.0, 0.8);
+        plptex(lx1 + 0.01 * (x1 - x0), ly, 1.0, 0.0, 0.0, series[s].label ? series[s].label : "");
+        plschr(0.0, 1.0);
+    }
+    free(xs);
+    free(ys);
+    plcol0(15);
+    pllab(axes->x_label, axes->y_label, axes->title);
     plend();
     return HS_OK;
 }

@@ -16,4 +16,20 @@ hs_status hs_plot_slab(const char *path, const hs_micro *m, hs_error *err);
 /* Placed pore sizes against the target distribution (log diameter axis). */
 hs_status hs_plot_sizes(const char *path, const hs_micro *m, hs_error *err);
 
+/* Line plots with a legend: each series in a colour (HS_PLOT_BLACK, _RED,
+ * _BLUE, _GREEN) and a line style (1 solid, 2-8 dashed kinds). */
+enum { HS_PLOT_BLACK = 15, HS_PLOT_RED = 1, HS_PLOT_BLUE = 9, HS_PLOT_GREEN = 3 };
+typedef struct {
+    size_t n;
+    const double *x, *y;
+    int colour, style;
+    const char *label;
+} hs_plot_series;
+typedef struct {
+    const char *x_label, *y_label, *title;
+    int log_x, log_y; /* logarithmic axes: values <= 0 are left out */
+} hs_plot_axes;
+hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plot_series *series,
+                        size_t n_series, hs_error *err);
+
 #endif

@@ -1,0 +1,147 @@
+/* Reduction of one snapshot (DESIGN §9): temperature histograms of the
+ * shocked material, hot-spot potency and band metrics, connected hot spots
+ * and their sizes, the 1-Wasserstein distance between two histograms, and the
+ * report writers of DESIGN §10. Pure computation on cell arrays; reading the
+ * snapshot from HDF5 is the caller's.
+ *
+ * A cell counts only if it is material (1 - void > HS_MATERIAL_MIN) and
+ * shocked (shocked > HS_SHOCKED_MIN); it then weighs a = (1 - void) dx^2 of
+ * material area and m = density dx^2 of mass (per unit depth). Void and
+ * unshocked material are excluded everywhere. */
+#ifndef HOTSPOT_REDUCE_H
+#define HOTSPOT_REDUCE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cjson/cJSON.h>
+
+#include "hotspot/error.h"
+
+#define HS_MATERIAL_MIN 1e-6
+#define HS_SHOCKED_MIN 0.5
+
+/* A borrowed view of one snapshot: square cells, row-major [ny][nx], cell
+ * (i, j) at index j nx + i, centre ((i + 1/2) dx, (j + 1/2) dx). */
+typedef struct {
+    size_t nx, ny;
+    double dx;                  /* m */
+    bool periodic_x;            /* the slab is periodic across x (labelling wraps) */
+    const double *temperature;  /* K */
+    const double *void_fraction; /* 0..1; material fraction phi = 1 - void */
+    const double *density;      /* mixture density m/V, kg/m^3 */
+    const double *shocked;      /* 0..1 */
+    const double *heat_plastic, *heat_viscous; /* J/kg; either may be NULL (no tallies) */
+} hs_snapshot_view;
+
+/* HS_EINPUT naming a missing array, a bad dx or a grid too large to label. */
+hs_status hs_snapshot_view_check(const hs_snapshot_view *s, hs_error *err);
+
+/* Whether cell k enters the reduction (material and shocked). */
+static inline bool hs_cell_counts(const hs_snapshot_view *s, size_t k)
+{
+    return 1.0 - s->void_fraction[k] > HS_MATERIAL_MIN && s->shocked[k] > HS_SHOCKED_MIN;
+}
+
+enum { HS_MAX_BANDS = 8 };
+
+typedef struct {
+    double bin_width;        /* K, default 8.5 (the paper's) */
+    double threshold_offset; /* K above the bulk temperature, default 50 */
+    size_t n_bands;          /* bands [lo, hi) K, sorted, non-overlapping; hi may be INFINITY */
+    double band_lo[HS_MAX_BANDS], band_hi[HS_MAX_BANDS];
+} hs_reduce_options;
+
+/* bin 8.5 K, offset 50 K, bands 400-600, 600-1000, 1000-inf K. */
+void hs_reduce_options_default(hs_reduce_options *o);
+/* HS_EINPUT with a message naming the offending value or band. */
+hs_status hs_reduce_options_check(const hs_reduce_options *o, hs_error *err);
+
+/* Temperature histogram of the shocked material, uniform bins of bin_width
+ * from floor(Tmin / bw) bw up past Tmax. n = 0 when no cell counts. */
+typedef struct {
+    size_t n;
+    double bin_width;    /* K */
+    double *T_lo, *T_hi; /* [n], K; T_hi = T_lo + 1 (one array of n + 1 edges) */
+    double *area;        /* [n], m^2 of material */
+    double *mass;        /* [n], kg per m of depth */
+    double area_total, mass_total; /* direct sums over the counted cells */
+} hs_histogram;
+
+hs_status hs_histogram_build(hs_histogram *h, const hs_snapshot_view *s, double bin_width,
+                             hs_error *err);
+void hs_histogram_free(hs_histogram *h);
+/* 1-Wasserstein distance (K) between the area-normalised histograms,
+ * integral of |CDF_a - CDF_b| with CDFs linear within bins; any bin edges.
+ * NaN if either is empty. */
+double hs_histogram_wasserstein1(const hs_histogram *a, const hs_histogram *b);
+
+typedef struct {
+    double lo, hi;  /* K */
+    double area;    /* m^2 of counted cells with lo <= T < hi */
+    double potency; /* sum a T, K m^2 */
+} hs_band;
+
+/* Sums over hot cells (counted, T >= threshold) unless said otherwise. */
+typedef struct {
+    double bulk_T;         /* K: centre of the highest area bin (tie: lower T) */
+    double threshold;      /* K: bulk_T + threshold_offset */
+    double hot_area;       /* m^2 */
+    double potency;        /* sum a T, K m^2 */
+    double excess_potency; /* sum a (T - bulk_T), K m^2 */
+    size_t n_bands;
+    hs_band band[HS_MAX_BANDS]; /* over all counted cells */
+    double heat_plastic, heat_viscous; /* sum m q, J per m of depth */
+    double plastic_fraction, viscous_fraction; /* of their sum; NaN if it is 0 */
+    double shocked_area, shocked_mass, mean_T; /* all counted cells; mean area weighted */
+} hs_metrics;
+
+/* Owns no memory. An empty histogram gives NaN temperatures and zero sums. */
+hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_histogram *h,
+                             const hs_reduce_options *o, hs_error *err);
+
+/* Connected components of mask (8-connected; across x when periodic_x, never
+ * across y). label[k] = component in 0..n-1 numbered by first cell in
+ * row-major order, -1 outside the mask. Union-find; no scratch memory. */
+hs_status hs_label_components(size_t nx, size_t ny, bool periodic_x, const bool *mask,
+                              int32_t *label, size_t *n_components, hs_error *err);
+
+typedef struct {
+    size_t cells;
+    double area;     /* m^2 */
+    double mean_T;   /* K, area weighted */
+    double peak_T;   /* K */
+    double potency;  /* sum a T, K m^2 */
+    double x, y;     /* area-weighted centroid, m; x in [0, nx dx) */
+    double diameter; /* equivalent, sqrt(4 area / pi), m */
+} hs_hotspot;
+
+/* Diameter bins: 10 per decade from 1 nm to 10 um. */
+enum { HS_HOTSPOT_SIZE_BINS = 40 };
+#define HS_HOTSPOT_D_MIN 1e-9
+#define HS_HOTSPOT_BINS_PER_DECADE 10
+
+typedef struct {
+    size_t n;
+    hs_hotspot *spot; /* [n], sorted by area, descending */
+    int32_t *label;   /* [ny nx]: index into spot, -1 where not hot */
+    double size_lo[HS_HOTSPOT_SIZE_BINS], size_hi[HS_HOTSPOT_SIZE_BINS]; /* m */
+    size_t size_count[HS_HOTSPOT_SIZE_BINS];
+    size_t n_smaller, n_larger; /* outside the bins */
+} hs_hotspots;
+
+/* Hot spots: components of counted cells with T >= threshold. */
+hs_status hs_hotspots_find(hs_hotspots *h, const hs_snapshot_view *s, double threshold,
+                           hs_error *err);
+void hs_hotspots_free(hs_hotspots *h);
+
+/* Writers (DESIGN §10): plain fopen/fclose; the caller places files atomically. */
+hs_status hs_write_histogram_csv(const char *path, const hs_histogram *h, hs_error *err);
+hs_status hs_write_hotspots_csv(const char *path, const hs_hotspots *h, hs_error *err);
+/* metrics.json as a cJSON object (caller deletes), NULL when out of memory;
+ * spots may be NULL (no "hotspots" key). Non-finite numbers become null. */
+cJSON *hs_metrics_json(const hs_metrics *m, const hs_hotspots *spots, const hs_reduce_options *o);
+hs_status hs_write_json(const char *path, const cJSON *json, hs_error *err);
+
+#endif

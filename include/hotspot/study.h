@@ -1,0 +1,34 @@
+/* Studies: many runs of one scene with a parameter swept, reduced to the
+ * numbers a method comparison needs. */
+#ifndef HOTSPOT_STUDY_H
+#define HOTSPOT_STUDY_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "hotspot/config.h"
+#include "hotspot/error.h"
+
+/* Single-pore collapse (the paper's training geometry, its Fig. 3): the
+ * normalized pore area A(t)/A(0) against t/tau, tau = D/Us, with t counted
+ * from the shock's arrival at the pore's upstream wall. */
+typedef struct {
+    int model;                   /* hs_strength_name */
+    double up, us, tau, diameter; /* m/s, m/s (EOS Hugoniot), s, m */
+    size_t n;
+    double *t_over_tau, *area;   /* the samples, one per step after arrival */
+    double slope;  /* dA/d(t/tau), least squares over 0.2 <= A <= 0.8 (NaN: too few) */
+    double t_half; /* t/tau at A = 0.5 (NaN: not reached) */
+    bool closed;   /* A fell under 0.01 */
+    long steps;
+    double wall_s;
+} hs_collapse_run;
+
+/* Run cfg (one void circle region: the pore) with strength model and piston
+ * velocity up until the pore closes, t/tau reaches t_max_over_tau or the
+ * shock reaches the free surface. */
+hs_status hs_study_collapse(const hs_config *cfg, int model, double up, double t_max_over_tau,
+                            hs_collapse_run *out, hs_error *err);
+void hs_collapse_run_free(hs_collapse_run *r);
+
+#endif
