@@ -41,7 +41,8 @@ static void usage(FILE *out)
                  "  (default N = 1e4, 1e5, 1e6) on one core; voxelization is not timed.\n"
                  "usage: hotspot bench solver [-s STEPS]\n"
                  "  Grind time (ns per cell per step) of the hydrocode on a pore-free\n"
-                 "  1000 x 1000 piston problem and on the default slab, 1 and 2 threads.\n");
+                 "  1000 x 1000 piston problem and on the default slab, strength none, hydro\n"
+                 "  and sgl, 1 and 2 threads.\n");
 }
 
 /* Grind time of `steps` steps after 3 warm-up steps. */
@@ -94,8 +95,9 @@ static int bench_solver(int argc, char **argv)
     hs_micro m;
     if (hs_micro_build(&slab, NULL, &m, &err) != HS_OK)
         return hs_cli_fail("bench", &err);
-    printf("hotspot bench solver: strength none, %ld steps after 3 warm-up steps\n", steps);
-    printf("%-34s %12s %12s\n", "problem", "1 thread", "2 threads");
+    printf("hotspot bench solver: %ld steps after 3 warm-up steps\n", steps);
+    printf("%-34s %-6s %12s %12s\n", "problem", "model", "1 thread", "2 threads");
+    static const char *const models[] = {"none", "hydro", "sgl"};
     const struct {
         const char *name;
         const hs_config *cfg;
@@ -103,16 +105,20 @@ static int bench_solver(int argc, char **argv)
         const double *vf;
     } cases[] = {{"pore-free piston, 1000 x 1000", &flat, &flat_mesh, NULL},
                  {"default slab, 750 x 1250", &slab, &m.mesh, m.void_fraction}};
-    for (size_t c = 0; c < 2; ++c) {
-        const double g1 = grind(cases[c].cfg, cases[c].mesh, cases[c].vf, 1, steps, &err);
-        const double g2 = grind(cases[c].cfg, cases[c].mesh, cases[c].vf, 2, steps, &err);
-        if (isnan(g1) || isnan(g2)) {
-            hs_micro_free(&m);
-            return hs_cli_fail("bench", &err);
+    for (size_t c = 0; c < 2; ++c)
+        for (int model = HS_STRENGTH_NONE; model <= HS_STRENGTH_SGL; ++model) {
+            hs_config cfg = *cases[c].cfg;
+            cfg.run.strength = model;
+            const double g1 = grind(&cfg, cases[c].mesh, cases[c].vf, 1, steps, &err);
+            const double g2 = grind(&cfg, cases[c].mesh, cases[c].vf, 2, steps, &err);
+            if (isnan(g1) || isnan(g2)) {
+                hs_micro_free(&m);
+                return hs_cli_fail("bench", &err);
+            }
+            printf("%-34s %-6s %9.1f ns %9.1f ns   (speed-up %.2f)\n", cases[c].name,
+                   models[model], g1, g2, g1 / g2);
+            fflush(stdout);
         }
-        printf("%-34s %9.1f ns %9.1f ns   (speed-up %.2f)\n", cases[c].name, g1, g2, g1 / g2);
-        fflush(stdout);
-    }
     hs_micro_free(&m);
     return 0;
 }

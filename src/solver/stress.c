@@ -55,6 +55,10 @@ void hs_stress(hs_solver *s)
             const double n_xy = h * ((u1[n01] + u1[n11]) - (u1[n00] + u1[n10]));
             const double n_yx = h * ((v1[n10] + v1[n11]) - (v1[n00] + v1[n01]));
             const double n_yy = h * ((v1[n01] + v1[n11]) - (v1[n00] + v1[n10]));
+            /* unstressed and undeformed (ahead of the shock): nothing to do */
+            if (S[0] == 0.0 && S[1] == 0.0 && S[2] == 0.0 && n_xx == 0.0 && n_xy == 0.0 &&
+                n_yx == 0.0 && n_yy == 0.0 && w_dev == 0.0)
+                continue;
             const double T = hs_eos_temperature(&s->eos, rho_m, f->e_1[k]);
             const hs_return r = hs_strength_update(&s->str, S, n_xx, n_xy, n_yx, n_yy, dt, T, rho_m);
             f->sxx[k] = S[0];
