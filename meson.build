@@ -100,6 +100,11 @@ io_src = files(
 study_src = files(
   'src/study/collapse.c',
 )
+reduce_src = files(
+  'src/reduce/histogram.c',
+  'src/reduce/hotspots.c',
+  'src/reduce/report.c',
+)
 
 adapters_lib = static_library('hotspot_adapters', adapter_src,
   include_directories : inc,
@@ -108,7 +113,7 @@ adapters_lib = static_library('hotspot_adapters', adapter_src,
 
 deps = [m_dep, gsl_dep, hdf5_dep, hdf5_hl_dep, inih_dep, plplot_dep, cjson_dep, omp_dep]
 
-hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src + study_src,
+hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src + study_src + reduce_src,
   include_directories : inc,
   dependencies : deps,
   link_with : adapters_lib)

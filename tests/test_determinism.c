@@ -1,6 +1,7 @@
 /* Determinism (DESIGN §12): the same configuration gives bitwise identical
  * fields on a rerun with the same thread count, and (every loop writes its
- * own cells; sums run in a fixed order) with a different one. */
+ * own cells; sums run in a fixed order) with a different one; for each
+ * strength model. */
 #include <stdlib.h>
 #include <string.h>
 #ifdef _OPENMP
@@ -9,7 +10,7 @@
 
 #include "solver_scene.h"
 
-static double *run(int threads)
+static double *run(int threads, const char *model)
 {
 #ifdef _OPENMP
     omp_set_num_threads(threads);
@@ -19,7 +20,7 @@ static double *run(int threads)
     const char *ov[] = {"slab.width=0.2 um", "slab.height=0.3 um", "mesh.cell=5 nm",
                         "region.pore.shape=circle", "region.pore.cx=0.1 um",
                         "region.pore.cy=0.12 um", "region.pore.r=30 nm",
-                        "region.pore.material=void", NULL};
+                        "region.pore.material=void", model, NULL};
     hs_config cfg;
     if (scene_config(&cfg, ov))
         return NULL;
@@ -40,14 +41,18 @@ static double *run(int threads)
 int main(void)
 {
     const size_t bytes = (size_t)HS_OUT_COUNT * 40 * 60 * sizeof(double);
-    double *a = run(2), *b = run(2), *c = run(1);
-    CHECK(a && b && c, "runs completed");
-    if (a && b && c) {
-        CHECK(memcmp(a, b, bytes) == 0, "same threads: bitwise identical");
-        CHECK(memcmp(a, c, bytes) == 0, "1 and 2 threads: bitwise identical");
+    static const char *const models[] = {"run.strength=none", "run.strength=hydro",
+                                         "run.strength=sgl"};
+    for (int k = 0; k < 3; ++k) {
+        double *a = run(2, models[k]), *b = run(2, models[k]), *c = run(1, models[k]);
+        CHECK(a && b && c, "%s: runs completed", models[k]);
+        if (a && b && c) {
+            CHECK(memcmp(a, b, bytes) == 0, "%s, same threads: bitwise identical", models[k]);
+            CHECK(memcmp(a, c, bytes) == 0, "%s, 1 and 2 threads: bitwise identical", models[k]);
+        }
+        free(a);
+        free(b);
+        free(c);
     }
-    free(a);
-    free(b);
-    free(c);
     return check_report("determinism");
 }

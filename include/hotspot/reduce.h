@@ -26,12 +26,12 @@
  * (i, j) at index j nx + i, centre ((i + 1/2) dx, (j + 1/2) dx). */
 typedef struct {
     size_t nx, ny;
-    double dx;                  /* m */
-    bool periodic_x;            /* the slab is periodic across x (labelling wraps) */
-    const double *temperature;  /* K */
-    const double *void_fraction; /* 0..1; material fraction phi = 1 - void */
-    const double *density;      /* mixture density m/V, kg/m^3 */
-    const double *shocked;      /* 0..1 */
+    double dx;                                 /* m */
+    bool periodic_x;                           /* the slab is periodic across x (labelling wraps) */
+    const double *temperature;                 /* K */
+    const double *void_fraction;               /* 0..1; material fraction phi = 1 - void */
+    const double *density;                     /* mixture density m/V, kg/m^3 */
+    const double *shocked;                     /* 0..1 */
     const double *heat_plastic, *heat_viscous; /* J/kg; either may be NULL (no tallies) */
 } hs_snapshot_view;
 
@@ -62,10 +62,10 @@ hs_status hs_reduce_options_check(const hs_reduce_options *o, hs_error *err);
  * from floor(Tmin / bw) bw up past Tmax. n = 0 when no cell counts. */
 typedef struct {
     size_t n;
-    double bin_width;    /* K */
-    double *T_lo, *T_hi; /* [n], K; T_hi = T_lo + 1 (one array of n + 1 edges) */
-    double *area;        /* [n], m^2 of material */
-    double *mass;        /* [n], kg per m of depth */
+    double bin_width;              /* K */
+    double *T_lo, *T_hi;           /* [n], K; T_hi = T_lo + 1 (one array of n + 1 edges) */
+    double *area;                  /* [n], m^2 of material */
+    double *mass;                  /* [n], kg per m of depth */
     double area_total, mass_total; /* direct sums over the counted cells */
 } hs_histogram;
 
@@ -91,8 +91,8 @@ typedef struct {
     double potency;        /* sum a T, K m^2 */
     double excess_potency; /* sum a (T - bulk_T), K m^2 */
     size_t n_bands;
-    hs_band band[HS_MAX_BANDS]; /* over all counted cells */
-    double heat_plastic, heat_viscous; /* sum m q, J per m of depth */
+    hs_band band[HS_MAX_BANDS];                /* over all counted cells */
+    double heat_plastic, heat_viscous;         /* sum m q, J per m of depth */
     double plastic_fraction, viscous_fraction; /* of their sum; NaN if it is 0 */
     double shocked_area, shocked_mass, mean_T; /* all counted cells; mean area weighted */
 } hs_metrics;

@@ -1,0 +1,155 @@
+/* Reduction reports (DESIGN §10): histogram.csv, hotspots.csv and
+ * metrics.json. SI values with the unit in every name; non-finite numbers
+ * are written as JSON null. The caller writes to a temporary name and
+ * renames (hotspot/io/outputs.h). */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hotspot/reduce.h"
+
+static hs_status close_checked(FILE *f, const char *path, hs_error *err)
+{
+    const bool bad = ferror(f) != 0;
+    if (fclose(f) != 0 || bad)
+        return hs_fail(err, HS_ERUN, "%s: write failed: %s", path, strerror(errno));
+    return HS_OK;
+}
+
+hs_status hs_write_histogram_csv(const char *path, const hs_histogram *h, hs_error *err)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return hs_fail(err, HS_ERUN, "%s: cannot write: %s", path, strerror(errno));
+    fprintf(f, "T_lo_K,T_hi_K,area_m2,mass_kg\n");
+    for (size_t k = 0; k < h->n; ++k)
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", h->T_lo[k], h->T_hi[k], h->area[k], h->mass[k]);
+    return close_checked(f, path, err);
+}
+
+hs_status hs_write_hotspots_csv(const char *path, const hs_hotspots *h, hs_error *err)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return hs_fail(err, HS_ERUN, "%s: cannot write: %s", path, strerror(errno));
+    fprintf(f, "id,area_m2,cells,mean_T_K,peak_T_K,potency_K_m2,centroid_x_m,centroid_y_m,"
+               "diameter_m\n");
+    for (size_t k = 0; k < h->n; ++k) {
+        const hs_hotspot *p = &h->spot[k];
+        fprintf(f, "%zu,%.17g,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", k, p->area, p->cells,
+                p->mean_T, p->peak_T, p->potency, p->x, p->y, p->diameter);
+    }
+    return close_checked(f, path, err);
+}
+
+/* Add a number, or null when it is not finite (JSON has no inf or NaN). */
+static bool add_number(cJSON *o, const char *key, double v)
+{
+    return (isfinite(v) ? cJSON_AddNumberToObject(o, key, v) : cJSON_AddNullToObject(o, key)) !=
+           NULL;
+}
+
+/* Add item to o under key; item is freed if that fails. */
+static bool add_item(cJSON *o, const char *key, cJSON *item)
+{
+    if (item && cJSON_AddItemToObject(o, key, item))
+        return true;
+    cJSON_Delete(item);
+    return false;
+}
+
+static cJSON *bands_json(const hs_metrics *m)
+{
+    cJSON *bands = cJSON_CreateArray();
+    for (size_t b = 0; bands && b < m->n_bands; ++b) {
+        cJSON *band = cJSON_CreateObject();
+        const bool ok = band && add_number(band, "lo_K", m->band[b].lo) &&
+                        add_number(band, "hi_K", m->band[b].hi) &&
+                        add_number(band, "area_m2", m->band[b].area) &&
+                        add_number(band, "potency_K_m2", m->band[b].potency);
+        if (!ok || !cJSON_AddItemToArray(bands, band)) {
+            cJSON_Delete(band);
+            cJSON_Delete(bands);
+            return NULL;
+        }
+    }
+    return bands;
+}
+
+static cJSON *hotspots_json(const hs_hotspots *h)
+{
+    double count[HS_HOTSPOT_SIZE_BINS];
+    for (size_t b = 0; b < HS_HOTSPOT_SIZE_BINS; ++b)
+        count[b] = (double)h->size_count[b];
+    cJSON *o = cJSON_CreateObject(), *dist = cJSON_CreateObject();
+    const bool ok = o && dist && add_number(o, "count", (double)h->n) &&
+                    add_item(dist, "diameter_lo_m",
+                             cJSON_CreateDoubleArray(h->size_lo, HS_HOTSPOT_SIZE_BINS)) &&
+                    add_item(dist, "diameter_hi_m",
+                             cJSON_CreateDoubleArray(h->size_hi, HS_HOTSPOT_SIZE_BINS)) &&
+                    add_item(dist, "count", cJSON_CreateDoubleArray(count, HS_HOTSPOT_SIZE_BINS)) &&
+                    add_number(dist, "smaller", (double)h->n_smaller) &&
+                    add_number(dist, "larger", (double)h->n_larger);
+    if (!ok) {
+        cJSON_Delete(o);
+        cJSON_Delete(dist);
+        return NULL;
+    }
+    if (!add_item(o, "size_distribution", dist) ||
+        !add_number(o, "largest_area_m2", h->n ? h->spot[0].area : 0.0)) {
+        cJSON_Delete(o);
+        return NULL;
+    }
+    return o;
+}
+
+cJSON *hs_metrics_json(const hs_metrics *m, const hs_hotspots *spots, const hs_reduce_options *o)
+{
+    cJSON *root = cJSON_CreateObject(), *heat = cJSON_CreateObject();
+    bool ok = root && heat;
+    if (ok && o)
+        ok = add_number(root, "bin_width_K", o->bin_width) &&
+             add_number(root, "threshold_offset_K", o->threshold_offset);
+    ok = ok && add_number(root, "bulk_temperature_K", m->bulk_T) &&
+         add_number(root, "threshold_K", m->threshold) &&
+         add_number(root, "hot_area_m2", m->hot_area) &&
+         add_number(root, "potency_K_m2", m->potency) &&
+         add_number(root, "excess_potency_K_m2", m->excess_potency) &&
+         add_number(root, "shocked_area_m2", m->shocked_area) &&
+         add_number(root, "shocked_mass_kg", m->shocked_mass) &&
+         add_number(root, "mean_temperature_K", m->mean_T) &&
+         add_item(root, "bands", bands_json(m)) &&
+         add_number(heat, "plastic_J_per_m", m->heat_plastic) &&
+         add_number(heat, "viscous_J_per_m", m->heat_viscous) &&
+         add_number(heat, "plastic_fraction", m->plastic_fraction) &&
+         add_number(heat, "viscous_fraction", m->viscous_fraction);
+    if (!ok) {
+        cJSON_Delete(heat);
+        cJSON_Delete(root);
+        return NULL;
+    }
+    if (!add_item(root, "excess_heat", heat) ||
+        (spots && !add_item(root, "hotspots", hotspots_json(spots)))) {
+        cJSON_Delete(root);
+        return NULL;
+    }
+    return root;
+}
+
+hs_status hs_write_json(const char *path, const cJSON *json, hs_error *err)
+{
+    char *text = cJSON_Print(json);
+    if (!text)
+        return hs_fail(err, HS_ERUN, "%s: out of memory printing JSON", path);
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        cJSON_free(text);
+        return hs_fail(err, HS_ERUN, "%s: cannot write: %s", path, strerror(errno));
+    }
+    fputs(text, f);
+    fputc('\n', f);
+    cJSON_free(text);
+    return close_checked(f, path, err);
+}
