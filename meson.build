@@ -97,6 +97,9 @@ io_src = files(
   'src/io/outputs.c',
   'src/io/run_h5.c',
 )
+run_src = files(
+  'src/run/simulate.c',
+)
 study_src = files(
   'src/study/collapse.c',
 )
@@ -113,7 +116,7 @@ adapters_lib = static_library('hotspot_adapters', adapter_src,
 
 deps = [m_dep, gsl_dep, hdf5_dep, hdf5_hl_dep, inih_dep, plplot_dep, cjson_dep, omp_dep]
 
-hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src + study_src + reduce_src,
+hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src + run_src + study_src + reduce_src,
   include_directories : inc,
   dependencies : deps,
   link_with : adapters_lib)
