@@ -96,6 +96,7 @@ io_src = files(
   'src/io/plot.c',
   'src/io/outputs.c',
   'src/io/run_h5.c',
+  'src/io/run_read.c',
 )
 run_src = files(
   'src/run/simulate.c',
@@ -107,6 +108,8 @@ reduce_src = files(
   'src/reduce/histogram.c',
   'src/reduce/hotspots.c',
   'src/reduce/report.c',
+  'src/reduce/reduce_run.c',
+  'src/reduce/compare.c',
 )
 
 adapters_lib = static_library('hotspot_adapters', adapter_src,
@@ -133,6 +136,7 @@ cli_src = files(
   'src/cli/cmd_slab.c',
   'src/cli/cmd_bench.c',
   'src/cli/cmd_study.c',
+  'src/cli/cmd_reduce.c',
   'src/cli/cmd_run.c',
   'src/cli/options.c',
 )

@@ -8,6 +8,7 @@
 
 #include "hotspot/config.h"
 #include "hotspot/error.h"
+#include "hotspot/compare.h"
 #include "hotspot/microstructure.h"
 
 int hs_cmd_sample(int argc, char **argv);
@@ -16,6 +17,8 @@ int hs_cmd_slab(int argc, char **argv);
 int hs_cmd_bench(int argc, char **argv);
 int hs_cmd_run(int argc, char **argv);
 int hs_cmd_study(int argc, char **argv);
+int hs_cmd_reduce(int argc, char **argv);
+int hs_cmd_compare(int argc, char **argv);
 
 /* Print "hotspot CMD: message" on stderr and return the exit code. */
 int hs_cli_fail(const char *cmd, const hs_error *err);
@@ -48,6 +51,14 @@ void hs_cli_stem(const char *path, char *stem, size_t size);
  * stem.config.ini), all or nothing. */
 hs_status hs_cli_write_micro(const char *stem, const hs_micro *m, const hs_config *cfg,
                              hs_error *err);
+
+/* Reduce two run files, compare them and write DIR/compare.json, the
+ * figures and DIR/LABEL/ reductions of each; the reduced runs are left in
+ * ra and rb for the caller to print and free (on success). */
+int hs_cli_compare(const char *file_a, const char *label_a, const char *file_b,
+                   const char *label_b, long snapshot, const hs_reduce_options *o,
+                   const char *dir, hs_comparison *c, hs_reduced_run *ra, hs_reduced_run *rb,
+                   hs_error *err);
 
 /* The pack report on stdout. */
 void hs_cli_print_micro(const hs_micro *m, const hs_config *cfg);

@@ -15,8 +15,8 @@ static const command commands[] = {
     {"pack", hs_cmd_pack, "CONFIG.ini [-o micro.h5]        pores + voxels + stats"},
     {"slab", hs_cmd_slab, "[CONFIG.ini] [-o DIR]           the main job"},
     {"run", hs_cmd_run, "CONFIG.ini [-o run.h5]          one simulation"},
-    {"reduce", NULL, "run.h5 [-o DIR]                 histograms, potency (not built yet)"},
-    {"compare", NULL, "a.h5 b.h5 [-o DIR]              Hydro vs SGL (not built yet)"},
+    {"reduce", hs_cmd_reduce, "run.h5 [-o DIR]                 histograms, potency, hot spots"},
+    {"compare", hs_cmd_compare, "a.h5 b.h5 [-o DIR]              two runs compared (Hydro vs SGL)"},
     {"bench", hs_cmd_bench, "pack [CONFIG.ini] [-n N ...]     packing benchmark"},
     {"study", hs_cmd_study, "collapse [CONFIG.ini] [-o DIR]   single-pore collapse study"},
 };

@@ -195,3 +195,72 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
     plend();
     return HS_OK;
 }
+
+typedef struct {
+    double h; /* cell size in um */
+} grid_map;
+
+static void cell_centre(PLFLT i, PLFLT j, PLFLT *x, PLFLT *y, PLPointer data)
+{
+    const grid_map *g = data;
+    *x = (i + 0.5) * g->h;
+    *y = (j + 0.5) * g->h;
+}
+
+hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const hs_plot_map *maps,
+                       size_t n_maps, double T_lo, double T_hi, hs_error *err)
+{
+    const double w_um = (double)nx * dx * 1e6, h_um = (double)ny * dx * 1e6;
+    const int height_px = 1000;
+    const int width_px = (int)fmax(600.0, round((double)n_maps * height_px * w_um / h_um * 1.15));
+    double *store = malloc(nx * ny * sizeof *store), *vstore = malloc(nx * ny * sizeof *vstore);
+    const double **cols = malloc(nx * sizeof *cols), **vcols = malloc(nx * sizeof *vcols);
+    if (!store || !vstore || !cols || !vcols) {
+        free(store), free(vstore), free(cols), free(vcols);
+        return hs_fail(err, HS_ERUN, "%s: out of memory", path);
+    }
+    hs_status st = begin(path, width_px, height_px, err);
+    if (st != HS_OK) {
+        free(store), free(vstore), free(cols), free(vcols);
+        return st;
+    }
+    /* dark for void, then blue - yellow - red - white for temperature */
+    const double pos[5] = {0.0, 0.001, 0.35, 0.7, 1.0};
+    const double r[5] = {0.05, 0.15, 0.95, 0.85, 1.0}, g[5] = {0.05, 0.25, 0.85, 0.15, 1.0},
+                 b[5] = {0.05, 0.65, 0.20, 0.05, 1.0};
+    plscmap1l(1, 5, pos, r, g, b, NULL);
+    plssub((PLINT)n_maps, 1);
+    grid_map gm = {dx * 1e6};
+    for (size_t m = 0; m < n_maps; ++m) {
+        for (size_t i = 0; i < nx; ++i) {
+            for (size_t j = 0; j < ny; ++j) {
+                const size_t k = j * nx + i;
+                const double phi = 1.0 - maps[m].void_fraction[k];
+                const double t = fmin(fmax(maps[m].temperature[k], T_lo), T_hi);
+                /* a void cell shows at the bottom of the map */
+                store[i * ny + j] = phi < 0.5 ? T_lo - 1e-3 * (T_hi - T_lo) : t;
+                vstore[i * ny + j] = maps[m].void_fraction[k];
+            }
+            cols[i] = &store[i * ny];
+            vcols[i] = &vstore[i * ny];
+        }
+        pladv(0);
+        plvpas(0.12, 0.95, 0.08, 0.92, w_um / h_um);
+        plwind(0.0, w_um, 0.0, h_um);
+        plimage(cols, (PLINT)nx, (PLINT)ny, 0.0, w_um, 0.0, h_um, T_lo - 1e-3 * (T_hi - T_lo),
+                T_hi, 0.0, w_um, 0.0, h_um);
+        const double level = 0.5;
+        plcol0(15);
+        plwidth(0.5);
+        plcont(vcols, (PLINT)nx, (PLINT)ny, 1, (PLINT)nx, 1, (PLINT)ny, &level, 1, cell_centre, &gm);
+        plwidth(1.0);
+        plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+        char title[160];
+        snprintf(title, sizeof title, "%s: T %.0f-%.0f K", maps[m].label ? maps[m].label : "",
+                 T_lo, T_hi);
+        pllab("x (#gmm)", "y (#gmm)", title);
+    }
+    plend();
+    free(store), free(vstore), free(cols), free(vcols);
+    return HS_OK;
+}

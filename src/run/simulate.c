@@ -152,6 +152,8 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
         names[k] = hs_output_name((hs_output_field)k);
     hs_status cst = hs_h5_attr_double(rf.file, "shock_arrival_s", r->arrival, &close_err);
     if (cst == HS_OK)
+        cst = hs_h5_attr_long(rf.file, "periodic_x", cfg->slab.bc_x == HS_BC_PERIODIC, &close_err);
+    if (cst == HS_OK)
         cst = hs_h5_attr_long(rf.file, "arrival_snapshot", arrival_snapshot, &close_err);
     const hs_status closed = hs_run_file_close(&rf, hist.rows, hist.n, status, &close_err);
     if (cst == HS_OK)

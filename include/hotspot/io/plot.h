@@ -32,4 +32,13 @@ typedef struct {
 hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plot_series *series,
                         size_t n_series, hs_error *err);
 
+/* Temperature maps side by side ([ny][nx] fields, cell dx), colour from
+ * T_lo to T_hi, void dark, the pore outlines (void fraction 1/2) drawn. */
+typedef struct {
+    const double *temperature, *void_fraction;
+    const char *label;
+} hs_plot_map;
+hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const hs_plot_map *maps,
+                       size_t n_maps, double T_lo, double T_hi, hs_error *err);
+
 #endif

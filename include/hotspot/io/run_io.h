@@ -7,6 +7,7 @@
 #define HOTSPOT_IO_RUN_IO_H
 
 #include <hdf5.h>
+#include <stdbool.h>
 
 #include "hotspot/error.h"
 #include "hotspot/microstructure.h"
@@ -37,5 +38,23 @@ hs_status hs_run_file_close(hs_run_file *rf, const double *history, size_t rows,
 /* The XDMF time series of a closed run file. */
 hs_status hs_run_file_xdmf(const hs_run_file *rf, const char *xdmf_path, const char *h5_name,
                            const char *const *names, size_t n, hs_error *err);
+
+/* One snapshot read back (run_read.c), with the mesh, the shock arrival
+ * and the run's budget (first and last history rows). */
+typedef struct {
+    size_t nx, ny;
+    double dx;
+    bool periodic_x;
+    long n_snapshots, arrival_snapshot, snapshot, steps;
+    double time, arrival; /* s; arrival NaN if the run ended at a time */
+    double *temperature, *void_fraction, *density, *shocked, *heat_plastic, *heat_viscous;
+    double mass0, mass1, energy0, energy1; /* per unit depth */
+    char *status;
+} hs_run_snapshot;
+
+/* snapshot < 0: the one at the shock's arrival (else the last). A file that
+ * is not a hotspot run, is truncated, or lacks the snapshot: HS_EINPUT. */
+hs_status hs_run_read(const char *path, long snapshot, hs_run_snapshot *out, hs_error *err);
+void hs_run_snapshot_free(hs_run_snapshot *r);
 
 #endif

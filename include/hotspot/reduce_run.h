@@ -1,0 +1,37 @@
+/* A run file reduced: one snapshot (default: the shock's arrival at the
+ * free surface) read back and turned into its histogram, metrics and hot
+ * spots (hotspot/reduce.h); written as DIR/histogram.csv, metrics.json and
+ * hotspots.csv (DESIGN §9-10). */
+#ifndef HOTSPOT_REDUCE_RUN_H
+#define HOTSPOT_REDUCE_RUN_H
+
+#include <cjson/cJSON.h>
+
+#include "hotspot/io/run_io.h"
+#include "hotspot/keys.h"
+#include "hotspot/reduce.h"
+
+typedef struct {
+    char path[HS_PATH_MAX];
+    hs_run_snapshot snap;
+    hs_snapshot_view view;
+    hs_histogram hist;
+    hs_metrics metrics;
+    hs_hotspots spots;
+} hs_reduced_run;
+
+/* snapshot < 0: the arrival (else the last). Bad files, snapshots or
+ * options: HS_EINPUT. */
+hs_status hs_reduce_run(const char *path, long snapshot, const hs_reduce_options *o,
+                        hs_reduced_run *r, hs_error *err);
+void hs_reduced_run_free(hs_reduced_run *r);
+
+/* metrics.json's object: the metrics, the hot spots, the run and its
+ * mass and energy budget. */
+cJSON *hs_reduced_run_json(const hs_reduced_run *r, const hs_reduce_options *o);
+
+/* DIR/histogram.csv, DIR/metrics.json, DIR/hotspots.csv, all or nothing. */
+hs_status hs_reduced_run_write(const hs_reduced_run *r, const hs_reduce_options *o,
+                               const char *dir, hs_error *err);
+
+#endif
