@@ -30,7 +30,7 @@ expect 0 "" -- "$exe" --help
 expect 0 "" -- "$exe" pack --help
 expect 0 "" -- "$exe" sample --help
 expect 2 "unknown command" -- "$exe" frobnicate
-expect 1 "not built yet" -- "$exe" reduce x.h5
+expect 2 "x.h5: not an HDF5 file" -- "$exe" reduce x.h5
 expect 2 "cannot open" -- "$exe" run x.ini
 
 # sample: CSV with a unit header, N rows, deterministic for a seed
@@ -147,6 +147,60 @@ runbad s_neg "[material] s" material.s=-0.5
 runbad outside "reaches outside the slab" region.pore.cx=1um
 runbad coarse "needs at least [mesh] resolve" mesh.cell=20nm
 runbad no_impact "end = shock needs [impact] up > 0" impact.up=0
+
+# hotspot reduce and compare on that run (and one with sgl), and their bad input.
+"$exe" reduce pore.h5 -o red > red.out && ok || bad "reduce ran: $(cat red.out)"
+for f in red/histogram.csv red/metrics.json red/hotspots.csv; do [ -s "$f" ] && ok || bad "reduce wrote $f"; done
+head -1 red/histogram.csv | grep -qx "T_lo_K,T_hi_K,area_m2,mass_kg" && ok || bad "histogram.csv header"
+python3 - red/metrics.json red/histogram.csv <<'PY' && ok || bad "metrics.json: keys, and the histogram totals the shocked area"
+import csv, json, sys
+m = json.load(open(sys.argv[1]))
+for k in ("bulk_temperature_K", "threshold_K", "hot_area_m2", "potency_K_m2", "excess_potency_K_m2",
+          "bands", "excess_heat", "hotspots", "budget", "run"):
+    assert k in m, k
+assert m["run"]["snapshot"] == 2, m["run"]  # the arrival snapshot (3 even ones, the last at arrival)
+assert abs(m["threshold_K"] - m["bulk_temperature_K"] - 50) < 1e-9
+area = sum(float(r["area_m2"]) for r in csv.DictReader(open(sys.argv[2])))
+assert abs(area / m["shocked_area_m2"] - 1) < 1e-12, (area, m["shocked_area_m2"])
+assert 400 < m["bulk_temperature_K"] < 460, m["bulk_temperature_K"]
+PY
+"$exe" compare pore.h5 pore.h5 -o self --labels x,y > self.out && ok || bad "compare ran: $(cat self.out)"
+for f in compare.json histograms.png histograms-log.png temperature-maps.png hotspot-sizes.png x/metrics.json y/metrics.json; do
+  [ -s "self/$f" ] && ok || bad "compare wrote $f"
+done
+python3 -c "
+import json; c = json.load(open('self/compare.json'))
+assert c['wasserstein1_K'] == 0 and c['potency_ratio'] == 1, c
+assert all(b['b_minus_a_m2'] == 0 for b in c['band_area_difference'])" && ok || bad "a run compared with itself: distance 0, ratio 1"
+"$exe" run pore.ini -o pore_sgl.h5 run.strength=sgl > /dev/null && ok || bad "sgl run"
+"$exe" compare pore.h5 pore_sgl.h5 -o two --labels Hydro,SGL > two.out && ok || bad "compare of two runs: $(cat two.out)"
+python3 -c "
+import json; c = json.load(open('two/compare.json'))
+assert c['wasserstein1_K'] > 0 and c['potency_ratio'] != 1, c" && ok || bad "two different runs differ"
+printf 'not hdf5\n' > junk.h5
+expect 2 "junk.h5: not an HDF5 file" -- "$exe" reduce junk.h5 -o out/r1
+expect 2 "micro.h5: no /snapshots group" -- "$exe" reduce micro.h5 -o out/r2
+head -c 20000 pore.h5 > cut.h5
+expect 2 "cut.h5" -- "$exe" reduce cut.h5 -o out/r3
+expect 2 "--snapshot 7 does not exist; accepted 0..2" -- "$exe" reduce pore.h5 --snapshot 7 -o out/r4
+expect 2 "overlaps or precedes" -- "$exe" reduce pore.h5 --bands 400:600,500:900 -o out/r5
+expect 2 "band 1 of 1 [600, 400) K" -- "$exe" reduce pore.h5 --bands 600:400 -o out/r6
+expect 2 "--bin 0" -- "$exe" reduce pore.h5 --bin 0 -o out/r7
+expect 2 "junk.h5" -- "$exe" compare pore.h5 junk.h5 -o out/c1
+[ -z "$(ls out)" ] && ok || bad "refused reductions wrote nothing: $(ls out)"
+
+# The main job on a small slab: every stage's outputs and the summary.
+"$exe" slab -o small_slab slab.width=1.2um slab.height=1.6um > slab.out && ok || bad "slab ran: $(cat slab.out)"
+for f in micro.h5 hydro.h5 sgl.h5 hydro.xdmf sgl.xdmf Hydro/metrics.json SGL/histogram.csv SGL/hotspots.csv \
+         compare.json histograms.png histograms-log.png temperature-maps.png hotspot-sizes.png; do
+  [ -s "small_slab/$f" ] && ok || bad "slab wrote $f"
+done
+for needle in "stage 1/4 microstructure" "stage 2/4 hydro" "stage 3/4 sgl" "potency ratio SGL/Hydro" "bulk T (K)" "wall time:"; do
+  grep -qF "$needle" slab.out && ok || bad "slab summary has '$needle'"
+done
+expect 2 "[run] end: slab runs until the shock reaches the free surface" -- "$exe" slab -o out/s1 run.end=1ns
+expect 2 "--micro small_slab/micro.h5: its mesh" -- "$exe" slab -o out/s2 --micro small_slab/micro.h5 slab.width=1.2um slab.height=1.6um mesh.cell=10nm
+[ -z "$(ls out)" ] && ok || bad "refused slabs wrote nothing: $(ls out)"
 
 # The single-pore collapse study, coarse.
 "$exe" study collapse -o col --up 750 --models none,sgl mesh.cell=10nm > col.out && ok || bad "study collapse ran: $(cat col.out)"

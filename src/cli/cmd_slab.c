@@ -1,61 +1,194 @@
-/* hotspot slab [CONFIG.ini] [-o DIR] [section.key=value ...]: the main job.
- * Today it runs the microstructure stage (pack, prove, voxelize, plot); the
- * simulation, reduction and comparison stages are not built yet and it says
- * so. Without CONFIG it uses the built-in default, the paper's 15 x 25 um
- * HNS slab (examples/hns-slab.ini holds the same values). */
+/* hotspot slab [CONFIG.ini] [-o DIR] [--micro micro.h5] [section.key=value ...]:
+ * the main job (issue 5). Pack the slab (or reuse a microstructure), run
+ * strength `hydro` and `sgl` on the same microstructure until the shock
+ * reaches the free surface, reduce both at that snapshot, compare them and
+ * plot. Default configuration examples/hns-slab.ini. DIR (default
+ * slab-out) gets micro.*, hydro.h5/.xdmf, sgl.h5/.xdmf, Hydro/ and SGL/
+ * (histogram.csv, metrics.json, hotspots.csv), compare.json and the
+ * figures. A short summary goes to stdout; progress to stderr when it is a
+ * terminal. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "cli.h"
 #include "hotspot/clock.h"
+#include "hotspot/io/micro_io.h"
+#include "hotspot/run.h"
 
 static void usage(FILE *out)
 {
-    fprintf(out, "usage: hotspot slab [CONFIG.ini] [-o DIR] [section.key=value ...]\n"
-                 "  The main job: pack the slab, run Hydro and SGL, reduce and compare.\n"
-                 "  Built so far: the microstructure stage, written to DIR/micro.* (default\n"
-                 "  DIR: slab-out). Without CONFIG the built-in 15 x 25 um HNS slab is used.\n");
+    fprintf(out,
+            "usage: hotspot slab [CONFIG.ini] [-o DIR] [--micro micro.h5] [section.key=value ...]\n"
+            "  The main job: pack the slab (or reuse --micro), run strength hydro and sgl on\n"
+            "  the same microstructure until the shock reaches the free surface, reduce both\n"
+            "  and compare them. Default CONFIG: examples/hns-slab.ini; DIR: slab-out.\n"
+            "  Writes DIR/micro.*, DIR/hydro.h5, DIR/sgl.h5 (+ .xdmf), DIR/Hydro/ and DIR/SGL/\n"
+            "  (histogram.csv, metrics.json, hotspots.csv), DIR/compare.json and figures.\n");
+}
+
+static double band_area(const hs_reduced_run *r, size_t k)
+{
+    return k < r->metrics.n_bands ? r->metrics.band[k].area : NAN;
 }
 
 int hs_cmd_slab(int argc, char **argv)
 {
     hs_error err = {HS_OK, ""};
+    const char *micro_path = NULL;
+    char **rest = calloc((size_t)argc + 1, sizeof *rest);
+    int n_rest = 0;
+    if (!rest)
+        return hs_cli_fail("slab", &(hs_error){HS_ERUN, "out of memory"});
+    for (int k = 0; k < argc; ++k) {
+        if (strcmp(argv[k], "--micro") == 0 && k + 1 < argc)
+            micro_path = argv[++k];
+        else
+            rest[n_rest++] = argv[k];
+    }
     hs_cli_args args;
-    hs_status st = hs_cli_parse(argc, argv, "slab", false, &args, &err);
+    hs_status st = hs_cli_parse(n_rest, rest, "slab", false, &args, &err);
+    free(rest);
     if (st != HS_OK || args.help) {
         if (st == HS_OK)
             usage(stdout);
         hs_cli_args_free(&args);
         return st != HS_OK ? hs_cli_fail("slab", &err) : 0;
     }
+    const char *config = args.config ? args.config : HOTSPOT_DATADIR "/examples/hns-slab.ini";
+    const char *dir = args.output ? args.output : "slab-out";
     hs_config cfg;
-    st = hs_cli_config(args.config, args.overrides, args.n_overrides, &cfg, &err);
-    const char *config = args.config, *dir = args.output ? args.output : "slab-out";
+    st = hs_cli_config(config, args.overrides, args.n_overrides, &cfg, &err);
     hs_cli_args_free(&args);
     if (st != HS_OK)
         return hs_cli_fail("slab", &err);
-    const double t0 = hs_now();
-    hs_micro m;
-    if (hs_micro_build(&cfg, NULL, &m, &err) != HS_OK)
+    if (!isnan(cfg.run.end_time) || !(cfg.impact.up > 0.0)) {
+        hs_keyset_fail(&cfg.keys, hs_config_key(&cfg, "run", "end"), &err,
+                       "slab runs until the shock reaches the free surface: needs end = shock "
+                       "and [impact] up > 0");
         return hs_cli_fail("slab", &err);
+    }
+#ifdef _OPENMP
+    if (cfg.run.threads > 0)
+        omp_set_num_threads((int)cfg.run.threads);
+#endif
+    const bool progress = isatty(STDERR_FILENO);
+    const double t0 = hs_now();
+
+    /* 1. the microstructure */
+    hs_micro m;
+    if (micro_path)
+        st = hs_micro_read_h5(micro_path, &m, &err);
+    else
+        st = hs_micro_build(&cfg, NULL, &m, &err);
+    if (st != HS_OK)
+        return hs_cli_fail("slab", &err);
+    if (micro_path && (m.mesh.nx != (size_t)llround(cfg.slab.width / cfg.mesh.cell) ||
+                       fabs(m.mesh.dx / cfg.mesh.cell - 1.0) > 1e-9)) {
+        hs_fail(&err, HS_EINPUT, "--micro %s: its mesh (%zu x %zu cells of %.4g nm) is not the "
+                                 "configuration's ([mesh] cell = %.4g nm)",
+                micro_path, m.mesh.nx, m.mesh.ny, m.mesh.dx * 1e9, cfg.mesh.cell * 1e9);
+        hs_micro_free(&m);
+        return hs_cli_fail("slab", &err);
+    }
     if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
         hs_fail(&err, HS_ERUN, "%s: cannot create folder: %s", dir, strerror(errno));
         hs_micro_free(&m);
         return hs_cli_fail("slab", &err);
     }
-    char stem[4096];
+    char stem[HS_PATH_MAX];
     snprintf(stem, sizeof stem, "%s/micro", dir);
-    st = hs_cli_write_micro(stem, &m, &cfg, &err);
-    if (st == HS_OK) {
-        printf("hotspot slab: %s\n", config ? config : "built-in default (15 x 25 um HNS slab)");
-        printf("stage 1/4 microstructure: %s.h5 (%.2f s)\n", stem, hs_now() - t0);
-        hs_cli_print_micro(&m, &cfg);
-        printf("stages 2-4 (simulation with Hydro and SGL, reduction, comparison): not built "
-               "yet; the microstructure above is ready for them.\n");
+    if (!micro_path && (st = hs_cli_write_micro(stem, &m, &cfg, &err)) != HS_OK) {
+        hs_micro_free(&m);
+        return hs_cli_fail("slab", &err);
+    }
+    const double t_micro = hs_now() - t0;
+    printf("hotspot slab: %s\n", config);
+    printf("stage 1/4 microstructure: %s (%.2f s)\n", micro_path ? micro_path : "micro.h5",
+           t_micro);
+    hs_cli_print_micro(&m, &cfg);
+    fflush(stdout);
+
+    /* 2. Hydro and SGL on the same microstructure */
+    static const int models[2] = {HS_STRENGTH_HYDRO, HS_STRENGTH_SGL};
+    static const char *const names[2] = {"hydro", "sgl"}, *const labels[2] = {"Hydro", "SGL"};
+    hs_run_result runs[2];
+    char files[2][HS_PATH_MAX + 8];
+    for (int k = 0; k < 2; ++k) {
+        hs_config c = cfg;
+        c.run.strength = models[k];
+        char run_stem[HS_PATH_MAX], label[64];
+        snprintf(run_stem, sizeof run_stem, "%s/%s", dir, names[k]);
+        snprintf(files[k], sizeof files[k], "%s.h5", run_stem);
+        snprintf(label, sizeof label, "slab [%d/4 %s]", 2 + k, names[k]);
+        const hs_run_options o = {run_stem, label, progress};
+        st = hs_run_simulation(&c, &m, &o, &runs[k], &err);
+        if (st != HS_OK) {
+            hs_micro_free(&m);
+            if (runs[k].failed)
+                fprintf(stderr, "hotspot slab: %s run failed: %s (kept %s with the snapshots so "
+                                "far)\n",
+                        names[k], err.msg, files[k]);
+            return runs[k].failed ? 1 : hs_cli_fail("slab", &err);
+        }
+        printf("stage %d/4 %-5s run: %s, %ld steps, shock at the free surface at %.4g ns, energy "
+               "drift %.2e, mass %.1e (%.1f s, %.0f ns per cell per step)\n",
+               2 + k, names[k], files[k], runs[k].steps, 1e9 * runs[k].arrival,
+               runs[k].energy_drift, runs[k].mass_drift, runs[k].wall_s, runs[k].grind_ns);
+        fflush(stdout);
     }
     hs_micro_free(&m);
-    return st == HS_OK ? 0 : hs_cli_fail("slab", &err);
+
+    /* 3-4. reduce both at the arrival and compare */
+    const double t_reduce = hs_now();
+    hs_reduce_options ro;
+    hs_reduce_options_default(&ro);
+    hs_comparison c;
+    hs_reduced_run ra, rb;
+    st = hs_cli_compare(files[0], labels[0], files[1], labels[1], -1, &ro, dir, &c, &ra, &rb,
+                        &err);
+    if (st != HS_OK)
+        return hs_cli_fail("slab", &err);
+    printf("stage 4/4 reduce and compare: %s/Hydro, %s/SGL, %s/compare.json, figures (%.2f s)\n",
+           dir, dir, dir, hs_now() - t_reduce);
+    printf("\nsummary (shocked HNS at the shock's arrival at the free surface; bins %.1f K, hot "
+           "= bulk + %.0f K)\n",
+           ro.bin_width, ro.threshold_offset);
+    printf("  %-28s %14s %14s\n", "", "Hydro", "SGL");
+    printf("  %-28s %14.4g %14.4g\n", "shock arrival (ns)", 1e9 * ra.snap.arrival,
+           1e9 * rb.snap.arrival);
+    printf("  %-28s %14.2f %14.2f\n", "bulk T (K)", ra.metrics.bulk_T, rb.metrics.bulk_T);
+    printf("  %-28s %14.4g %14.4g\n", "hot area (um^2)", 1e12 * ra.metrics.hot_area,
+           1e12 * rb.metrics.hot_area);
+    printf("  %-28s %14.5g %14.5g\n", "potency (K um^2)", 1e12 * ra.metrics.potency,
+           1e12 * rb.metrics.potency);
+    printf("  %-28s %14.5g %14.5g\n", "excess potency (K um^2)", 1e12 * ra.metrics.excess_potency,
+           1e12 * rb.metrics.excess_potency);
+    for (size_t k = 0; k < ro.n_bands; ++k) {
+        char name[64];
+        if (isinf(ro.band_hi[k]))
+            snprintf(name, sizeof name, "area >= %.0f K (um^2)", ro.band_lo[k]);
+        else
+            snprintf(name, sizeof name, "area %.0f-%.0f K (um^2)", ro.band_lo[k], ro.band_hi[k]);
+        printf("  %-28s %14.5g %14.5g   (SGL - Hydro %+.4g)\n", name, 1e12 * band_area(&ra, k),
+               1e12 * band_area(&rb, k), 1e12 * c.band_area_difference[k]);
+    }
+    printf("  %-28s %14.3f %14.3f\n", "plastic share of hot heat", ra.metrics.plastic_fraction,
+           rb.metrics.plastic_fraction);
+    printf("  %-28s %14zu %14zu\n", "hot spots", ra.spots.n, rb.spots.n);
+    printf("  potency ratio SGL/Hydro %.4f, excess %.4f, 1-Wasserstein distance %.2f K\n",
+           c.potency_ratio, c.excess_potency_ratio, c.wasserstein);
+    printf("  wall time: microstructure %.1f s, hydro %.1f s, sgl %.1f s, reduce+compare %.1f s, "
+           "total %.1f s\n",
+           t_micro, runs[0].wall_s, runs[1].wall_s, hs_now() - t_reduce, hs_now() - t0);
+    hs_reduced_run_free(&ra);
+    hs_reduced_run_free(&rb);
+    return 0;
 }
