@@ -103,6 +103,7 @@ run_src = files(
 )
 study_src = files(
   'src/study/collapse.c',
+  'src/study/scene.c',
 )
 reduce_src = files(
   'src/reduce/histogram.c',

@@ -32,3 +32,37 @@ hs_status hs_study_collapse(const hs_config *cfg, int model, double up, double t
 void hs_collapse_run_free(hs_collapse_run *r);
 
 #endif
+
+/* ---- convergence and cost (issue 6) ------------------------------------ */
+
+#include "hotspot/reduce.h"
+
+/* A method variant: remap order, interface reconstruction, strength. */
+typedef struct {
+    char name[32];
+    int remap, interfaces, strength; /* hs_remap_order, hs_interface_method, hs_strength_name */
+} hs_variant;
+
+/* One run of a scene at a cell size, to the shock's arrival at the free
+ * surface: cost, and what the errors are measured on. */
+typedef struct {
+    hs_variant variant;
+    size_t nx, ny;
+    double cell;
+    long steps;
+    double wall_s, grind_ns;
+    bool ok;            /* false: a guard stopped it (message kept) */
+    char failure[256];
+    double t_end, potency, excess_potency, bulk_T;
+    double collapse_time; /* single-pore scenes: from the shock's arrival at the pore to
+                             A/A0 < 0.01 (NaN: none or not closed) */
+    double energy_drift;
+    hs_histogram hist; /* of the shocked HNS at the end */
+} hs_scene_run;
+
+/* Run cfg with the variant on square cells of width / nx (the height must
+ * be a whole number of them) with micro void fraction void0 (NULL: none)
+ * built for that mesh. */
+hs_status hs_study_scene(const hs_config *cfg, const hs_variant *v, size_t nx,
+                         const double *void0, hs_scene_run *out, hs_error *err);
+void hs_scene_run_free(hs_scene_run *r);
