@@ -57,6 +57,8 @@ typedef struct {
     double collapse_time; /* single-pore scenes: from the shock's arrival at the pore to
                              A/A0 < 0.01 (NaN: none or not closed) */
     double energy_drift;
+    double min_T;   /* K, over the material cells at the end */
+    bool finite;    /* every output field finite at the end */
     hs_histogram hist; /* of the shocked HNS at the end */
 } hs_scene_run;
 

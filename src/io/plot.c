@@ -174,13 +174,18 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
         plcol0(series[s].colour);
         pllsty(series[s].style >= 1 && series[s].style <= 8 ? series[s].style : 1);
         plwidth(2.0);
-        if (n > 0)
+        if (n > 0 && series[s].marker > 0)
+            plpoin((PLINT)n, xs, ys, series[s].marker);
+        else if (n > 0)
             plline((PLINT)n, xs, ys);
         /* legend entry: a short line and the label, top right, one per row */
         const double lx0 = x0 + 0.62 * (x1 - x0), lx1 = x0 + 0.68 * (x1 - x0);
         const double ly = y1 + 2.5 * pad - (double)s * 0.045 * (y1 - y0 + 3.0 * pad);
         const double lx[2] = {lx0, lx1}, lyy[2] = {ly, ly};
-        plline(2, lx, lyy);
+        if (series[s].marker > 0)
+            plpoin(1, &lx[1], &lyy[1], series[s].marker);
+        else
+            plline(2, lx, lyy);
         pllsty(1);
         plwidth(1.0);
         plcol0(15);

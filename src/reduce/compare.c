@@ -82,8 +82,8 @@ static hs_status histograms(const char *path, const hs_reduced_run *a, const cha
     if (!xa || !ya || !xb || !yb)
         st = hs_fail(err, HS_ERUN, "%s: out of memory", path);
     if (st == HS_OK) {
-        const hs_plot_series s[2] = {{step_line(&a->hist, xa, ya), xa, ya, HS_PLOT_RED, 1, la},
-                                     {step_line(&b->hist, xb, yb), xb, yb, HS_PLOT_BLUE, 1, lb}};
+        const hs_plot_series s[2] = {{step_line(&a->hist, xa, ya), xa, ya, HS_PLOT_RED, 1, la, 0},
+                                     {step_line(&b->hist, xb, yb), xb, yb, HS_PLOT_BLUE, 1, lb, 0}};
         char title[160];
         snprintf(title, sizeof title, "shocked HNS, %.1f K bins (%s axis)", a->hist.bin_width,
                  log_y ? "log" : "linear");
@@ -104,8 +104,8 @@ static hs_status sizes(const char *path, const hs_reduced_run *a, const char *la
         ya[k] = (double)a->spots.size_count[k];
         yb[k] = (double)b->spots.size_count[k];
     }
-    const hs_plot_series s[2] = {{HS_HOTSPOT_SIZE_BINS, xa, ya, HS_PLOT_RED, 1, la},
-                                 {HS_HOTSPOT_SIZE_BINS, xb, yb, HS_PLOT_BLUE, 1, lb}};
+    const hs_plot_series s[2] = {{HS_HOTSPOT_SIZE_BINS, xa, ya, HS_PLOT_RED, 1, la, 0},
+                                 {HS_HOTSPOT_SIZE_BINS, xb, yb, HS_PLOT_BLUE, 1, lb, 0}};
     const hs_plot_axes axes = {"hot-spot equivalent diameter (nm)", "hot spots per bin",
                                "hot-spot sizes (10 bins per decade)", 1, 0};
     return hs_plot_lines(path, &axes, s, 2, err);

@@ -51,6 +51,14 @@ static hs_status reduce_state(const hs_solver *s, hs_scene_run *out, hs_error *e
         else
             hs_solver_output(s, which[k], a[k]);
     }
+    out->min_T = INFINITY;
+    out->finite = true;
+    for (size_t k = 0; st == HS_OK && k < n; ++k) {
+        for (int q = 0; q < 6; ++q)
+            out->finite = out->finite && isfinite(a[q][k]);
+        if (a[1][k] < 1.0 - 1e-6)
+            out->min_T = fmin(out->min_T, a[0][k]);
+    }
     if (st == HS_OK) {
         const hs_snapshot_view v = {m->nx, m->ny, m->dx, s->par.bc_x == HS_BC_PERIODIC,
                                     a[0],  a[1],  a[2],  a[3], a[4], a[5]};

@@ -24,6 +24,7 @@ typedef struct {
     const double *x, *y;
     int colour, style;
     const char *label;
+    int marker; /* 0: a line; else points with this PLplot symbol (2 +, 4 circle, 5 x, 6 square) */
 } hs_plot_series;
 typedef struct {
     const char *x_label, *y_label, *title;
