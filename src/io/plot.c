@@ -250,7 +250,7 @@ hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const 
             vcols[i] = &vstore[i * ny];
         }
         pladv(0);
-        plvpas(0.12, 0.95, 0.08, 0.92, h_um / w_um); /* y length over x length */
+        plvpas(0.2, 0.95, 0.12, 0.9, h_um / w_um); /* y length over x length */
         plwind(0.0, w_um, 0.0, h_um);
         plimage(cols, (PLINT)nx, (PLINT)ny, 0.0, w_um, 0.0, h_um, T_lo - 1e-3 * (T_hi - T_lo),
                 T_hi, 0.0, w_um, 0.0, h_um);
