@@ -3,34 +3,53 @@
  * fields, and cell-centred output fields in the lab frame. Sums run in a
  * fixed order so results do not depend on the thread count. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "hotspot/solver.h"
 
+/* Rows are summed in parallel into per-row partial sums, which are then
+ * added in row order: the result does not depend on the thread count. */
 hs_budget hs_solver_budget(const hs_solver *s)
 {
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
     const double V = f->mesh.dx * f->mesh.dx;
-    hs_budget b = {0, 0, 0, 0, 0};
-    for (long j = 0; j < ny; ++j)
-        for (long i = 0; i < nx; ++i) {
-            const size_t k = hs_c(f, i, j);
-            b.mass += f->rho[k] * V;
-            b.internal += f->rho[k] * V * f->e[k];
-        }
     const long ni = s->par.bc_x == HS_BC_PERIODIC ? nx - 1 : nx;
     const long nj = s->par.bc_bottom == HS_BC_PERIODIC ? ny - 1 : ny;
-    for (long j = 0; j <= nj; ++j)
-        for (long i = 0; i <= ni; ++i) {
-            const double m = 0.25 * V *
-                             (f->rho[hs_c(f, i - 1, j - 1)] + f->rho[hs_c(f, i, j - 1)] +
-                              f->rho[hs_c(f, i - 1, j)] + f->rho[hs_c(f, i, j)]);
-            const size_t n = hs_n(f, i, j);
-            b.kinetic += 0.5 * m * (f->u_0[n] * f->u_0[n] + f->v_0[n] * f->v_0[n]);
-            b.momentum_x += m * f->u_0[n];
-            b.momentum_y += m * f->v_0[n];
-        }
+    const long rows = (ny > nj + 1 ? ny : nj + 1);
+    double *part = malloc((size_t)rows * 5 * sizeof *part);
+    hs_budget b = {0, 0, 0, 0, 0};
+    if (!part)
+        return (hs_budget){NAN, NAN, NAN, NAN, NAN};
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < rows; ++j) {
+        double mass = 0.0, internal = 0.0, kinetic = 0.0, px = 0.0, py = 0.0;
+        if (j < ny)
+            for (long i = 0; i < nx; ++i) {
+                const size_t k = hs_c(f, i, j);
+                mass += f->rho[k] * V;
+                internal += f->rho[k] * V * f->e[k];
+            }
+        if (j <= nj)
+            for (long i = 0; i <= ni; ++i) {
+                const double m = 0.25 * V *
+                                 (f->rho[hs_c(f, i - 1, j - 1)] + f->rho[hs_c(f, i, j - 1)] +
+                                  f->rho[hs_c(f, i - 1, j)] + f->rho[hs_c(f, i, j)]);
+                const size_t n = hs_n(f, i, j);
+                kinetic += 0.5 * m * (f->u_0[n] * f->u_0[n] + f->v_0[n] * f->v_0[n]);
+                px += m * f->u_0[n];
+                py += m * f->v_0[n];
+            }
+        double *r = &part[5 * j];
+        r[0] = mass, r[1] = internal, r[2] = kinetic, r[3] = px, r[4] = py;
+    }
+    for (long j = 0; j < rows; ++j) {
+        const double *r = &part[5 * j];
+        b.mass += r[0], b.internal += r[1], b.kinetic += r[2];
+        b.momentum_x += r[3], b.momentum_y += r[4];
+    }
+    free(part);
     return b;
 }
 
@@ -42,6 +61,10 @@ static double cell_v_lab(const hs_solver *s, long i, long j)
            s->par.up;
 }
 
+/* Per column, the highest material cell whose lab velocity has reached
+ * half the piston's, interpolated to the crossing; the mean over the
+ * columns. Rows are scanned from the top, contiguous in memory, until every
+ * column has found its cell. */
 double hs_shock_front(const hs_solver *s)
 {
     const hs_fields *f = &s->f;
@@ -49,26 +72,33 @@ double hs_shock_front(const hs_solver *s)
     const double dx = f->mesh.dx, half = 0.5 * s->par.up;
     if (!(s->par.up > 0.0))
         return NAN;
+    long *top = malloc((size_t)nx * sizeof *top);
+    if (!top)
+        return NAN;
+    for (long i = 0; i < nx; ++i)
+        top[i] = -1;
+    long left = nx;
+    for (long j = ny - 1; j >= 0 && left > 0; --j)
+        for (long i = 0; i < nx; ++i)
+            if (top[i] < 0 && f->vf[hs_c(f, i, j)] > 0.5 && cell_v_lab(s, i, j) >= half) {
+                top[i] = j;
+                --left;
+            }
     double sum = 0.0;
     long found = 0;
     for (long i = 0; i < nx; ++i) {
-        long top = -1;
-        for (long j = ny - 1; j >= 0; --j)
-            if (f->vf[hs_c(f, i, j)] > 0.5 && cell_v_lab(s, i, j) >= half) {
-                top = j;
-                break;
-            }
-        if (top < 0)
+        if (top[i] < 0)
             continue;
-        double y = ((double)top + 0.5) * dx;
-        if (top + 1 < ny && f->vf[hs_c(f, i, top + 1)] > 0.5) {
-            const double a = cell_v_lab(s, i, top), b = cell_v_lab(s, i, top + 1);
+        double y = ((double)top[i] + 0.5) * dx;
+        if (top[i] + 1 < ny && f->vf[hs_c(f, i, top[i] + 1)] > 0.5) {
+            const double a = cell_v_lab(s, i, top[i]), b = cell_v_lab(s, i, top[i] + 1);
             if (a > b)
                 y += dx * (a - half) / (a - b);
         }
         sum += y;
         ++found;
     }
+    free(top);
     return found ? sum / (double)found : NAN;
 }
 
@@ -77,15 +107,19 @@ double hs_free_surface(const hs_solver *s)
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
     const double dx = f->mesh.dx;
+    char *done = calloc((size_t)nx, 1);
+    if (!done)
+        return NAN;
     double sum = 0.0;
     long found = 0;
-    for (long i = 0; i < nx; ++i)
-        for (long j = ny - 1; j >= 0; --j)
-            if (f->vf[hs_c(f, i, j)] > 0.5) {
+    for (long j = ny - 1; j >= 0 && found < nx; --j)
+        for (long i = 0; i < nx; ++i)
+            if (!done[i] && f->vf[hs_c(f, i, j)] > 0.5) {
+                done[i] = 1;
                 sum += ((double)j + 1.0) * dx;
                 ++found;
-                break;
             }
+    free(done);
     return found ? sum / (double)found : NAN;
 }
 
