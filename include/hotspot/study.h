@@ -8,6 +8,7 @@
 
 #include "hotspot/config.h"
 #include "hotspot/error.h"
+#include "hotspot/solver.h"
 
 /* Single-pore collapse (the paper's training geometry, its Fig. 3): the
  * normalized pore area A(t)/A(0) against t/tau, tau = D/Us, with t counted
@@ -30,6 +31,10 @@ typedef struct {
 hs_status hs_study_collapse(const hs_config *cfg, int model, double up, double t_max_over_tau,
                             hs_collapse_run *out, hs_error *err);
 void hs_collapse_run_free(hs_collapse_run *r);
+
+/* The void area below height y_top (a pore's area, when nothing else is
+ * void there). */
+double hs_study_void_below(const hs_solver *s, double y_top);
 
 #endif
 

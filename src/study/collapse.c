@@ -19,18 +19,6 @@ static const hs_region *find_pore(const hs_config *cfg)
     return NULL;
 }
 
-/* Void area below y_top. */
-static double void_below(const hs_solver *s, double y_top)
-{
-    const hs_fields *f = &s->f;
-    const double dx = f->mesh.dx;
-    double area = 0.0;
-    for (long j = 0; j < (long)f->mesh.ny && ((double)j + 0.5) * dx < y_top; ++j)
-        for (long i = 0; i < (long)f->mesh.nx; ++i)
-            area += (1.0 - f->vf[hs_c(f, i, j)]) * dx * dx;
-    return area;
-}
-
 static int push(hs_collapse_run *r, size_t *cap, double x, double a)
 {
     if (r->n == *cap) {
@@ -91,7 +79,7 @@ hs_status hs_study_collapse(const hs_config *cfg_in, int model, double up, doubl
     out->us = hs_eos_hugoniot(&s.eos, up, 0.0).us;
     out->tau = out->diameter / out->us;
     const double window = pore->cy + 2.0 * pore->r;
-    const double a0 = void_below(&s, window);
+    const double a0 = hs_study_void_below(&s, window);
     double t_arrival = NAN;
     size_t cap = 0;
     for (;;) {
@@ -104,7 +92,7 @@ hs_status hs_study_collapse(const hs_config *cfg_in, int model, double up, doubl
             t_arrival = s.t;
         if (!isnan(t_arrival)) {
             const double x = (s.t - t_arrival) / out->tau;
-            const double a = void_below(&s, fmin(window, top - out->diameter)) / a0;
+            const double a = hs_study_void_below(&s, fmin(window, top - out->diameter)) / a0;
             if (push(out, &cap, x, a)) {
                 st = hs_fail(err, HS_ERUN, "study collapse: out of memory");
                 break;

@@ -24,7 +24,7 @@ static const hs_region *single_pore(const hs_config *cfg)
     return hs_config_no_pores(cfg) ? pore : NULL;
 }
 
-static double void_below(const hs_solver *s, double y_top)
+double hs_study_void_below(const hs_solver *s, double y_top)
 {
     const hs_fields *f = &s->f;
     const double dx = f->mesh.dx;
@@ -102,7 +102,7 @@ hs_status hs_study_scene(const hs_config *cfg_in, const hs_variant *v, size_t nx
         return st;
     const hs_region *pore = single_pore(&cfg);
     const double window = pore ? pore->cy + 2.0 * pore->r : 0.0;
-    const double a0 = pore ? void_below(&s, window) : 0.0;
+    const double a0 = pore ? hs_study_void_below(&s, window) : 0.0;
     double t_arrival = NAN;
     const hs_budget b0 = hs_solver_budget(&s);
     const double t0 = hs_now();
@@ -119,7 +119,7 @@ hs_status hs_study_scene(const hs_config *cfg_in, const hs_variant *v, size_t nx
             if (isnan(t_arrival) && front >= pore->cy - pore->r - cfg.impact.up * s.t)
                 t_arrival = s.t;
             if (!isnan(t_arrival) &&
-                void_below(&s, fmin(window, top - 2.0 * pore->r)) < 0.01 * a0)
+                hs_study_void_below(&s, fmin(window, top - 2.0 * pore->r)) < 0.01 * a0)
                 out->collapse_time = s.t - t_arrival;
         }
         if (front >= top - 2.0 * m.dx)
