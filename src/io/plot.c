@@ -164,20 +164,25 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
             }
             xs = nx, ys = ny;
         }
-        size_t n = 0;
-        for (size_t k = 0; k < series[s].n; ++k) {
-            const double x = axis_value(series[s].x[k], axes->log_x);
-            const double y = axis_value(series[s].y[k], axes->log_y);
-            if (isfinite(x) && isfinite(y))
-                xs[n] = x, ys[n++] = y;
-        }
         plcol0(series[s].colour);
         pllsty(series[s].style >= 1 && series[s].style <= 8 ? series[s].style : 1);
         plwidth(2.0);
-        if (n > 0 && series[s].marker > 0)
-            plpoin((PLINT)n, xs, ys, series[s].marker);
-        else if (n > 0)
-            plline((PLINT)n, xs, ys);
+        /* each run of plottable points is its own line: a gap (a zero on a
+         * log axis) is not bridged */
+        size_t n = 0;
+        for (size_t k = 0; k <= series[s].n; ++k) {
+            const double x = k < series[s].n ? axis_value(series[s].x[k], axes->log_x) : NAN;
+            const double y = k < series[s].n ? axis_value(series[s].y[k], axes->log_y) : NAN;
+            if (isfinite(x) && isfinite(y)) {
+                xs[n] = x, ys[n++] = y;
+                continue;
+            }
+            if (n > 0 && series[s].marker > 0)
+                plpoin((PLINT)n, xs, ys, series[s].marker);
+            else if (n > 1)
+                plline((PLINT)n, xs, ys);
+            n = 0;
+        }
         /* legend entry: a short line and the label, top right, one per row */
         const double lx0 = x0 + 0.62 * (x1 - x0), lx1 = x0 + 0.68 * (x1 - x0);
         const double ly = y1 + 2.5 * pad - (double)s * 0.045 * (y1 - y0 + 3.0 * pad);
