@@ -211,6 +211,15 @@ expect 2 "--models none,plastic: 'plastic' is not one of none|hydro|sgl" -- "$ex
 expect 2 "--up" -- "$exe" study collapse -o col_bad --up 0
 [ ! -e col_bad ] && ok || bad "a refused study wrote nothing"
 
+# The convergence study, two rungs.
+"$exe" study convergence -o conv --cells 20,40 --variants vanleer-plic,sgl > conv.out && ok || bad "study convergence ran: $(cat conv.out)"
+for f in conv/convergence.csv conv/orders.csv conv/pareto.png conv/pareto-w1.png; do [ -s "$f" ] && ok || bad "convergence wrote $f"; done
+[ "$(grep -c . conv/convergence.csv)" -eq 5 ] && ok || bad "four runs in convergence.csv"
+expect 2 "--variants vanleer-plic,fast: 'fast' is not one of" -- "$exe" study convergence -o out/cv1 --variants vanleer-plic,fast
+expect 2 "--cells 40,20: expected increasing counts" -- "$exe" study convergence -o out/cv2 --cells 40,20
+expect 2 "needs at least [mesh] resolve" -- "$exe" study convergence -o out/cv3 --cells 8,16
+[ -z "$(ls out)" ] && ok || bad "refused studies wrote nothing: $(ls out)"
+
 # Overrides on the command line, and their errors.
 "$exe" pack small.ini -o over.h5 pores.seed=9 > /dev/null && ok || bad "override accepted"
 grep -q "^seed = 9" over.config.ini && ok || bad "override echoed in the resolved config"
