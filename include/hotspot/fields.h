@@ -53,17 +53,6 @@ typedef struct {
     double *ener_flux, *tally_flux;
 } hs_fields;
 
-/* min and max for the hot loops: libm's fmin/fmax are calls (they order
- * NaNs); these compile to one instruction. The guards catch NaNs. */
-static inline double hs_min(double a, double b)
-{
-    return a < b ? a : b;
-}
-static inline double hs_max(double a, double b)
-{
-    return a > b ? a : b;
-}
-
 static inline size_t hs_c(const hs_fields *f, long i, long j)
 {
     return (size_t)(j + HS_GHOST) * f->sx + (size_t)(i + HS_GHOST);

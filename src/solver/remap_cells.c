@@ -18,7 +18,7 @@ static inline double limited(double up, double donor, double down, double sigma)
     if (duw * ddw <= 0.0)
         return 0.0;
     const double auw = fabs(duw), adw = fabs(ddw);
-    const double lim = hs_min(hs_min(auw, adw), ((1.0 + sigma) * auw + (2.0 - sigma) * adw) / 6.0);
+    const double lim = fmin(fmin(auw, adw), ((1.0 + sigma) * auw + (2.0 - sigma) * adw) / 6.0);
     return (1.0 - sigma) * (ddw > 0.0 ? lim : -lim);
 }
 
@@ -110,11 +110,11 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
             } else if (!plic) {
                 mat = phi * F;
             } else {
-                const double width = f->pre_vol[d] / dx, delta = hs_min(fabs(F) / dx, width);
+                const double width = f->pre_vol[d] / dx, delta = fmin(fabs(F) / dx, width);
                 const double x0 = F > 0.0 ? width - delta : 0.0;
                 const double area = hs_plic_area(f->normal_x[d], f->normal_y[d], f->alpha[d], x0,
                                                  x0 + delta, 0.0, dx);
-                mat = copysign(hs_min(hs_max(area, 0.0), hs_min(fabs(F), phi * f->pre_vol[d])), F);
+                mat = copysign(fmin(fmax(area, 0.0), fmin(fabs(F), phi * f->pre_vol[d])), F);
             }
             double mass = 0.0, ener = 0.0;
             if (mat != 0.0) {
@@ -131,7 +131,7 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
                 mass = mat * (rho_d + lim_rho);
                 if (smooth) {
                     const double sigma_m = fabs(mass) / (f->rho_1[d] * f->pre_vol[d]);
-                    lim_e = limited(f->e_1[u], f->e_1[d], f->e_1[v], hs_min(sigma_m, 1.0));
+                    lim_e = limited(f->e_1[u], f->e_1[d], f->e_1[v], fmin(sigma_m, 1.0));
                 }
                 ener = mass * (f->e_1[d] + lim_e);
             }
@@ -199,7 +199,7 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
                             ? (f->e_1[k] * pre_mass + f->ener_flux[lf] - f->ener_flux[rf]) / post_mass
                             : 0.0;
             f->rho_1[k] = post_mass / f->post_vol[k];
-            f->vf_1[k] = hs_min(hs_max(mat / f->post_vol[k], 0.0), 1.0);
+            f->vf_1[k] = fmin(fmax(mat / f->post_vol[k], 0.0), 1.0);
         }
     /* without strength the stresses, plastic strain and plastic heat stay 0 */
     double *tallies[] = {f->heat_visc, f->p_peak, f->shocked, f->heat_plastic,

@@ -21,7 +21,7 @@ static inline double limited_velocity(double up, double donor, double down, doub
     if (duw * ddw <= 0.0)
         return donor;
     const double auw = fabs(duw), adw = fabs(ddw);
-    const double lim = hs_min(hs_min(auw, adw), ((2.0 - sigma) * adw + (1.0 + sigma) * auw) / 6.0);
+    const double lim = fmin(fmin(auw, adw), ((2.0 - sigma) * adw + (1.0 + sigma) * auw) / 6.0);
     return donor + (1.0 - sigma) * (ddw > 0.0 ? lim : -lim);
 }
 
@@ -42,7 +42,7 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel)
             const long down = F > 0.0 ? a + 1 : a;
             const size_t nd = sweep_node(f, w, donor, b);
             const double m = f->node_mass_pre[nd];
-            const double sigma = m > 0.0 ? hs_min(fabs(F) / m, 1.0) : 1.0;
+            const double sigma = m > 0.0 ? fmin(fabs(F) / m, 1.0) : 1.0;
             const double v = second_order
                                  ? limited_velocity(vel[sweep_node(f, w, up, b)], vel[nd],
                                                     vel[sweep_node(f, w, down, b)], sigma)
@@ -127,7 +127,7 @@ static void cell_heat(hs_solver *s, const hs_sweep *w, const double *take, long 
                 continue;
             const double rho_m = f->rho_1[k] / f->vf_1[k];
             const double cold = hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0);
-            f->heat[k] = hs_max(0.0, f->e_1[k] - cold);
+            f->heat[k] = fmax(0.0, f->e_1[k] - cold);
         }
 }
 
@@ -182,7 +182,7 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
                 continue;
             const double thermal =
                 node_material_sum(s, w, a, b, per_a, per_b, f->post_mass, f->heat);
-            take[n] = thermal > 0.0 ? hs_max(take[n], -0.125 * thermal) / thermal : 0.0;
+            take[n] = thermal > 0.0 ? fmax(take[n], -0.125 * thermal) / thermal : 0.0;
         }
     const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)

@@ -21,7 +21,7 @@ void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict 
                 const double rho_m = rho[k] / vf[k];
                 double c2;
                 hs_eos_state(&s->eos, rho_m, e[k], &p[k], &c2);
-                c[k] = sqrt(hs_max(c2, 0.0));
+                c[k] = sqrt(fmax(c2, 0.0));
             } else {
                 p[k] = 0.0;
                 c[k] = 0.0;
