@@ -22,7 +22,6 @@ typedef struct {
     size_t n_table;
     double eta_min, eta_max, deta;
     double *e_s;
-    double *m_s; /* the Hermite slopes at the nodes, de_s/deta * deta (from (S)) */
 } hs_eos;
 
 /* Check parameters and, for Mie-Grueneisen, tabulate the isentrope (GSL

@@ -114,8 +114,6 @@ static hs_status fill_isentrope(hs_eos *eos, gsl_integration_workspace *w, hs_er
     }
     for (size_t k = 0; k < n; ++k)
         I[k] *= exp(eos->gamma0 * (eos->eta_min + (double)k * eos->deta));
-    for (size_t k = 0; k < n; ++k)
-        eos->m_s[k] = isentrope_slope(eos, eos->eta_min + (double)k * eos->deta, I[k]) * eos->deta;
     return st;
 }
 
@@ -126,9 +124,8 @@ static hs_status tabulate_isentrope(hs_eos *eos, hs_error *err)
     eos->eta_max = EOS_ETA_MAX_S / fmax(eos->s, 1.0); /* also keeps eta < 1 for s < 1 */
     eos->deta = (eos->eta_max - eos->eta_min) / (double)(eos->n_table - 1);
     eos->e_s = malloc(eos->n_table * sizeof *eos->e_s);
-    eos->m_s = malloc(eos->n_table * sizeof *eos->m_s);
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(EOS_QUAD_LIMIT);
-    if (!eos->e_s || !eos->m_s || !w) {
+    if (!eos->e_s || !w) {
         gsl_integration_workspace_free(w);
         hs_eos_free(eos);
         return hs_fail(err, HS_ERUN, "eos mie-gruneisen: out of memory for the isentrope table");
@@ -142,8 +139,7 @@ static hs_status tabulate_isentrope(hs_eos *eos, hs_error *err)
     return st;
 }
 
-/* e_s(eta): cubic Hermite on the table with slopes from (S) (tabulated at
- * the nodes); outside the
+/* e_s(eta): cubic Hermite on the table with slopes from (S); outside the
  * table, the tangent line at the end node (finite, C1 at the joint). */
 static double isentrope_energy(const hs_eos *eos, double eta)
 {
@@ -156,8 +152,10 @@ static double isentrope_energy(const hs_eos *eos, double eta)
     }
     const size_t k = (size_t)t;
     const double u = t - (double)k;
+    const double eta0 = eos->eta_min + (double)k * eos->deta;
     const double y0 = eos->e_s[k], y1 = eos->e_s[k + 1];
-    const double m0 = eos->m_s[k], m1 = eos->m_s[k + 1];
+    const double m0 = isentrope_slope(eos, eta0, y0) * eos->deta;
+    const double m1 = isentrope_slope(eos, eta0 + eos->deta, y1) * eos->deta;
     const double v = 1.0 - u;
     return v * v * ((1.0 + 2.0 * u) * y0 + u * m0) + u * u * ((3.0 - 2.0 * u) * y1 - v * m1);
 }
@@ -218,8 +216,7 @@ hs_status hs_eos_init(hs_eos *eos, hs_error *err)
 void hs_eos_free(hs_eos *eos)
 {
     free(eos->e_s);
-    free(eos->m_s);
-    eos->e_s = eos->m_s = NULL;
+    eos->e_s = NULL;
 }
 
 /* ---- Mie-Grueneisen ------------------------------------------------------ */
