@@ -22,6 +22,9 @@ typedef struct {
     size_t n_table;
     double eta_min, eta_max, deta;
     double *e_s;
+    /* Hermite slopes at each interval's left and right node, (S) times deta,
+     * evaluated where the interpolation always evaluated them */
+    double *m_left, *m_right;
 } hs_eos;
 
 /* Check parameters and, for Mie-Grueneisen, tabulate the isentrope (GSL

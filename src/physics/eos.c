@@ -114,6 +114,11 @@ static hs_status fill_isentrope(hs_eos *eos, gsl_integration_workspace *w, hs_er
     }
     for (size_t k = 0; k < n; ++k)
         I[k] *= exp(eos->gamma0 * (eos->eta_min + (double)k * eos->deta));
+    for (size_t k = 0; k + 1 < n; ++k) {
+        const double eta0 = eos->eta_min + (double)k * eos->deta;
+        eos->m_left[k] = isentrope_slope(eos, eta0, I[k]) * eos->deta;
+        eos->m_right[k] = isentrope_slope(eos, eta0 + eos->deta, I[k + 1]) * eos->deta;
+    }
     return st;
 }
 
@@ -124,8 +129,10 @@ static hs_status tabulate_isentrope(hs_eos *eos, hs_error *err)
     eos->eta_max = EOS_ETA_MAX_S / fmax(eos->s, 1.0); /* also keeps eta < 1 for s < 1 */
     eos->deta = (eos->eta_max - eos->eta_min) / (double)(eos->n_table - 1);
     eos->e_s = malloc(eos->n_table * sizeof *eos->e_s);
+    eos->m_left = malloc(eos->n_table * sizeof *eos->m_left);
+    eos->m_right = malloc(eos->n_table * sizeof *eos->m_right);
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(EOS_QUAD_LIMIT);
-    if (!eos->e_s || !w) {
+    if (!eos->e_s || !eos->m_left || !eos->m_right || !w) {
         gsl_integration_workspace_free(w);
         hs_eos_free(eos);
         return hs_fail(err, HS_ERUN, "eos mie-gruneisen: out of memory for the isentrope table");
@@ -139,7 +146,8 @@ static hs_status tabulate_isentrope(hs_eos *eos, hs_error *err)
     return st;
 }
 
-/* e_s(eta): cubic Hermite on the table with slopes from (S); outside the
+/* e_s(eta): cubic Hermite on the table with slopes from (S), tabulated at
+ * start-up exactly as they were evaluated per call; outside the
  * table, the tangent line at the end node (finite, C1 at the joint). */
 static double isentrope_energy(const hs_eos *eos, double eta)
 {
@@ -152,10 +160,8 @@ static double isentrope_energy(const hs_eos *eos, double eta)
     }
     const size_t k = (size_t)t;
     const double u = t - (double)k;
-    const double eta0 = eos->eta_min + (double)k * eos->deta;
     const double y0 = eos->e_s[k], y1 = eos->e_s[k + 1];
-    const double m0 = isentrope_slope(eos, eta0, y0) * eos->deta;
-    const double m1 = isentrope_slope(eos, eta0 + eos->deta, y1) * eos->deta;
+    const double m0 = eos->m_left[k], m1 = eos->m_right[k];
     const double v = 1.0 - u;
     return v * v * ((1.0 + 2.0 * u) * y0 + u * m0) + u * u * ((3.0 - 2.0 * u) * y1 - v * m1);
 }
@@ -216,7 +222,9 @@ hs_status hs_eos_init(hs_eos *eos, hs_error *err)
 void hs_eos_free(hs_eos *eos)
 {
     free(eos->e_s);
-    eos->e_s = NULL;
+    free(eos->m_left);
+    free(eos->m_right);
+    eos->e_s = eos->m_left = eos->m_right = NULL;
 }
 
 /* ---- Mie-Grueneisen ------------------------------------------------------ */
