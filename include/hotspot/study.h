@@ -32,6 +32,10 @@ hs_status hs_study_collapse(const hs_config *cfg, int model, double up, double t
                             hs_collapse_run *out, hs_error *err);
 void hs_collapse_run_free(hs_collapse_run *r);
 
+/* The first [region.*] void circle of cfg (a study's pore), or -1; *count
+ * (if given) gets how many there are. */
+long hs_study_pore(const hs_config *cfg, size_t *count);
+
 /* The void area below height y_top (a pore's area, when nothing else is
  * void there). */
 double hs_study_void_below(const hs_solver *s, double y_top);

@@ -58,7 +58,7 @@ hs_status hs_cli_write_micro(const char *stem, const hs_micro *m, const hs_confi
 /* Reduce two run files, compare them and write DIR/compare.json, the
  * figures and DIR/LABEL/ reductions of each; the reduced runs are left in
  * ra and rb for the caller to print and free (on success). */
-int hs_cli_compare(const char *file_a, const char *label_a, const char *file_b,
+hs_status hs_cli_compare(const char *file_a, const char *label_a, const char *file_b,
                    const char *label_b, long snapshot, const hs_reduce_options *o,
                    const char *dir, hs_comparison *c, hs_reduced_run *ra, hs_reduced_run *rb,
                    hs_error *err);

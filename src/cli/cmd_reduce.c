@@ -140,7 +140,7 @@ int hs_cmd_reduce(int argc, char **argv)
     return st == HS_OK ? 0 : hs_cli_fail("reduce", &err);
 }
 
-int hs_cli_compare(const char *file_a, const char *label_a, const char *file_b,
+hs_status hs_cli_compare(const char *file_a, const char *label_a, const char *file_b,
                    const char *label_b, long snapshot, const hs_reduce_options *o,
                    const char *dir, hs_comparison *c, hs_reduced_run *ra, hs_reduced_run *rb,
                    hs_error *err)

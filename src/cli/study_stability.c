@@ -63,11 +63,9 @@ int hs_study_stability_cmd(int argc, char **argv)
     hs_cli_args_free(&args);
     if (st != HS_OK)
         return hs_cli_fail("study stability", &err);
-    const hs_region *pore = NULL;
-    for (size_t r = 0; r < cfg.n_regions; ++r)
-        if (cfg.regions[r].material == HS_MATERIAL_VOID && cfg.regions[r].shape == HS_SHAPE_CIRCLE)
-            pore = &cfg.regions[r];
-    if (!pore || !hs_config_no_pores(&cfg)) {
+    size_t n_pores;
+    const long pore_k = hs_study_pore(&cfg, &n_pores);
+    if (n_pores != 1 || !hs_config_no_pores(&cfg)) {
         hs_fail(&err, HS_EINPUT, "%s: study stability needs one [region.*] void circle and "
                                  "[pores] distribution = none", config);
         return hs_cli_fail("study stability", &err);
@@ -75,7 +73,7 @@ int hs_study_stability_cmd(int argc, char **argv)
     static const double cfls[] = {0.1, 0.2, 0.4, 0.6, 0.8, 1.0, 1.2};
     static const double ups[] = {300.0, 600.0, 1000.0, 2000.0, 3000.0};
     static const char *const models[] = {"none", "hydro", "sgl"};
-    const double cell0 = cfg.mesh.cell, r0 = pore->r;
+    const double cell0 = cfg.mesh.cell, r0 = cfg.regions[pore_k].r;
     const size_t nx0 = (size_t)llround(cfg.slab.width / cell0);
     typedef struct {
         double cfl, up, cell, d;
@@ -106,9 +104,7 @@ int hs_study_stability_cmd(int argc, char **argv)
         hs_config c = cfg;
         c.run.cfl = jb->cfl; /* the sweep goes past the accepted range on purpose */
         c.impact.up = jb->up;
-        for (size_t r = 0; r < c.n_regions; ++r)
-            if (c.regions[r].material == HS_MATERIAL_VOID && c.regions[r].shape == HS_SHAPE_CIRCLE)
-                c.regions[r].r = 0.5 * jb->d;
+        c.regions[pore_k].r = 0.5 * jb->d;
         const hs_variant v = {"", cfg.run.remap, cfg.run.interfaces, jb->model};
         const size_t nx = (size_t)llround((double)nx0 * cell0 / jb->cell);
         st = hs_study_scene(&c, &v, nx, NULL, &jb->run, &err);

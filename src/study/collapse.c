@@ -10,15 +10,6 @@
 #include "hotspot/clock.h"
 #include "hotspot/solver.h"
 
-static const hs_region *find_pore(const hs_config *cfg)
-{
-    for (size_t r = 0; r < cfg->n_regions; ++r)
-        if (cfg->regions[r].material == HS_MATERIAL_VOID &&
-            cfg->regions[r].shape == HS_SHAPE_CIRCLE)
-            return &cfg->regions[r];
-    return NULL;
-}
-
 static int push(hs_collapse_run *r, size_t *cap, double x, double a)
 {
     if (r->n == *cap) {
@@ -59,7 +50,8 @@ hs_status hs_study_collapse(const hs_config *cfg_in, int model, double up, doubl
                             hs_collapse_run *out, hs_error *err)
 {
     *out = (hs_collapse_run){model, up, NAN, NAN, NAN, 0, NULL, NULL, NAN, NAN, false, 0, 0.0};
-    const hs_region *pore = find_pore(cfg_in);
+    const long k = hs_study_pore(cfg_in, NULL);
+    const hs_region *pore = k >= 0 ? &cfg_in->regions[k] : NULL;
     if (!pore)
         return hs_fail(err, HS_EINPUT,
                        "study collapse: the scene needs a [region.*] circle of material = void "

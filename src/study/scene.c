@@ -11,17 +11,28 @@
 #include "hotspot/solver.h"
 #include "hotspot/study.h"
 
-static const hs_region *single_pore(const hs_config *cfg)
+long hs_study_pore(const hs_config *cfg, size_t *count)
 {
-    const hs_region *pore = NULL;
+    long first = -1;
+    size_t n = 0;
     for (size_t r = 0; r < cfg->n_regions; ++r)
         if (cfg->regions[r].material == HS_MATERIAL_VOID &&
             cfg->regions[r].shape == HS_SHAPE_CIRCLE) {
-            if (pore)
-                return NULL;
-            pore = &cfg->regions[r];
+            if (first < 0)
+                first = (long)r;
+            ++n;
         }
-    return hs_config_no_pores(cfg) ? pore : NULL;
+    if (count)
+        *count = n;
+    return first;
+}
+
+/* The pore of a single-pore scene: one void circle and no packed pores. */
+static const hs_region *single_pore(const hs_config *cfg)
+{
+    size_t n;
+    const long k = hs_study_pore(cfg, &n);
+    return n == 1 && hs_config_no_pores(cfg) ? &cfg->regions[k] : NULL;
 }
 
 double hs_study_void_below(const hs_solver *s, double y_top)
