@@ -71,6 +71,7 @@ physics_src = files(
 solver_src = files(
   'src/solver/fields.c',
   'src/solver/init.c',
+  'src/solver/quiescent.c',
   'src/solver/boundary.c',
   'src/solver/thermo.c',
   'src/solver/viscosity.c',

@@ -12,6 +12,9 @@ typedef enum { HS_BC_PERIODIC, HS_BC_WALL, HS_BC_TRANSMISSIVE, HS_BC_VOID } hs_b
 typedef enum { HS_MATERIAL_HNS, HS_MATERIAL_IDEAL_GAS, HS_MATERIAL_VOID } hs_material_name;
 typedef enum { HS_STRENGTH_NONE, HS_STRENGTH_HYDRO, HS_STRENGTH_SGL } hs_strength_name;
 typedef enum { HS_REMAP_VANLEER, HS_REMAP_DONOR } hs_remap_order;
+/* The still material ahead of the shock: skipped (a window of the mesh is
+ * stepped) or computed like the rest. */
+typedef enum { HS_QUIESCENT_SKIP, HS_QUIESCENT_COMPUTE } hs_quiescent_mode;
 typedef enum { HS_INTERFACE_PLIC, HS_INTERFACE_NONE } hs_interface_method;
 typedef enum { HS_SHAPE_RECTANGLE, HS_SHAPE_CIRCLE } hs_shape;
 
@@ -69,6 +72,7 @@ typedef struct {
         double hourglass;     /* Flanagan-Belytschko viscous hourglass coefficient */
         int remap;            /* hs_remap_order */
         int interfaces;       /* hs_interface_method */
+        int quiescent;        /* hs_quiescent_mode */
     } run;
     size_t n_regions;
     hs_region regions[HS_MAX_REGIONS];

@@ -24,7 +24,8 @@ typedef struct {
     long steps;
     double t, arrival; /* s; arrival NaN when the run ended at a time */
     size_t snapshots, nx, ny;
-    double mass_drift, energy_drift, wall_s, grind_ns;
+    double mass_drift, energy_drift, wall_s, grind_ns; /* grind: per stepped cell */
+    double stepped; /* share of the cells x steps stepped (the rest was still material) */
     bool failed; /* a guard stopped the run (err says where) */
 } hs_run_result;
 

@@ -20,6 +20,7 @@ typedef struct {
     int remap;      /* hs_remap_order */
     int interfaces; /* hs_interface_method */
     int strength;   /* hs_strength_name */
+    int quiescent;  /* hs_quiescent_mode */
     double up;      /* piston velocity: lab velocity = solver velocity + up */
 } hs_solver_params;
 
@@ -35,7 +36,17 @@ typedef struct {
     double node_mass_min; /* nodes lighter than this are void: they carry no force */
     double rho_min;       /* no material below this density: it cavitates (pdv.c) */
     double plastic_work;  /* plastic work done so far, J per m of depth (stress.c) */
+    /* The window (quiescent.c): the stages step rows [0, rows) only; above
+     * them the material is still the initial state (quiet_*, [ny][nx]
+     * without ghosts) carried rigidly at -up, which is exact until a wave
+     * reaches it. rows = ny: the whole mesh. */
+    long rows;
+    double *quiet_rho, *quiet_vf, *quiet_e;
+    double cell_steps; /* cells stepped, summed over the steps */
 } hs_solver;
+
+/* Is the solver stepping a window below still material? */
+static inline bool hs_windowed(const hs_solver *s) { return s->rows < (long)s->f.mesh.ny; }
 
 /* The initial state: material at (rho0, T0) moving at -up, the given void
  * fraction (or none), then the [region.*] states in file order. */
@@ -62,6 +73,19 @@ void hs_stress(hs_solver *s);
 void hs_remap(hs_solver *s);
 void hs_tallies(hs_solver *s);
 hs_status hs_guard(const hs_solver *s, hs_error *err);
+
+/* The quiescent material ahead of every wave (quiescent.c): set up the
+ * window at the start (whole mesh unless [run] quiescent = skip applies),
+ * fill the top ghosts with the still material at the current time, grow the
+ * window after a step when a wave comes near its top, and the state of any
+ * cell (i, j) at or above the window's top at the current time. */
+hs_status hs_quiescent_init(hs_solver *s, hs_error *err);
+void hs_quiescent_ghosts(hs_solver *s);
+void hs_quiescent_advance(hs_solver *s);
+void hs_quiescent_cell(const hs_solver *s, long i, long j, double *rho, double *vf, double *e);
+/* Material volume fraction of any cell of the mesh, inside the window or
+ * above it. */
+double hs_solver_vf(const hs_solver *s, long i, long j);
 
 /* Diagnostics. */
 typedef struct {

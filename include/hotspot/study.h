@@ -59,7 +59,8 @@ typedef struct {
     size_t nx, ny;
     double cell;
     long steps;
-    double wall_s, grind_ns;
+    double wall_s, grind_ns; /* grind: per stepped cell */
+    double cell_steps;       /* cells stepped, summed over the steps */
     bool ok;            /* false: a guard stopped it (message kept) */
     char failure[256];
     double t_end, potency, excess_potency, bulk_T;

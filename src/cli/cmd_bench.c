@@ -42,7 +42,7 @@ static void usage(FILE *out)
                  "usage: hotspot bench solver [-s STEPS]\n"
                  "  Grind time (ns per cell per step) of the hydrocode on a pore-free\n"
                  "  1000 x 1000 piston problem and on the default slab, strength none, hydro\n"
-                 "  and sgl, 1 and 2 threads.\n");
+                 "  and sgl, 1 and 2 threads, every cell stepped ([run] quiescent = compute).\n");
 }
 
 /* Grind time of `steps` steps after 3 warm-up steps. */
@@ -109,6 +109,8 @@ static int bench_solver(int argc, char **argv)
         for (int model = HS_STRENGTH_NONE; model <= HS_STRENGTH_SGL; ++model) {
             hs_config cfg = *cases[c].cfg;
             cfg.run.strength = model;
+            /* every cell stepped: the grind of the solver itself */
+            cfg.run.quiescent = HS_QUIESCENT_COMPUTE;
             const double g1 = grind(&cfg, cases[c].mesh, cases[c].vf, 1, steps, &err);
             const double g2 = grind(&cfg, cases[c].mesh, cases[c].vf, 2, steps, &err);
             if (isnan(g1) || isnan(g2)) {

@@ -80,7 +80,9 @@ int hs_cmd_run(int argc, char **argv)
     if (!isnan(r.arrival))
         printf("  shock reached the free surface at %.6g ns\n", r.arrival * 1e9);
     printf("  mass drift %.2e, total energy drift %.2e\n", r.mass_drift, r.energy_drift);
-    printf("  wall time %.2f s, %.1f ns per cell per step\n", r.wall_s, r.grind_ns);
+    printf("  wall time %.2f s, %.1f ns per stepped cell per step, %.1f%% of the cells x steps "
+           "stepped\n",
+           r.wall_s, r.grind_ns, 100.0 * r.stepped);
     if (r.failed) {
         fprintf(stderr, "hotspot run: %s (last good snapshot kept in %s.h5)\n", err.msg, stem);
         return 1;

@@ -139,9 +139,11 @@ int hs_cmd_slab(int argc, char **argv)
             return runs[k].failed ? 1 : hs_cli_fail("slab", &err);
         }
         printf("stage %d/4 %-5s run: %s, %ld steps, shock at the free surface at %.4g ns, energy "
-               "drift %.2e, mass %.1e (%.1f s, %.0f ns per cell per step)\n",
+               "drift %.2e, mass %.1e (%.1f s, %.0f ns per stepped cell per step, %.0f%% of "
+               "cells x steps stepped)\n",
                2 + k, names[k], files[k], runs[k].steps, 1e9 * runs[k].arrival,
-               runs[k].energy_drift, runs[k].mass_drift, runs[k].wall_s, runs[k].grind_ns);
+               runs[k].energy_drift, runs[k].mass_drift, runs[k].wall_s, runs[k].grind_ns,
+               100.0 * runs[k].stepped);
         fflush(stdout);
     }
     hs_micro_free(&m);

@@ -169,7 +169,7 @@ int hs_study_convergence_cmd(int argc, char **argv)
                 break;
             printf("%-15s %6zu %9.3f %7ld %13.4g %9.2f %6.0f ns %12.5g %7.2f ps %12.2e%s\n",
                    r->variant.name, r->nx, 1e9 * r->cell, r->steps,
-                   (double)r->steps * (double)(r->nx * r->ny), r->wall_s, r->grind_ns,
+                   r->cell_steps, r->wall_s, r->grind_ns,
                    1e12 * r->potency, 1e12 * r->collapse_time, r->energy_drift,
                    r->ok ? "" : "  (stopped by a guard)");
             fflush(stdout);
@@ -218,7 +218,7 @@ int hs_study_convergence_cmd(int argc, char **argv)
                     const size_t k = v * n_ladder + a;
                     fprintf(csv, "%s,%zu,%zu,%.9g,%ld,%.6g,%.4f,%.2f,%.9g,%.6g,%.6g,%.9g,%.6g,%.3g,%d\n",
                             r->variant.name, r->nx, r->ny, r->cell, r->steps,
-                            (double)r->steps * (double)(r->nx * r->ny), r->wall_s, r->grind_ns,
+                            r->cell_steps, r->wall_s, r->grind_ns,
                             r->potency, e_pot[k], e_w1[k], r->collapse_time, e_col[k],
                             r->energy_drift, r->ok ? 1 : 0);
                 }

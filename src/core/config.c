@@ -33,6 +33,8 @@ static const hs_choice strength_choices[] = {{"none", HS_STRENGTH_NONE},
                                              {NULL, 0}};
 static const hs_choice remap_choices[] = {
     {"vanleer", HS_REMAP_VANLEER}, {"donor", HS_REMAP_DONOR}, {NULL, 0}};
+static const hs_choice quiescent_choices[] = {
+    {"skip", HS_QUIESCENT_SKIP}, {"compute", HS_QUIESCENT_COMPUTE}, {NULL, 0}};
 static const hs_choice interface_choices[] = {
     {"plic", HS_INTERFACE_PLIC}, {"none", HS_INTERFACE_NONE}, {NULL, 0}};
 
@@ -114,6 +116,10 @@ static const hs_key config_keys[] = {
      OFF(run.remap), "remap order: vanleer (second) or donor (first)"},
     {"run", "interfaces", HS_KEY_CHOICE, HS_DIM_NONE, "plic", NAN, NAN, 0, interface_choices,
      OFF(run.interfaces), "material-void interfaces: Youngs PLIC or none (diffuse)"},
+    {"run", "quiescent", HS_KEY_CHOICE, HS_DIM_NONE, "skip", NAN, NAN, 0, quiescent_choices,
+     OFF(run.quiescent),
+     "the still material ahead of the shock: skip (step only the rows a wave has reached) or "
+     "compute"},
 };
 
 #define ROFF(field) offsetof(hs_region, field)

@@ -175,7 +175,8 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
     r->mass_drift = b1.mass / b0.mass - 1.0;
     r->energy_drift = (b1.kinetic + b1.internal) / (b0.kinetic + b0.internal) - 1.0;
     r->wall_s = hs_now() - wall0;
-    r->grind_ns = s.step ? 1e9 * r->wall_s / ((double)s.step * (double)cells) : 0.0;
+    r->grind_ns = s.step ? 1e9 * r->wall_s / s.cell_steps : 0.0;
+    r->stepped = s.step ? s.cell_steps / ((double)s.step * (double)cells) : 1.0;
     r->failed = run_status != HS_OK;
     free(hist.rows);
     free(buffer);

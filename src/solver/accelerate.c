@@ -23,7 +23,7 @@
 static void hourglass_forces(hs_solver *s)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double dx = f->mesh.dx, kappa = s->par.hourglass, shear = 4.0 / 3.0 * s->str.G0;
     const bool periodic_x = s->par.bc_x == HS_BC_PERIODIC;
     const bool periodic_y = s->par.bc_bottom == HS_BC_PERIODIC;
@@ -50,7 +50,7 @@ static void hourglass_forces(hs_solver *s)
 void hs_accelerate(hs_solver *s)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double dx = f->mesh.dx, V = dx * dx, dt = s->dt;
     const double *restrict rho = f->rho, *restrict phi = f->vf_1;
     const double *restrict p = f->p, *restrict q = f->q;
@@ -103,7 +103,7 @@ static inline bool light(const hs_fields *f, double min, long i, long j)
 void hs_void_velocities(hs_solver *s, double *u, double *v)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double min = s->node_mass_min;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j <= ny; ++j)

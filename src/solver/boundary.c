@@ -2,7 +2,8 @@
  * transmissive; bottom wall (the piston face), periodic or transmissive; top
  * void (void flows in behind the free surface), periodic, transmissive or
  * wall. Walls reflect: cells mirror (odd fields change sign), the normal
- * velocity vanishes on the wall nodes. */
+ * velocity vanishes on the wall nodes. While the solver steps a window of
+ * the rows (quiescent.c), the top ghosts are the still material above it. */
 #include "hotspot/solver.h"
 
 /* Fill the x ghosts of one cell array for rows j0..j1 (x has no void
@@ -35,7 +36,7 @@ static void cells_x(const hs_solver *s, double *a, int odd, long j0, long j1)
 static void cells_y(const hs_solver *s, double *a, int odd, double void_value)
 {
     const hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double sign = odd ? -1.0 : 1.0;
     for (long i = -HS_GHOST; i < nx + HS_GHOST; ++i)
         for (long k = 1; k <= HS_GHOST; ++k) {
@@ -59,7 +60,10 @@ static void cells_y(const hs_solver *s, double *a, int odd, double void_value)
                 *hi = sign * a[hs_c(f, i, ny - k)];
                 break;
             case HS_BC_VOID:
-                *hi = void_value;
+                /* a window of the mesh: the ghosts hold the quiescent
+                 * material above it (hs_quiescent_ghosts) */
+                if (!hs_windowed(s))
+                    *hi = void_value;
                 break;
             default:
                 *hi = a[hs_c(f, i, ny - 1)];
@@ -72,7 +76,7 @@ static void cells_y(const hs_solver *s, double *a, int odd, double void_value)
  * the array is a volume (its void ghost value is the cell volume). */
 void hs_halo_cells(hs_solver *s, double *const *arrays, const int *odd, size_t n)
 {
-    const long ny = (long)s->f.mesh.ny;
+    const long ny = s->rows;
     const double V = s->f.mesh.dx * s->f.mesh.dx;
     for (size_t q = 0; q < n; ++q) {
         const double void_value = (odd[q] & 4) ? V : 0.0;
@@ -84,7 +88,7 @@ void hs_halo_cells(hs_solver *s, double *const *arrays, const int *odd, size_t n
 void hs_halo_nodes(hs_solver *s, double *u, double *v)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     for (long j = 0; j <= ny; ++j) {
         switch (s->par.bc_x) {
         case HS_BC_PERIODIC:
@@ -156,6 +160,15 @@ void hs_halo_nodes(hs_solver *s, double *u, double *v)
             }
             break;
         default:
+            if (hs_windowed(s)) {
+                /* the window's top and the quiescent material above it
+                 * move with the piston frame's inflow */
+                for (long k = 0; k <= HS_GHOST; ++k) {
+                    u[hs_n(f, i, ny + k)] = 0.0;
+                    v[hs_n(f, i, ny + k)] = -s->par.up;
+                }
+                break;
+            }
             for (long k = 1; k <= HS_GHOST; ++k) {
                 u[hs_n(f, i, ny + k)] = u[hs_n(f, i, ny)];
                 v[hs_n(f, i, ny + k)] = v[hs_n(f, i, ny)];

@@ -9,7 +9,10 @@
 #include "hotspot/solver.h"
 
 /* Rows are summed in parallel into per-row partial sums, which are then
- * added in row order: the result does not depend on the thread count. */
+ * added in row order: the result does not depend on the thread count.
+ * Above a window (quiescent.c) the still material counts cell by cell,
+ * moving at -up; the window's top nodes take only their lower cells' share
+ * of mass. */
 hs_budget hs_solver_budget(const hs_solver *s)
 {
     const hs_fields *f = &s->f;
@@ -22,20 +25,40 @@ hs_budget hs_solver_budget(const hs_solver *s)
     hs_budget b = {0, 0, 0, 0, 0};
     if (!part)
         return (hs_budget){NAN, NAN, NAN, NAN, NAN};
+    const bool window = hs_windowed(s);
+    const long top = s->rows;
+    const double up = s->par.up;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < rows; ++j) {
         double mass = 0.0, internal = 0.0, kinetic = 0.0, px = 0.0, py = 0.0;
-        if (j < ny)
+        if (j < top)
             for (long i = 0; i < nx; ++i) {
                 const size_t k = hs_c(f, i, j);
                 mass += f->rho[k] * V;
                 internal += f->rho[k] * V * f->e[k];
             }
-        if (j <= nj)
+        else if (j < ny)
+            for (long i = 0; i < nx; ++i) {
+                double rho, vf, e;
+                hs_quiescent_cell(s, i, j, &rho, &vf, &e);
+                mass += rho * V;
+                internal += rho * V * e;
+                kinetic += 0.5 * rho * V * up * up;
+                py -= rho * V * up;
+            }
+        if (j <= nj && (j < top || !window))
             for (long i = 0; i <= ni; ++i) {
                 const double m = 0.25 * V *
                                  (f->rho[hs_c(f, i - 1, j - 1)] + f->rho[hs_c(f, i, j - 1)] +
                                   f->rho[hs_c(f, i - 1, j)] + f->rho[hs_c(f, i, j)]);
+                const size_t n = hs_n(f, i, j);
+                kinetic += 0.5 * m * (f->u_0[n] * f->u_0[n] + f->v_0[n] * f->v_0[n]);
+                px += m * f->u_0[n];
+                py += m * f->v_0[n];
+            }
+        else if (j == top)
+            for (long i = 0; i <= ni; ++i) {
+                const double m = 0.25 * V * (f->rho[hs_c(f, i - 1, j - 1)] + f->rho[hs_c(f, i, j - 1)]);
                 const size_t n = hs_n(f, i, j);
                 kinetic += 0.5 * m * (f->u_0[n] * f->u_0[n] + f->v_0[n] * f->v_0[n]);
                 px += m * f->u_0[n];
@@ -78,7 +101,8 @@ double hs_shock_front(const hs_solver *s)
     for (long i = 0; i < nx; ++i)
         top[i] = -1;
     long left = nx;
-    for (long j = ny - 1; j >= 0 && left > 0; --j)
+    /* nothing above a window moves (quiescent.c) */
+    for (long j = s->rows - 1; j >= 0 && left > 0; --j)
         for (long i = 0; i < nx; ++i)
             if (top[i] < 0 && f->vf[hs_c(f, i, j)] > 0.5 && cell_v_lab(s, i, j) >= half) {
                 top[i] = j;
@@ -90,7 +114,7 @@ double hs_shock_front(const hs_solver *s)
         if (top[i] < 0)
             continue;
         double y = ((double)top[i] + 0.5) * dx;
-        if (top[i] + 1 < ny && f->vf[hs_c(f, i, top[i] + 1)] > 0.5) {
+        if (top[i] + 1 < ny && hs_solver_vf(s, i, top[i] + 1) > 0.5) {
             const double a = cell_v_lab(s, i, top[i]), b = cell_v_lab(s, i, top[i] + 1);
             if (a > b)
                 y += dx * (a - half) / (a - b);
@@ -114,7 +138,7 @@ double hs_free_surface(const hs_solver *s)
     long found = 0;
     for (long j = ny - 1; j >= 0 && found < nx; --j)
         for (long i = 0; i < nx; ++i)
-            if (!done[i] && f->vf[hs_c(f, i, j)] > 0.5) {
+            if (!done[i] && hs_solver_vf(s, i, j) > 0.5) {
                 done[i] = 1;
                 sum += ((double)j + 1.0) * dx;
                 ++found;
@@ -132,12 +156,36 @@ const char *hs_output_name(hs_output_field which)
     return names[which];
 }
 
+/* An output field of the still material above a window: at rest in the
+ * lab frame, untouched (no heat, strain or shock; its peak pressure its
+ * own). */
+static double still_output(const hs_solver *s, hs_output_field which, long i, long j)
+{
+    double rho, phi, e;
+    hs_quiescent_cell(s, i, j, &rho, &phi, &e);
+    const bool material = phi > HS_VF_MIN;
+    const double rho_m = material ? rho / phi : 0.0;
+    const double p = material ? hs_eos_pressure(&s->eos, rho_m, e) : 0.0;
+    switch (which) {
+    case HS_OUT_DENSITY: return rho_m;
+    case HS_OUT_TEMPERATURE: return material ? hs_eos_temperature(&s->eos, rho_m, e) : 0.0;
+    case HS_OUT_PRESSURE: return p;
+    case HS_OUT_VOID_FRACTION: return 1.0 - phi;
+    case HS_OUT_PEAK_PRESSURE: return material ? fmax(0.0, p) : 0.0;
+    default: return 0.0;
+    }
+}
+
 void hs_solver_output(const hs_solver *s, hs_output_field which, double *out)
 {
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
     for (long j = 0; j < ny; ++j)
         for (long i = 0; i < nx; ++i) {
+            if (j >= s->rows) {
+                out[(size_t)j * (size_t)nx + (size_t)i] = still_output(s, which, i, j);
+                continue;
+            }
             const size_t k = hs_c(f, i, j);
             const double phi = f->vf[k];
             const bool material = phi > HS_VF_MIN;

@@ -6,7 +6,7 @@
 void hs_fluxes(hs_solver *s)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double w = 0.25 * s->dt * f->mesh.dx;
     const double *restrict u0 = f->u_0, *restrict u1 = f->u_1;
     const double *restrict v0 = f->v_0, *restrict v1 = f->v_1;

@@ -20,7 +20,7 @@ static hs_status report(const hs_solver *s, long i, long j, const char *field, d
 hs_status hs_guard(const hs_solver *s, hs_error *err)
 {
     const hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     long bad = LONG_MAX;
 #pragma omp parallel for schedule(static) reduction(min : bad)
     for (long j = 0; j < ny; ++j)

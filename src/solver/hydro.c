@@ -1,6 +1,8 @@
 /* The time step, as the algorithm reads (CloverLeaf's hydro loop, Benson
- * 1992): equation of state, viscosity, time step; Lagrangian predictor,
- * acceleration, corrector; tallies; remap back to the fixed mesh; guards. */
+ * 1992): the still material above the stepped window; equation of state,
+ * viscosity, time step; Lagrangian predictor, acceleration, corrector;
+ * tallies; remap back to the fixed mesh; guards; the window grows ahead of
+ * the waves. */
 #include <math.h>
 
 #include "hotspot/solver.h"
@@ -34,6 +36,7 @@ static void reset(hs_solver *s)
 hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
 {
     hs_fields *f = &s->f;
+    hs_quiescent_ghosts(s);
     hs_thermo(s, f->rho, f->vf, f->e);
     halo(s, f->p, f->c, NULL);
     hs_viscosity(s);
@@ -65,5 +68,9 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
     s->t += s->dt;
     s->dt_prev = s->dt;
     s->step += 1;
-    return hs_guard(s, err);
+    s->cell_steps += (double)s->rows * (double)f->mesh.nx;
+    const hs_status st = hs_guard(s, err);
+    if (st == HS_OK)
+        hs_quiescent_advance(s);
+    return st;
 }

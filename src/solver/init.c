@@ -4,6 +4,7 @@
  * in file order. Region velocities are lab-frame; circles deposit their
  * exact area fractions so pores start sharp. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "hotspot/circle_area.h"
@@ -110,11 +111,12 @@ hs_status hs_solver_init(hs_solver *s, const hs_config *cfg, const hs_mesh *mesh
     s->par = (hs_solver_params){cfg->slab.bc_x,   cfg->slab.bc_bottom, cfg->slab.bc_top,
                                 cfg->run.cfl,     cfg->run.q_quad,     cfg->run.q_lin, cfg->run.hourglass,
                                 cfg->run.remap,   cfg->run.interfaces, cfg->run.strength,
-                                cfg->impact.up};
+                                cfg->run.quiescent, cfg->impact.up};
     const hs_material_config *mc = &cfg->material;
     s->str = (hs_strength){cfg->run.strength, mc->G0, mc->Y_A, mc->T_m0, s->eos.gamma0,
                            s->eos.rho0, mc->C1, mc->C2, mc->Y_P, mc->U_K};
     s->x_first = true;
+    s->rows = (long)mesh->ny;
     s->node_mass_min = 1e-3 * 0.25 * s->eos.rho0 * mesh->dx * mesh->dx;
     s->rho_min = s->eos.kind == HS_EOS_MIE_GRUNEISEN ? s->eos.rho0 / (1.0 - s->eos.eta_min) : 0.0;
     hs_fields *f = &s->f;
@@ -145,11 +147,17 @@ hs_status hs_solver_init(hs_solver *s, const hs_config *cfg, const hs_mesh *mesh
     static const int even[] = {0, 0, 0};
     hs_halo_cells(s, state, even, 3);
     hs_halo_nodes(s, f->u_0, f->v_0);
-    return HS_OK;
+    if ((st = hs_quiescent_init(s, err)) != HS_OK)
+        hs_solver_free(s);
+    return st;
 }
 
 void hs_solver_free(hs_solver *s)
 {
+    free(s->quiet_rho);
+    free(s->quiet_vf);
+    free(s->quiet_e);
+    s->quiet_rho = s->quiet_vf = s->quiet_e = NULL;
     hs_fields_free(&s->f);
     hs_eos_free(&s->eos);
 }

@@ -26,7 +26,7 @@
 void hs_pdv(hs_solver *s, bool predict)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double dx = f->mesh.dx, V = dx * dx, dt = s->dt;
     const double *restrict u = f->u_0, *restrict v = f->v_0;
 #pragma omp parallel for schedule(static)

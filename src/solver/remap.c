@@ -16,7 +16,7 @@ static void halo_after_cells(hs_solver *s)
 static void sweep(hs_solver *s, int dir, bool first)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const hs_sweep w = {dir,
                         dir == 0 ? nx : ny,
                         dir == 0 ? ny : nx,

@@ -54,5 +54,7 @@ static inline void sweep_ab(const hs_sweep *w, long o, long in, long *a, long *b
 
 void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first);
 void hs_sweep_momentum(hs_solver *s, const hs_sweep *w);
+/* The window's top face in a y sweep (quiescent.c). */
+void hs_quiescent_inflow(hs_solver *s, const hs_sweep *w);
 
 #endif

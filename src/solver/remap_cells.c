@@ -182,6 +182,8 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
     if (s->par.interfaces == HS_INTERFACE_PLIC)
         interfaces(s, w);
     face_fluxes(s, w);
+    if (w->dir == 1 && hs_windowed(s))
+        hs_quiescent_inflow(s, w);
     const sweep_box box6 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
     for (long o = box6.o0; o <= box6.o1; ++o)

@@ -17,7 +17,7 @@ void hs_stress(hs_solver *s)
     if (s->par.strength == HS_STRENGTH_NONE)
         return;
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double h = 0.5 / f->mesh.dx, dt = s->dt, V = f->mesh.dx * f->mesh.dx;
     const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
     const double *restrict u1 = f->u_1, *restrict v1 = f->v_1;

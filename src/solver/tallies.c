@@ -9,7 +9,7 @@
 void hs_tallies(hs_solver *s)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double up = s->par.up;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < ny; ++j)

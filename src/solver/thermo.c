@@ -11,7 +11,7 @@ void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict 
                const double *restrict e)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     double *restrict p = f->p, *restrict c = f->c;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < ny; ++j)

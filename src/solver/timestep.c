@@ -8,7 +8,7 @@
 double hs_timestep(const hs_solver *s)
 {
     const hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double dx = f->mesh.dx;
     /* the longitudinal modulus K + 4G/3 with strength */
     const double shear = s->par.strength == HS_STRENGTH_NONE ? 0.0 : 4.0 / 3.0 * s->str.G0;

@@ -36,7 +36,7 @@ static inline double limiter(double left, double centre, double right)
 void hs_viscosity(hs_solver *s)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = (long)f->mesh.ny;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
     const double dx = f->mesh.dx, dt = s->dt_prev;
     const double *restrict u = f->u_0, *restrict v = f->v_0;
     double *restrict q = f->q;

@@ -42,7 +42,7 @@ double hs_study_void_below(const hs_solver *s, double y_top)
     double area = 0.0;
     for (long j = 0; j < (long)f->mesh.ny && ((double)j + 0.5) * dx < y_top; ++j)
         for (long i = 0; i < (long)f->mesh.nx; ++i)
-            area += (1.0 - f->vf[hs_c(f, i, j)]) * dx * dx;
+            area += (1.0 - hs_solver_vf(s, i, j)) * dx * dx;
     return area;
 }
 
@@ -144,7 +144,8 @@ hs_status hs_study_scene(const hs_config *cfg_in, const hs_variant *v, size_t nx
     out->wall_s = hs_now() - t0;
     out->steps = s.step;
     out->t_end = s.t;
-    out->grind_ns = s.step ? 1e9 * out->wall_s / ((double)s.step * (double)hs_mesh_cells(&m)) : 0;
+    out->grind_ns = s.step ? 1e9 * out->wall_s / s.cell_steps : 0;
+    out->cell_steps = s.cell_steps;
     const hs_budget b1 = hs_solver_budget(&s);
     out->energy_drift = (b1.kinetic + b1.internal) / (b0.kinetic + b0.internal) - 1.0;
     if (out->ok)
