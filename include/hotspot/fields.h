@@ -17,6 +17,9 @@ enum { HS_GHOST = 2 };
 /* Below this material fraction a cell is void for the thermodynamics (its
  * mass is kept). */
 #define HS_VF_MIN 1e-6
+/* A cell with less than this void fraction holds no void (pdv.c: void
+ * closure; thermo.c: no tension next to void). */
+#define HS_VF_FULL 1e-12
 
 typedef struct {
     hs_mesh mesh;
@@ -35,6 +38,8 @@ typedef struct {
     double *p_peak;  /* peak pressure seen by the material (Pa) */
     double *shocked; /* mass-weighted shocked flag in [0, 1] */
     double *hg_u, *hg_v; /* hourglass force amplitude per cell (N/m), accelerate.c */
+    double *closure, *near_mass; /* void-closure heat (J/m) and the material mass around
+                                    each cell (kg/m), pdv.c */
     /* after the Lagrangian step */
     double *rho_1, *vf_1, *e_1, *vol_1; /* vol_1: Lagrangian cell volume */
     /* remap scratch */

@@ -14,7 +14,8 @@ static size_t slots(hs_fields *f, field_slot *out)
     double **cells[] = {&f->rho,       &f->vf,        &f->e,        &f->p,
                         &f->q,         &f->c,         &f->sxx,      &f->syy,
                         &f->sxy,       &f->eps_p,     &f->heat_visc, &f->heat_plastic,
-                        &f->p_peak,    &f->shocked, &f->hg_u, &f->hg_v,   &f->rho_1,    &f->vf_1,
+                        &f->p_peak,    &f->shocked, &f->hg_u, &f->hg_v,   &f->closure, &f->near_mass,
+                        &f->rho_1,    &f->vf_1,
                         &f->e_1,       &f->vol_1,     &f->pre_vol,  &f->post_vol,
                         &f->pre_mass,  &f->post_mass, &f->heat,  &f->normal_x,
                         &f->normal_y,  &f->alpha};

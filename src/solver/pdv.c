@@ -18,14 +18,89 @@
  * isentropic work (q, void closure) is tallied as viscous (shock and jet)
  * heating. No material is stretched below rho_min (the lowest density the
  * EOS is tabulated for, rho0 / 1.5 for HNS): past it the cell cavitates,
- * void opens, and a pure cell becomes a mixed one. */
+ * void opens, and a pure cell becomes a mixed one.
+ *
+ * The heat of closing void (the work beyond the material's own p dV_m) is
+ * shared, in the corrector, among the material of the 3 x 3 cells around
+ * the closing cell in proportion to their mass. Kept in the closing cell
+ * alone it heats a sliver of material (phi of a few per cent) by the
+ * sliver's own pressure times the cell's compression, so the hotter the
+ * sliver the faster it heats: at 0.5 nm cells the last remnant of a
+ * collapsed 0.1 um pore ran away to 1.3e5 K and 380 GPa and stopped the run
+ * on the time step. The work is that of the closing void's neighbourhood
+ * (the jet and the pore wall), and energy is conserved either way. */
 #include <math.h>
 
 #include "hotspot/solver.h"
 
+/* A neighbour column across x, wrapped when x is periodic; -1 outside. */
+static inline long near_column(long i, long nx, bool periodic)
+{
+    if (i >= 0 && i < nx)
+        return i;
+    if (!periodic)
+        return -1;
+    return i < 0 ? i + nx : i - nx;
+}
+
+/* The material mass of the 3 x 3 cells around each cell (time level 0: the
+ * Lagrangian step keeps mass). */
+static void near_mass(hs_solver *s)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
+    const double V = f->mesh.dx * f->mesh.dx;
+    const bool periodic = s->par.bc_x == HS_BC_PERIODIC;
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < ny; ++j)
+        for (long i = 0; i < nx; ++i) {
+            double sum = 0.0;
+            for (long jj = j - 1; jj <= j + 1; ++jj)
+                for (long di = -1; di <= 1; ++di) {
+                    const long ii = near_column(i + di, nx, periodic);
+                    if (jj < 0 || jj >= ny || ii < 0)
+                        continue;
+                    const size_t k = hs_c(f, ii, jj);
+                    if (f->vf[k] > HS_VF_MIN)
+                        sum += f->rho[k] * V;
+                }
+            f->near_mass[hs_c(f, i, j)] = sum;
+        }
+}
+
+/* Each material cell gathers its mass share of the closure heat of the
+ * 3 x 3 cells around it (no races), as energy and as viscous heat. */
+static void share_closure_heat(hs_solver *s)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
+    const bool periodic = s->par.bc_x == HS_BC_PERIODIC;
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < ny; ++j)
+        for (long i = 0; i < nx; ++i) {
+            const size_t k = hs_c(f, i, j);
+            if (f->vf[k] <= HS_VF_MIN)
+                continue;
+            double per_mass = 0.0;
+            for (long jj = j - 1; jj <= j + 1; ++jj)
+                for (long di = -1; di <= 1; ++di) {
+                    const long ii = near_column(i + di, nx, periodic);
+                    if (jj < 0 || jj >= ny || ii < 0)
+                        continue;
+                    const size_t n = hs_c(f, ii, jj);
+                    if (f->closure[n] != 0.0)
+                        per_mass += f->closure[n] / f->near_mass[n];
+                }
+            f->e_1[k] += per_mass;
+            f->heat_visc[k] += per_mass;
+        }
+}
+
 void hs_pdv(hs_solver *s, bool predict)
 {
     hs_fields *f = &s->f;
+    if (!predict)
+        near_mass(s);
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double dx = f->mesh.dx, V = dx * dx, dt = s->dt;
     const double *restrict u = f->u_0, *restrict v = f->v_0;
@@ -46,10 +121,12 @@ void hs_pdv(hs_solver *s, bool predict)
             }
             const double m = f->rho[k] * V, phi = f->vf[k];
             double Vm = phi * V, e1 = f->e[k];
+            if (!predict)
+                f->closure[k] = 0.0;
             if (phi > HS_VF_MIN) {
                 const double voids = V - Vm;
                 double dVm = dV, work = (f->p[k] + f->q[k]) * dV;
-                if (voids > 1e-12 * V) {
+                if (voids > HS_VF_FULL * V) {
                     if (dV < 0.0) {
                         /* void closes first; the work matches the forces */
                         dVm = fmin(0.0, dV + voids);
@@ -74,9 +151,16 @@ void hs_pdv(hs_solver *s, bool predict)
                     dVm = fmax(0.0, m / s->rho_min - Vm);
                     work = f->p[k] * dVm;
                 }
-                e1 -= work / m;
-                if (!predict)
-                    f->heat_visc[k] += (f->p[k] * dVm - work) / m;
+                const bool closing = dV < 0.0 && voids > HS_VF_FULL * V;
+                if (!predict && closing) {
+                    /* the closure heat goes to the neighbourhood */
+                    e1 -= f->p[k] * dVm / m;
+                    f->closure[k] = f->p[k] * dVm - work;
+                } else {
+                    e1 -= work / m;
+                    if (!predict)
+                        f->heat_visc[k] += (f->p[k] * dVm - work) / m;
+                }
                 Vm += dVm;
             }
             const double vol = V + dV;
@@ -85,4 +169,6 @@ void hs_pdv(hs_solver *s, bool predict)
             f->vf_1[k] = Vm / vol;
             f->e_1[k] = e1;
         }
+    if (!predict)
+        share_closure_heat(s);
 }

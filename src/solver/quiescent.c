@@ -108,6 +108,8 @@ static void set_still(hs_solver *s, size_t k, double rho, double vf, double e)
         double c2;
         hs_eos_state(&s->eos, rho / vf, e, &p, &c2);
         c = sqrt(fmax(c2, 0.0));
+        if (vf < 1.0 - HS_VF_FULL)
+            p = fmax(p, 0.0); /* as hs_thermo */
     }
     f->rho[k] = f->rho_1[k] = rho;
     f->vf[k] = f->vf_1[k] = vf;

@@ -2,7 +2,14 @@
  * the material density of a mixed cell is m / (phi V) = rho / phi; pressure
  * and sound speed come from it; cells under HS_VF_MIN are void (p = c = 0).
  * Deep tension can make c^2 negative (a spinodal of the EOS): c is then 0
- * and the time step is set by the flow speed. */
+ * and the time step is set by the flow speed.
+ *
+ * Material that shares its cell with void holds no tension (p >= 0): the
+ * void's surface is free, and a cell that has cavitated has spalled. With
+ * tension there, void opening under it turned the work against the
+ * tension into heat of the sliver left in the cell (heat tally, not
+ * stretching: the material's own volume stays), and in the spall zone
+ * behind a collapsed pore at 0.5 nm cells such slivers ran away to 3e4 K. */
 #include <math.h>
 
 #include "hotspot/solver.h"
@@ -22,6 +29,8 @@ void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict 
                 double c2;
                 hs_eos_state(&s->eos, rho_m, e[k], &p[k], &c2);
                 c[k] = sqrt(fmax(c2, 0.0));
+                if (vf[k] < 1.0 - HS_VF_FULL)
+                    p[k] = fmax(p[k], 0.0);
             } else {
                 p[k] = 0.0;
                 c[k] = 0.0;
