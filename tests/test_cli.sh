@@ -215,6 +215,11 @@ expect 2 "--up" -- "$exe" study collapse -o col_bad --up 0
 "$exe" study convergence -o conv --cells 20,40 --variants vanleer-plic,sgl > conv.out && ok || bad "study convergence ran: $(cat conv.out)"
 for f in conv/convergence.csv conv/orders.csv conv/pareto.png conv/pareto-w1.png; do [ -s "$f" ] && ok || bad "convergence wrote $f"; done
 [ "$(grep -c . conv/convergence.csv)" -eq 5 ] && ok || bad "four runs in convergence.csv"
+# ... and on the shipped small porous slab (a packing voxelized per rung)
+"$exe" study convergence "$src/examples/convergence-slab.ini" -o convslab --cells 20,28 \
+    --variants vanleer-plic > convslab.out && ok || bad "slab convergence ran: $(cat convslab.out)"
+awk -F, 'NR > 1 && $15 != "1" { bad = 1 } END { exit bad }' convslab/convergence.csv && ok ||
+    bad "slab convergence runs all ok"
 expect 2 "--variants vanleer-plic,fast: 'fast' is not one of" -- "$exe" study convergence -o out/cv1 --variants vanleer-plic,fast
 expect 2 "--cells 40,20: expected increasing counts" -- "$exe" study convergence -o out/cv2 --cells 40,20
 expect 2 "needs at least [mesh] resolve" -- "$exe" study convergence -o out/cv3 --cells 8,16
