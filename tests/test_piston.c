@@ -2,7 +2,9 @@
  * 1.0 km/s the measured shock speed (lab frame, fitted to the detected front)
  * is within 0.5% of c0 + s Up, the post-shock pressure and density within
  * 1% and the temperature within 2 K of the EOS's own Hugoniot; mass is
- * conserved and the total energy drifts under 0.5%. */
+ * conserved and the total energy drifts under 0.5%; the viscous heat tally
+ * holds most of the shock's dissipation (the energy above the isentrope
+ * through the initial state), never more. */
 #include <stdlib.h>
 
 #include "solver_scene.h"
@@ -50,12 +52,24 @@ static void piston(double up)
     const double p = out[c];
     hs_solver_output(&s, HS_OUT_TEMPERATURE, out);
     const double T = out[c];
+    hs_solver_output(&s, HS_OUT_HEAT_VISCOUS, out);
+    const double heat = out[c];
     free(out);
+    /* the shock's dissipation: the energy above the isentrope through
+     * (rho0, T0) at the shocked density, cv (T - T0 exp(Gamma0 eta)) */
+    const double eta = 1.0 - s.eos.rho0 / rho;
+    const double dissipated = s.eos.cv * (T - s.eos.T0 * exp(s.eos.gamma0 * eta));
     const hs_budget b1 = hs_solver_budget(&s);
     const double drift = (b1.kinetic + b1.internal) / (b0.kinetic + b0.internal) - 1.0;
     printf("Up = %4.0f m/s: Us %.1f (Hugoniot %.1f), rho %.2f (%.2f), p %.4g (%.4g), T %.2f "
-           "(%.2f), energy drift %.2e\n",
-           up, us, h.us, rho, h.rho, p, h.p, T, h.T, drift);
+           "(%.2f), energy drift %.2e, viscous heat tally %.4g J/kg (dissipated %.4g)\n",
+           up, us, h.us, rho, h.rho, p, h.p, T, h.T, drift, heat, dissipated);
+    /* measured 0.90, 0.85, 0.81 at 0.3, 0.6, 1 km/s (0.86, 0.79, 0.74 without
+     * DeBar's return in the tally): the rest is the PdV work's own
+     * dissipation across the discrete shock, which no tally sees */
+    CHECK(heat <= dissipated && heat > 0.8 * dissipated,
+          "the viscous heat tally holds 80-100%% of the shock's dissipation (%.4g of %.4g J/kg)",
+          heat, dissipated);
     CHECK(fabs(us / h.us - 1.0) < 5e-3, "Us %.1f vs %.1f", us, h.us);
     CHECK(fabs(rho / h.rho - 1.0) < 1e-2, "rho %.2f vs %.2f", rho, h.rho);
     CHECK(fabs(p / h.p - 1.0) < 1e-2, "p %.4g vs %.4g", p, h.p);

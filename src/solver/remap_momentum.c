@@ -10,7 +10,10 @@
  * total energy is conserved and a shock heats as the Hugoniot says. A node
  * that gains kinetic energy (limited fluxes can steepen a profile) takes it
  * from its cells, but never more than half their thermal energy above the
- * 0 K isentrope in one sweep, so cold material stays above absolute zero. */
+ * 0 K isentrope in one sweep, so cold material stays above absolute zero.
+ * What is returned is tallied as viscous heat: with q it is the shock's and
+ * the jet's dissipation (the plastic share of the hot heat would otherwise
+ * leave it out). */
 #include <math.h>
 
 #include "remap.h"
@@ -200,6 +203,8 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
                     add += gain[n] + take[n] * f->heat[k];
                 }
             f->e_1[k] += add;
+            /* the remap's share of shock and jet dissipation */
+            f->heat_visc[k] += add;
         }
 }
 
