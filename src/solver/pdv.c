@@ -99,12 +99,11 @@ static void share_closure_heat(hs_solver *s)
 void hs_pdv(hs_solver *s, bool predict)
 {
     hs_fields *f = &s->f;
-    if (!predict)
-        near_mass(s);
+    int closing_anywhere = 0;
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double dx = f->mesh.dx, V = dx * dx, dt = s->dt;
     const double *restrict u = f->u_0, *restrict v = f->v_0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) reduction(| : closing_anywhere)
     for (long j = 0; j < ny; ++j)
         for (long i = 0; i < nx; ++i) {
             const size_t k = hs_c(f, i, j);
@@ -156,6 +155,7 @@ void hs_pdv(hs_solver *s, bool predict)
                     /* the closure heat goes to the neighbourhood */
                     e1 -= f->p[k] * dVm / m;
                     f->closure[k] = f->p[k] * dVm - work;
+                    closing_anywhere |= f->closure[k] != 0.0;
                 } else {
                     e1 -= work / m;
                     if (!predict)
@@ -169,6 +169,9 @@ void hs_pdv(hs_solver *s, bool predict)
             f->vf_1[k] = Vm / vol;
             f->e_1[k] = e1;
         }
-    if (!predict)
+    /* the two sharing passes only when some void closed this step */
+    if (!predict && closing_anywhere) {
+        near_mass(s);
         share_closure_heat(s);
+    }
 }
