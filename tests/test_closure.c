@@ -34,11 +34,17 @@ static void hottest(const hs_solver *s, double *mixed, double *pure)
 
 int main(void)
 {
-    const char *ov[] = {"slab.width=0.4 um", "slab.height=0.3 um", "mesh.cell=2 nm",
-                        "impact.up=0.75 km/s", "run.strength=sgl",
-                        "region.pore.shape=circle", "region.pore.cx=0.2 um",
-                        "region.pore.cy=0.12 um", "region.pore.r=0.05 um",
-                        "region.pore.material=void", NULL};
+    const char *ov[] = {"slab.width=0.4 um",
+                        "slab.height=0.3 um",
+                        "mesh.cell=2 nm",
+                        "impact.up=0.75 km/s",
+                        "run.strength=sgl",
+                        "region.pore.shape=circle",
+                        "region.pore.cx=0.2 um",
+                        "region.pore.cy=0.12 um",
+                        "region.pore.r=0.05 um",
+                        "region.pore.material=void",
+                        NULL};
     hs_config cfg;
     if (scene_config(&cfg, ov))
         return check_report("closure");

@@ -13,13 +13,13 @@
 #include "solver_scene.h"
 
 typedef struct {
-    double *out;        /* all output fields */
-    double mass_drift;  /* relative */
+    double *out;       /* all output fields */
+    double mass_drift; /* relative */
     double energy_drift;
-    double stepped;     /* cells stepped / (cells x steps) */
-    long rows_mid;      /* window rows half way */
+    double stepped; /* cells stepped / (cells x steps) */
+    long rows_mid;  /* window rows half way */
     long steps;
-    bool top_quiet;     /* the window's top rows never moved off -up by 1e-9 up */
+    bool top_quiet; /* the window's top rows never moved off -up by 1e-9 up */
 } result;
 
 static int run(const char *model, const char *mode, bool pores, double width, double height,
@@ -29,13 +29,27 @@ static int run(const char *model, const char *mode, bool pores, double width, do
     snprintf(w, sizeof w, "slab.width=%g um", width * 1e6);
     snprintf(h, sizeof h, "slab.height=%g um", height * 1e6);
     const char *plain[] = {w, h, "mesh.cell=5 nm", model, mode, NULL};
-    const char *porous[] = {w, h, "mesh.cell=5 nm", model, mode,
-                            "region.a.shape=circle", "region.a.cx=0.05 um", "region.a.cy=0.2 um",
-                            "region.a.r=22 nm", "region.a.material=void",
-                            "region.b.shape=circle", "region.b.cx=0.14 um", "region.b.cy=0.33 um",
-                            "region.b.r=31 nm", "region.b.material=void",
-                            "region.c.shape=circle", "region.c.cx=0.08 um", "region.c.cy=0.47 um",
-                            "region.c.r=12 nm", "region.c.material=void", NULL};
+    const char *porous[] = {w,
+                            h,
+                            "mesh.cell=5 nm",
+                            model,
+                            mode,
+                            "region.a.shape=circle",
+                            "region.a.cx=0.05 um",
+                            "region.a.cy=0.2 um",
+                            "region.a.r=22 nm",
+                            "region.a.material=void",
+                            "region.b.shape=circle",
+                            "region.b.cx=0.14 um",
+                            "region.b.cy=0.33 um",
+                            "region.b.r=31 nm",
+                            "region.b.material=void",
+                            "region.c.shape=circle",
+                            "region.c.cx=0.08 um",
+                            "region.c.cy=0.47 um",
+                            "region.c.r=12 nm",
+                            "region.c.material=void",
+                            NULL};
     hs_config cfg;
     if (scene_config(&cfg, pores ? porous : plain))
         return -1;
@@ -134,8 +148,7 @@ int main(void)
         CHECK(a.steps == b.steps, "%s: the same steps (%ld, %ld)", models[k], a.steps, b.steps);
         CHECK(worst < 1e-9, "%s: skip = compute to rounding without pores (%.3g)", models[k],
               worst);
-        CHECK(a.stepped < 0.8 && b.stepped == 1.0, "%s: work skipped (%.3f)", models[k],
-              a.stepped);
+        CHECK(a.stepped < 0.8 && b.stepped == 1.0, "%s: work skipped (%.3f)", models[k], a.stepped);
         CHECK(a.rows_mid > 0 && a.rows_mid < 200, "%s: a window half way (%ld rows)", models[k],
               a.rows_mid);
         CHECK(a.top_quiet, "%s: no wave reached the window's top", models[k]);

@@ -53,7 +53,10 @@ static long column(const hs_solver *s, long i)
 }
 
 /* Rows the still material has moved down since the start. */
-static double travelled(const hs_solver *s) { return s->par.up * s->t / s->f.mesh.dx; }
+static double travelled(const hs_solver *s)
+{
+    return s->par.up * s->t / s->f.mesh.dx;
+}
 
 /* Initial cell (i, jr) of column i in [0, nx); void above the mesh (the
  * void that flows in behind the free surface). */
