@@ -46,6 +46,14 @@ void hs_cli_args_free(hs_cli_args *a);
 hs_status hs_cli_config(const char *path, char **overrides, int n_overrides, hs_config *cfg,
                         hs_error *err);
 
+/* The common front of the scene commands (slab and the studies), their own
+ * options already taken out: parse [CONFIG.ini] [-o DIR] [section.key=value
+ * ...], print usage on --help, load the configuration (default_config and
+ * default_dir when not given). Returns -1 to go on, else the exit code. */
+int hs_cli_scene(int argc, char **argv, const char *cmd, void (*usage)(FILE *),
+                 const char *default_config, const char *default_dir, hs_config *cfg,
+                 const char **config, const char **dir);
+
 /* The stem of an output path: "run/micro.h5" -> "run/micro". */
 void hs_cli_stem(const char *path, char *stem, size_t size);
 

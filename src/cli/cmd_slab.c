@@ -53,22 +53,14 @@ int hs_cmd_slab(int argc, char **argv)
         else
             rest[n_rest++] = argv[k];
     }
-    hs_cli_args args;
-    hs_status st = hs_cli_parse(n_rest, rest, "slab", false, &args, &err);
-    free(rest);
-    if (st != HS_OK || args.help) {
-        if (st == HS_OK)
-            usage(stdout);
-        hs_cli_args_free(&args);
-        return st != HS_OK ? hs_cli_fail("slab", &err) : 0;
-    }
-    const char *config = args.config ? args.config : HOTSPOT_DATADIR "/examples/hns-slab.ini";
-    const char *dir = args.output ? args.output : "slab-out";
+    const char *config, *dir;
     hs_config cfg;
-    st = hs_cli_config(config, args.overrides, args.n_overrides, &cfg, &err);
-    hs_cli_args_free(&args);
-    if (st != HS_OK)
-        return hs_cli_fail("slab", &err);
+    const int code = hs_cli_scene(n_rest, rest, "slab", usage,
+                                  HOTSPOT_DATADIR "/examples/hns-slab.ini", "slab-out", &cfg,
+                                  &config, &dir);
+    free(rest);
+    if (code >= 0)
+        return code;
     if (!isnan(cfg.run.end_time) || !(cfg.impact.up > 0.0)) {
         hs_keyset_fail(&cfg.keys, hs_config_key(&cfg, "run", "end"), &err,
                        "slab runs until the shock reaches the free surface: needs end = shock "
@@ -84,6 +76,7 @@ int hs_cmd_slab(int argc, char **argv)
 
     /* 1. the microstructure */
     hs_micro m;
+    hs_status st;
     if (micro_path)
         st = hs_micro_read_h5(micro_path, &m, &err);
     else

@@ -67,6 +67,26 @@ hs_status hs_cli_config(const char *path, char **overrides, int n_overrides, hs_
     return st;
 }
 
+int hs_cli_scene(int argc, char **argv, const char *cmd, void (*usage)(FILE *),
+                 const char *default_config, const char *default_dir, hs_config *cfg,
+                 const char **config, const char **dir)
+{
+    hs_error err = {HS_OK, ""};
+    hs_cli_args args;
+    hs_status st = hs_cli_parse(argc, argv, cmd, false, &args, &err);
+    if (st != HS_OK || args.help) {
+        if (st == HS_OK)
+            usage(stdout);
+        hs_cli_args_free(&args);
+        return st != HS_OK ? hs_cli_fail(cmd, &err) : 0;
+    }
+    *config = args.config ? args.config : default_config;
+    *dir = args.output ? args.output : default_dir;
+    st = hs_cli_config(*config, args.overrides, args.n_overrides, cfg, &err);
+    hs_cli_args_free(&args);
+    return st != HS_OK ? hs_cli_fail(cmd, &err) : -1;
+}
+
 void hs_cli_stem(const char *path, char *stem, size_t size)
 {
     snprintf(stem, size, "%s", path);

@@ -151,23 +151,18 @@ int hs_study_collapse_cmd(int argc, char **argv)
         else
             rest[n_rest++] = argv[k];
     }
-    hs_cli_args args = {0};
-    if (st == HS_OK)
-        st = hs_cli_parse(n_rest, rest, "study collapse", false, &args, &err);
-    free(rest);
-    if (st != HS_OK || args.help) {
-        if (st == HS_OK)
-            usage(stdout);
-        hs_cli_args_free(&args);
-        return st != HS_OK ? hs_cli_fail("study collapse", &err) : 0;
-    }
-    const char *config = args.config ? args.config : HOTSPOT_DATADIR "/examples/single-pore.ini";
-    const char *dir = args.output ? args.output : "collapse";
-    hs_config cfg;
-    st = hs_cli_config(config, args.overrides, args.n_overrides, &cfg, &err);
-    hs_cli_args_free(&args);
-    if (st != HS_OK)
+    if (st != HS_OK) {
+        free(rest);
         return hs_cli_fail("study collapse", &err);
+    }
+    const char *config, *dir;
+    hs_config cfg;
+    const int code = hs_cli_scene(n_rest, rest, "study collapse", usage,
+                                  HOTSPOT_DATADIR "/examples/single-pore.ini", "collapse", &cfg,
+                                  &config, &dir);
+    free(rest);
+    if (code >= 0)
+        return code;
     hs_collapse_run runs[MAX_UPS * MAX_MODELS];
     size_t n_runs = 0;
     printf("hotspot study collapse: %s\n", config);

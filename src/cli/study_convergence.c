@@ -110,24 +110,18 @@ int hs_study_convergence_cmd(int argc, char **argv)
             rest[n_rest++] = argv[k];
         }
     }
-    hs_cli_args args = {0};
-    if (st == HS_OK)
-        st = hs_cli_parse(n_rest, rest, "study convergence", false, &args, &err);
-    free(rest);
-    if (st != HS_OK || args.help) {
-        if (st == HS_OK)
-            convergence_usage(stdout);
-        hs_cli_args_free(&args);
-        return st != HS_OK ? hs_cli_fail("study convergence", &err) : 0;
-    }
-    const char *config =
-        args.config ? args.config : HOTSPOT_DATADIR "/examples/convergence-pore.ini";
-    const char *dir = args.output ? args.output : "convergence";
-    hs_config cfg;
-    st = hs_cli_config(config, args.overrides, args.n_overrides, &cfg, &err);
-    hs_cli_args_free(&args);
-    if (st != HS_OK)
+    if (st != HS_OK) {
+        free(rest);
         return hs_cli_fail("study convergence", &err);
+    }
+    const char *config, *dir;
+    hs_config cfg;
+    const int code = hs_cli_scene(n_rest, rest, "study convergence", convergence_usage,
+                                  HOTSPOT_DATADIR "/examples/convergence-pore.ini", "convergence",
+                                  &cfg, &config, &dir);
+    free(rest);
+    if (code >= 0)
+        return code;
     /* every rung must fit the slab and resolve its void regions */
     for (size_t a = 0; a < n_ladder; ++a) {
         hs_config c = cfg;

@@ -47,22 +47,14 @@ static void stability_usage(FILE *out)
 int hs_study_stability_cmd(int argc, char **argv)
 {
     hs_error err = {HS_OK, ""};
-    hs_cli_args args;
-    hs_status st = hs_cli_parse(argc, argv, "study stability", false, &args, &err);
-    if (st != HS_OK || args.help) {
-        if (st == HS_OK)
-            stability_usage(stdout);
-        hs_cli_args_free(&args);
-        return st != HS_OK ? hs_cli_fail("study stability", &err) : 0;
-    }
-    const char *config =
-        args.config ? args.config : HOTSPOT_DATADIR "/examples/stability-pore.ini";
-    const char *dir = args.output ? args.output : "stability";
+    const char *config, *dir;
     hs_config cfg;
-    st = hs_cli_config(config, args.overrides, args.n_overrides, &cfg, &err);
-    hs_cli_args_free(&args);
-    if (st != HS_OK)
-        return hs_cli_fail("study stability", &err);
+    const int code = hs_cli_scene(argc, argv, "study stability", stability_usage,
+                                  HOTSPOT_DATADIR "/examples/stability-pore.ini", "stability", &cfg,
+                                  &config, &dir);
+    if (code >= 0)
+        return code;
+    hs_status st = HS_OK;
     size_t n_pores;
     const long pore_k = hs_study_pore(&cfg, &n_pores);
     if (n_pores != 1 || !hs_config_no_pores(&cfg)) {
