@@ -46,19 +46,14 @@ hs_budget hs_solver_budget(const hs_solver *s)
                 kinetic += 0.5 * rho * V * up * up;
                 py -= rho * V * up;
             }
-        if (j <= nj && (j < top || !window))
+        if (j <= nj && (j <= top || !window))
             for (long i = 0; i <= ni; ++i) {
+                /* the window's top row of nodes: its lower cells' share */
+                const bool upper = !window || j < top;
                 const double m = 0.25 * V *
                                  (f->rho[hs_c(f, i - 1, j - 1)] + f->rho[hs_c(f, i, j - 1)] +
-                                  f->rho[hs_c(f, i - 1, j)] + f->rho[hs_c(f, i, j)]);
-                const size_t n = hs_n(f, i, j);
-                kinetic += 0.5 * m * (f->u_0[n] * f->u_0[n] + f->v_0[n] * f->v_0[n]);
-                px += m * f->u_0[n];
-                py += m * f->v_0[n];
-            }
-        else if (j == top)
-            for (long i = 0; i <= ni; ++i) {
-                const double m = 0.25 * V * (f->rho[hs_c(f, i - 1, j - 1)] + f->rho[hs_c(f, i, j - 1)]);
+                                  (upper ? f->rho[hs_c(f, i - 1, j)] : 0.0) +
+                                  (upper ? f->rho[hs_c(f, i, j)] : 0.0));
                 const size_t n = hs_n(f, i, j);
                 kinetic += 0.5 * m * (f->u_0[n] * f->u_0[n] + f->v_0[n] * f->v_0[n]);
                 px += m * f->u_0[n];

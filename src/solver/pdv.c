@@ -33,35 +33,39 @@
 
 #include "hotspot/solver.h"
 
-/* A neighbour column across x, wrapped when x is periodic; -1 outside. */
-static inline long near_column(long i, long nx, bool periodic)
+/* Cell (i + di, j + dj) of the stepped rows, wrapped across x when x is
+ * periodic; false outside. */
+static inline bool near_cell(const hs_solver *s, long i, long j, long di, long dj, size_t *k)
 {
-    if (i >= 0 && i < nx)
-        return i;
-    if (!periodic)
-        return -1;
-    return i < 0 ? i + nx : i - nx;
+    const long nx = (long)s->f.mesh.nx, ii = i + di, jj = j + dj;
+    if (jj < 0 || jj >= s->rows)
+        return false;
+    if (ii >= 0 && ii < nx)
+        *k = hs_c(&s->f, ii, jj);
+    else if (s->par.bc_x == HS_BC_PERIODIC)
+        *k = hs_c(&s->f, ii < 0 ? ii + nx : ii - nx, jj);
+    else
+        return false;
+    return true;
 }
 
-/* The material mass of the 3 x 3 cells around each cell (time level 0: the
- * Lagrangian step keeps mass). */
+/* The material mass of the 3 x 3 cells around each cell where void closed
+ * (time level 0: the Lagrangian step keeps mass). */
 static void near_mass(hs_solver *s)
 {
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double V = f->mesh.dx * f->mesh.dx;
-    const bool periodic = s->par.bc_x == HS_BC_PERIODIC;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < ny; ++j)
         for (long i = 0; i < nx; ++i) {
+            if (f->closure[hs_c(f, i, j)] == 0.0)
+                continue;
             double sum = 0.0;
-            for (long jj = j - 1; jj <= j + 1; ++jj)
+            for (long dj = -1; dj <= 1; ++dj)
                 for (long di = -1; di <= 1; ++di) {
-                    const long ii = near_column(i + di, nx, periodic);
-                    if (jj < 0 || jj >= ny || ii < 0)
-                        continue;
-                    const size_t k = hs_c(f, ii, jj);
-                    if (f->vf[k] > HS_VF_MIN)
+                    size_t k;
+                    if (near_cell(s, i, j, di, dj, &k) && f->vf[k] > HS_VF_MIN)
                         sum += f->rho[k] * V;
                 }
             f->near_mass[hs_c(f, i, j)] = sum;
@@ -74,7 +78,6 @@ static void share_closure_heat(hs_solver *s)
 {
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
-    const bool periodic = s->par.bc_x == HS_BC_PERIODIC;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < ny; ++j)
         for (long i = 0; i < nx; ++i) {
@@ -82,13 +85,10 @@ static void share_closure_heat(hs_solver *s)
             if (f->vf[k] <= HS_VF_MIN)
                 continue;
             double per_mass = 0.0;
-            for (long jj = j - 1; jj <= j + 1; ++jj)
+            for (long dj = -1; dj <= 1; ++dj)
                 for (long di = -1; di <= 1; ++di) {
-                    const long ii = near_column(i + di, nx, periodic);
-                    if (jj < 0 || jj >= ny || ii < 0)
-                        continue;
-                    const size_t n = hs_c(f, ii, jj);
-                    if (f->closure[n] != 0.0)
+                    size_t n;
+                    if (near_cell(s, i, j, di, dj, &n) && f->closure[n] != 0.0)
                         per_mass += f->closure[n] / f->near_mass[n];
                 }
             f->e_1[k] += per_mass;
@@ -125,9 +125,11 @@ void hs_pdv(hs_solver *s, bool predict)
             if (phi > HS_VF_MIN) {
                 const double voids = V - Vm;
                 double dVm = dV, work = (f->p[k] + f->q[k]) * dV;
+                bool closing = false;
                 if (voids > HS_VF_FULL * V) {
                     if (dV < 0.0) {
                         /* void closes first; the work matches the forces */
+                        closing = true;
                         dVm = fmin(0.0, dV + voids);
                         work = phi * (f->p[k] + f->q[k]) * dV;
                     } else {
@@ -150,7 +152,6 @@ void hs_pdv(hs_solver *s, bool predict)
                     dVm = fmax(0.0, m / s->rho_min - Vm);
                     work = f->p[k] * dVm;
                 }
-                const bool closing = dV < 0.0 && voids > HS_VF_FULL * V;
                 if (!predict && closing) {
                     /* the closure heat goes to the neighbourhood */
                     e1 -= f->p[k] * dVm / m;

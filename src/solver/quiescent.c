@@ -63,7 +63,7 @@ static double travelled(const hs_solver *s)
 static void initial(const hs_solver *s, long i, long jr, double *rho, double *vf, double *e)
 {
     const long nx = (long)s->f.mesh.nx, ny = (long)s->f.mesh.ny;
-    if (jr >= ny || jr < 0) {
+    if (jr >= ny) {
         *rho = *vf = *e = 0.0;
         return;
     }
@@ -83,7 +83,7 @@ void hs_quiescent_cell(const hs_solver *s, long i, long j, double *rho, double *
     *rho = (1.0 - w) * ra + w * rb;
     *vf = (1.0 - w) * va + w * vb;
     if (w == 0.0 || rb == 0.0 || ea == eb)
-        *e = ra > 0.0 || w == 0.0 ? ea : eb;
+        *e = ea;
     else if (ra == 0.0)
         *e = eb;
     else
@@ -239,7 +239,6 @@ void hs_quiescent_advance(hs_solver *s)
         static const int even[] = {0, 0, 0};
         hs_halo_cells(s, state, even, 3);
     }
-    hs_quiescent_ghosts(s);
 }
 
 /* The top face of the window in the y sweep: what crosses it is the still
