@@ -317,14 +317,18 @@ static hs_status check_region(const hs_config *cfg, size_t r, hs_error *err)
     } else {
         bx0 = g->cx - g->r, bx1 = g->cx + g->r, by0 = g->cy - g->r, by1 = g->cy + g->r;
     }
-    const bool partly = bx0 < -tol || bx1 > W + tol || by0 < -tol || by1 > H + tol;
+    /* a pore may cross a wall at x, a mirror plane: the part inside is the
+     * half of a pore centred on it (examples/paper-pore.ini) */
+    const bool mirror_x = cfg->slab.bc_x == HS_BC_WALL;
+    const bool partly = (!mirror_x && (bx0 < -tol || bx1 > W + tol)) || by0 < -tol ||
+                        by1 > H + tol;
     const bool misses = bx1 <= 0.0 || bx0 >= W || by1 <= 0.0 || by0 >= H;
     if (misses || (partly && g->material == HS_MATERIAL_VOID))
         return hs_keyset_fail(ks, shape_key, err,
                               "the region [%g, %g] x [%g, %g] m reaches outside the slab "
                               "[0, %g] x [0, %g] m%s",
                               bx0, bx1, by0, by1, W, H,
-                              misses ? "" : " (a pore must lie inside it)");
+                              misses ? "" : " (a pore must lie inside it, or cross a wall at x)");
     const int mat_key = hs_keyset_find(ks, "region", "material");
     if (g->material != FILL_MATERIAL && g->material != HS_MATERIAL_VOID &&
         g->material != cfg->material.name)

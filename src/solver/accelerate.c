@@ -25,15 +25,20 @@ static void hourglass_forces(hs_solver *s)
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double dx = f->mesh.dx, kappa = s->par.hourglass, shear = 4.0 / 3.0 * s->str.G0;
-    const bool periodic_x = s->par.bc_x == HS_BC_PERIODIC;
+    /* ghost cells that stand for real material push: across periodic
+     * edges, and behind walls, where they mirror the cells in front (a
+     * wall is a mirror plane: examples/paper-pore.ini, test_mirror) */
+    const bool periodic_x = s->par.bc_x == HS_BC_PERIODIC || s->par.bc_x == HS_BC_WALL;
     const bool periodic_y = s->par.bc_bottom == HS_BC_PERIODIC;
+    const bool wall_y0 = s->par.bc_bottom == HS_BC_WALL;
+    const bool wall_y1 = s->par.bc_top == HS_BC_WALL && ny == (long)f->mesh.ny;
 #pragma omp parallel for schedule(static)
     for (long j = -1; j <= ny; ++j)
         for (long i = -1; i <= nx; ++i) {
             const size_t k = hs_c(f, i, j);
             f->hg_u[k] = f->hg_v[k] = 0.0;
-            /* ghost cells push only across periodic edges */
-            if (((i < 0 || i >= nx) && !periodic_x) || ((j < 0 || j >= ny) && !periodic_y))
+            if (((i < 0 || i >= nx) && !periodic_x) ||
+                (j < 0 && !periodic_y && !wall_y0) || (j >= ny && !periodic_y && !wall_y1))
                 continue;
             const double phi = f->vf[k];
             if (phi <= HS_VF_MIN)
@@ -105,6 +110,7 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double min = s->node_mass_min;
+    const bool wall_x = s->par.bc_x == HS_BC_WALL, wall_y = s->par.bc_bottom == HS_BC_WALL;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j <= ny; ++j)
         for (long i = 0; i <= nx; ++i) {
@@ -114,12 +120,22 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
             int count = 0;
             for (long dj = -1; dj <= 1; ++dj)
                 for (long di = -1; di <= 1; ++di) {
-                    const long ii = i + di, jj = j + dj;
+                    long ii = i + di, jj = j + dj;
+                    double sx = 1.0, sy = 1.0;
+                    /* behind a wall: the mirror image of the node in front */
+                    if (wall_x && (ii < 0 || ii > nx)) {
+                        ii = ii < 0 ? -ii : 2 * nx - ii;
+                        sx = -1.0;
+                    }
+                    if (wall_y && jj < 0) {
+                        jj = -jj;
+                        sy = -1.0;
+                    }
                     if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii > nx || jj > ny ||
                         light(f, min, ii, jj))
                         continue;
-                    su += u[hs_n(f, ii, jj)];
-                    sv += v[hs_n(f, ii, jj)];
+                    su += sx * u[hs_n(f, ii, jj)];
+                    sv += sy * v[hs_n(f, ii, jj)];
                     ++count;
                 }
             if (count > 0) {

@@ -8,6 +8,20 @@
 
 #include "hotspot/solver.h"
 
+/* The share of a node's mass that is the mesh's own: a node on a wall
+ * stands for itself and its mirror image (its mass counts the cells behind
+ * the wall, which mirror those in front), so half of it is inside. */
+static inline double on_wall(const hs_solver *s, long i, long j)
+{
+    double share = 1.0;
+    if (s->par.bc_x == HS_BC_WALL && (i == 0 || i == (long)s->f.mesh.nx))
+        share *= 0.5;
+    if ((s->par.bc_bottom == HS_BC_WALL && j == 0) ||
+        (s->par.bc_top == HS_BC_WALL && j == (long)s->f.mesh.ny))
+        share *= 0.5;
+    return share;
+}
+
 /* Rows are summed in parallel into per-row partial sums, which are then
  * added in row order: the result does not depend on the thread count.
  * Above a window (quiescent.c) the still material counts cell by cell,
@@ -50,11 +64,12 @@ hs_budget hs_solver_budget(const hs_solver *s)
             for (long i = 0; i <= ni; ++i) {
                 /* the window's top row of nodes: its lower cells' share */
                 const bool upper = !window || j < top;
-                const double m = 0.25 * V *
+                const double m4 = 0.25 * V *
                                  (f->rho[hs_c(f, i - 1, j - 1)] + f->rho[hs_c(f, i, j - 1)] +
                                   (upper ? f->rho[hs_c(f, i - 1, j)] : 0.0) +
                                   (upper ? f->rho[hs_c(f, i, j)] : 0.0));
                 const size_t n = hs_n(f, i, j);
+                const double m = on_wall(s, i, j) * m4;
                 kinetic += 0.5 * m * (f->u_0[n] * f->u_0[n] + f->v_0[n] * f->v_0[n]);
                 px += m * f->u_0[n];
                 py += m * f->v_0[n];

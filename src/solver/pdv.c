@@ -34,7 +34,9 @@
 #include "hotspot/solver.h"
 
 /* Cell (i + di, j + dj) of the stepped rows, wrapped across x when x is
- * periodic; false outside. */
+ * periodic, mirrored when x ends at a wall (the cell behind it is the
+ * image of the one in front: a closing cell next to a mirror plane shares
+ * with its image as a periodic mesh would); false outside. */
 static inline bool near_cell(const hs_solver *s, long i, long j, long di, long dj, size_t *k)
 {
     const long nx = (long)s->f.mesh.nx, ii = i + di, jj = j + dj;
@@ -44,6 +46,8 @@ static inline bool near_cell(const hs_solver *s, long i, long j, long di, long d
         *k = hs_c(&s->f, ii, jj);
     else if (s->par.bc_x == HS_BC_PERIODIC)
         *k = hs_c(&s->f, ii < 0 ? ii + nx : ii - nx, jj);
+    else if (s->par.bc_x == HS_BC_WALL)
+        *k = hs_c(&s->f, ii < 0 ? -1 - ii : 2 * nx - 1 - ii, jj);
     else
         return false;
     return true;

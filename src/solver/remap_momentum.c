@@ -73,29 +73,50 @@ static double node_ke(const hs_fields *f, size_t n, double mass)
     return 0.5 * mass * (f->u_1[n] * f->u_1[n] + f->v_1[n] * f->v_1[n]);
 }
 
-/* Map a cell index across a periodic direction; false if outside. */
-static inline bool wrap(long *c, long n, bool periodic)
+/* How the cells around a node continue past the mesh's edges along and
+ * across a sweep: periodic, mirrored by a wall, or not at all. */
+typedef struct {
+    bool per_a, per_b;
+    bool wall_a0, wall_a1, wall_b0, wall_b1; /* low and high edges */
+} sweep_edges;
+
+/* Map a cell index across an edge: periodic wraps, a wall mirrors (the cell
+ * behind a wall is the image of the one in front); false if outside. */
+static inline bool edge_cell(long *c, long n, bool periodic, bool wall0, bool wall1)
 {
     if (*c >= 0 && *c < n)
         return true;
-    if (!periodic)
-        return false;
-    *c += *c < 0 ? n : -n;
-    return true;
+    if (periodic) {
+        *c += *c < 0 ? n : -n;
+        return true;
+    }
+    if (*c < 0 && wall0) {
+        *c = -1 - *c;
+        return true;
+    }
+    if (*c >= n && wall1) {
+        *c = 2 * n - 1 - *c;
+        return true;
+    }
+    return false;
 }
 
 /* Sum over the material cells around node (a, b) of weight (times scale
- * if given). */
+ * if given). A node on a wall counts its interior cells' images behind the
+ * wall: it stands for its mirror half too, so the kinetic energy it loses
+ * (its whole mass's) is shared with the images, and the interior takes its
+ * own half (before, it took all, and the cells along a wall at x heated
+ * twice as much as those on a mirror plane inside a periodic mesh). */
 static double node_material_sum(const hs_solver *s, const hs_sweep *w, long a, long b,
-                                bool per_a, bool per_b, const double *weight,
-                                const double *scale)
+                                const sweep_edges *e, const double *weight, const double *scale)
 {
     const hs_fields *f = &s->f;
     double sum = 0.0;
     for (int db = -1; db <= 0; ++db)
         for (int da = -1; da <= 0; ++da) {
             long ca = a + da, cb = b + db;
-            if (!wrap(&ca, w->n_along, per_a) || !wrap(&cb, w->n_across, per_b))
+            if (!edge_cell(&ca, w->n_along, e->per_a, e->wall_a0, e->wall_a1) ||
+                !edge_cell(&cb, w->n_across, e->per_b, e->wall_b0, e->wall_b1))
                 continue;
             const size_t k = sweep_cell(f, w, ca, cb);
             if (f->vf_1[k] > HS_VF_MIN)
@@ -140,10 +161,14 @@ static void cell_heat(hs_solver *s, const hs_sweep *w, const double *take, long 
 static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double *ke_pre)
 {
     hs_fields *f = &s->f;
-    const bool per_a = w->dir == 0 ? s->par.bc_x == HS_BC_PERIODIC
-                                   : s->par.bc_bottom == HS_BC_PERIODIC;
-    const bool per_b = w->dir == 0 ? s->par.bc_bottom == HS_BC_PERIODIC
-                                   : s->par.bc_x == HS_BC_PERIODIC;
+    const bool per_x = s->par.bc_x == HS_BC_PERIODIC, per_y = s->par.bc_bottom == HS_BC_PERIODIC;
+    const bool wall_x = s->par.bc_x == HS_BC_WALL, wall_y0 = s->par.bc_bottom == HS_BC_WALL;
+    /* the window's top (quiescent.c) is an inflow, not a wall */
+    const bool wall_y1 = s->par.bc_top == HS_BC_WALL && s->rows == (long)f->mesh.ny;
+    const sweep_edges edges = w->dir == 0
+                                  ? (sweep_edges){per_x, per_y, wall_x, wall_x, wall_y0, wall_y1}
+                                  : (sweep_edges){per_y, per_x, wall_y0, wall_y1, wall_x, wall_x};
+    const bool per_a = edges.per_a, per_b = edges.per_b;
     const long last_a = per_a ? w->n_along - 1 : w->n_along;
     const long last_b = per_b ? w->n_across - 1 : w->n_across;
     double *gain = f->node_mass_pre, *take = f->node_flux;
@@ -167,7 +192,7 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             const size_t n = sweep_node(f, w, a, b);
             const double lost = ke_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] -
                                 f->mom_flux[n] - node_ke(f, n, f->node_mass_post[n]);
-            const double mass = node_material_sum(s, w, a, b, per_a, per_b, f->post_mass, NULL);
+            const double mass = node_material_sum(s, w, a, b, &edges, f->post_mass, NULL);
             gain[n] = lost >= 0.0 && mass > 0.0 ? lost / mass : 0.0;
             take[n] = lost < 0.0 ? lost : 0.0;
         }
@@ -184,7 +209,7 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             if (take[n] == 0.0)
                 continue;
             const double thermal =
-                node_material_sum(s, w, a, b, per_a, per_b, f->post_mass, f->heat);
+                node_material_sum(s, w, a, b, &edges, f->post_mass, f->heat);
             take[n] = thermal > 0.0 ? fmax(take[n], -0.125 * thermal) / thermal : 0.0;
         }
     const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);

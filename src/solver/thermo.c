@@ -9,10 +9,26 @@
  * tension there, void opening under it turned the work against the
  * tension into heat of the sliver left in the cell (heat tally, not
  * stretching: the material's own volume stays), and in the spall zone
- * behind a collapsed pore at 0.5 nm cells such slivers ran away to 3e4 K. */
+ * behind a collapsed pore at 0.5 nm cells such slivers ran away to 3e4 K.
+ *
+ * Nor does material at the cavitation floor (rho_min, pdv.c) that shares
+ * its cell with void push: it has spalled, it cannot expand further, so it
+ * can do no work, and its EOS pressure at that density is the extrapolation
+ * of a hot solid to where it has become a spray. The pressure ramps from
+ * zero at rho_min to the EOS value 1% above it (FLOOR_RAMP, an estimate: a
+ * step there rings). With the full pressure, a hot sliver at the floor
+ * (phi = 0.004, 9500 K) was squeezed and released by its light nodes each
+ * step: squeezing heated it by the full phi p dV, and release could take
+ * back at most half its heat, so each cycle pumped energy in. In the
+ * paper's pore at 0.5 nm cells the total energy grew by a factor of 3.5
+ * within 0.2 ps and the run stopped on the time step at 68.8 ps. */
 #include <math.h>
 
 #include "hotspot/solver.h"
+
+/* the relative density span above rho_min over which a mixed cell's
+ * pressure ramps up from zero */
+#define FLOOR_RAMP 0.01
 
 void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict vf,
                const double *restrict e)
@@ -29,8 +45,11 @@ void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict 
                 double c2;
                 hs_eos_state(&s->eos, rho_m, e[k], &p[k], &c2);
                 c[k] = sqrt(fmax(c2, 0.0));
-                if (vf[k] < 1.0 - HS_VF_FULL)
+                if (vf[k] < 1.0 - HS_VF_FULL) {
                     p[k] = fmax(p[k], 0.0);
+                    if (s->rho_min > 0.0)
+                        p[k] *= fmin(1.0, fmax(0.0, (rho_m / s->rho_min - 1.0) / FLOOR_RAMP));
+                }
             } else {
                 p[k] = 0.0;
                 c[k] = 0.0;
