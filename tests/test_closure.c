@@ -3,11 +3,13 @@
  * and the jet's impact. Closure heat shared among the closing cell's
  * neighbourhood, and no tension in material that shares its cell with
  * void (thermo.c), keep the slivers of material in mixed cells from heating
- * by their own pressure: the hottest mixed cell is at most 1.13 times as hot
+ * by their own pressure: the hottest mixed cell is at most 1.17 times as hot
  * as the hottest pure one at any step (measured; 1.54 with the closure heat
  * kept in the closing cell and tension next to void, where at 200 cells
  * across slivers ran away to 1.3e5 K); asserted at most 1.25. Energy and
- * mass are conserved, and the pore closes. The rest of the slivers' excess
+ * mass are conserved, and the pore closes. Material at the cavitation floor
+ * that shares its cell with void does not push: its pressure ramps from 0
+ * at rho_min to the EOS value 1% above. The rest of the slivers' excess
  * heat is not tallied (DeBar's return of the kinetic energy the momentum
  * remap loses, next to light fast nodes): open work. */
 #include <stdlib.h>
@@ -82,6 +84,37 @@ int main(void)
     CHECK(void_area < 1.0, "the pore closed (%.2f cells of void left)", void_area);
     CHECK(fabs(de) < 1e-3, "energy conserved (%.3g)", de);
     CHECK(fabs(b1.mass / b0.mass - 1.0) < 1e-12, "mass conserved");
+
+    /* material at the cavitation floor next to void does not push
+     * (thermo.c): a hot sliver there pumped energy in at 0.5 nm cells */
+    const size_t k = hs_c(&s.f, 10, 10);
+    const double rho_min = s.rho_min, T_hot = 5000.0;
+    double p_eos[3], c2;
+    const double dens[3] = {rho_min, 1.005 * rho_min, 1.02 * rho_min};
+    double p_mixed[3], p_pure;
+    for (int q = 0; q < 3; ++q) {
+        const double e = hs_eos_energy_from_temperature(&s.eos, dens[q], T_hot);
+        hs_eos_state(&s.eos, dens[q], e, &p_eos[q], &c2);
+        s.f.vf[k] = 0.5;
+        s.f.rho[k] = 0.5 * dens[q];
+        s.f.e[k] = e;
+        hs_thermo(&s, s.f.rho, s.f.vf, s.f.e);
+        p_mixed[q] = s.f.p[k];
+    }
+    s.f.vf[k] = 1.0;
+    s.f.rho[k] = rho_min;
+    s.f.e[k] = hs_eos_energy_from_temperature(&s.eos, rho_min, T_hot);
+    hs_thermo(&s, s.f.rho, s.f.vf, s.f.e);
+    p_pure = s.f.p[k];
+    printf("at %.0f K: mixed cell at rho_min, +0.5%%, +2%%: p %.3g, %.3g, %.3g Pa (EOS %.3g, %.3g, "
+           "%.3g); pure at rho_min %.3g\n",
+           T_hot, p_mixed[0], p_mixed[1], p_mixed[2], p_eos[0], p_eos[1], p_eos[2], p_pure);
+    CHECK(p_eos[0] > 1e9, "the EOS gives the hot floor material a pressure (%.3g)", p_eos[0]);
+    CHECK(p_mixed[0] == 0.0, "no push at the floor next to void (%.3g)", p_mixed[0]);
+    CHECK(fabs(p_mixed[1] / p_eos[1] - 0.5) < 0.01, "half way up the ramp (%.3g of %.3g)",
+          p_mixed[1], p_eos[1]);
+    CHECK(p_mixed[2] == p_eos[2], "the EOS pressure above the ramp");
+    CHECK(p_pure == p_eos[0], "a pure cell at the floor keeps its pressure");
     hs_solver_free(&s);
     return check_report("closure");
 }
