@@ -342,6 +342,27 @@ static void test_state(const hs_eos *eos)
         }
 }
 
+/* The guard's test for energy below the 0 K isentrope decides as
+ * hs_eos_temperature >= 0 does, on a grid of densities and energies that
+ * straddles 0 K (and for the ideal gas). */
+static void test_above_zero_kelvin(const hs_eos *eos)
+{
+    int disagree = 0, below = 0, total = 0;
+    for (int a = 0; a <= 60; ++a) {
+        const double rho = eos->rho0 * (0.67 + 0.02 * a);
+        const double e0 = hs_eos_energy_from_temperature(eos, rho, 0.0);
+        for (int b = -40; b <= 40; ++b) {
+            const double e = e0 + (double)b * (b * b > 100 ? 1e3 : 1e-9 * fabs(e0) + 1e-9);
+            const bool want = hs_eos_temperature(eos, rho, e) >= 0.0;
+            disagree += hs_eos_above_zero_kelvin(eos, rho, e) != want;
+            below += !want;
+            ++total;
+        }
+    }
+    CHECK(disagree == 0, "above 0 K decided as T >= 0 (%d of %d differ)", disagree, total);
+    CHECK(below > total / 4, "the grid reaches below 0 K (%d of %d)", below, total);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -360,6 +381,7 @@ int main(void)
     test_ideal_gas();
     test_bad_parameters();
     test_table_vs_direct(&hns);
+    test_above_zero_kelvin(&hns);
     test_state(&hns);
 
     hs_eos_free(&hns);

@@ -6,6 +6,7 @@
 #ifndef HOTSPOT_EOS_H
 #define HOTSPOT_EOS_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "hotspot/error.h"
@@ -41,6 +42,10 @@ double hs_eos_sound_speed2(const hs_eos *eos, double rho, double e);
 void hs_eos_state(const hs_eos *eos, double rho, double e, double *p, double *c2);
 double hs_eos_temperature(const hs_eos *eos, double rho, double e);
 double hs_eos_energy_from_temperature(const hs_eos *eos, double rho, double T);
+/* hs_eos_temperature(rho, e) >= 0, decided without the exponential where
+ * the energy is above the isentrope (the solver's guard, every cell every
+ * step); the same answer (tested). */
+bool hs_eos_above_zero_kelvin(const hs_eos *eos, double rho, double e);
 double hs_eos_energy_from_pressure(const hs_eos *eos, double rho, double p);
 
 /* The principal Hugoniot from the reference state (rho0, e = 0 for

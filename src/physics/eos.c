@@ -350,6 +350,16 @@ double hs_eos_temperature(const hs_eos *eos, double rho, double e)
     return is_gas(eos) ? e / eos->cv : mg_temperature(eos, rho, e);
 }
 
+bool hs_eos_above_zero_kelvin(const hs_eos *eos, double rho, double e)
+{
+    if (is_gas(eos))
+        return e / eos->cv >= 0.0;
+    /* T = T0 exp(Gamma0 eta) + thermal / cv: the first term is positive */
+    const double eta = mg_eta(eos, rho);
+    const double thermal = (e - isentrope_energy(eos, eta)) / eos->cv;
+    return thermal >= 0.0 || eos->T0 * exp(eos->gamma0 * eta) + thermal >= 0.0;
+}
+
 double hs_eos_energy_from_temperature(const hs_eos *eos, double rho, double T)
 {
     return is_gas(eos) ? eos->cv * T : mg_energy_from_temperature(eos, rho, T);

@@ -31,7 +31,7 @@ hs_status hs_guard(const hs_solver *s, hs_error *err)
                       f->vol_1[k] > 0.0 && isfinite(f->u_0[hs_n(f, i, j)]) &&
                       isfinite(f->v_0[hs_n(f, i, j)]);
             if (ok && phi > HS_VF_MIN)
-                ok = f->rho[k] > 0.0 && hs_eos_temperature(&s->eos, f->rho[k] / phi, f->e[k]) >= 0.0;
+                ok = f->rho[k] > 0.0 && hs_eos_above_zero_kelvin(&s->eos, f->rho[k] / phi, f->e[k]);
             if (!ok) {
                 const long index = j * nx + i;
                 if (index < bad)
