@@ -48,6 +48,28 @@ typedef struct {
 /* Is the solver stepping a window below still material? */
 static inline bool hs_windowed(const hs_solver *s) { return s->rows < (long)s->f.mesh.ny; }
 
+/* A cell index c along a direction of n cells, mapped across the mesh's
+ * edge: periodic wraps it, a wall mirrors it (the cell behind a wall is the
+ * image of the one in front); false if outside with neither. */
+static inline bool hs_edge_cell(long *c, long n, bool periodic, bool wall0, bool wall1)
+{
+    if (*c >= 0 && *c < n)
+        return true;
+    if (periodic) {
+        *c += *c < 0 ? n : -n;
+        return true;
+    }
+    if (*c < 0 && wall0) {
+        *c = -1 - *c;
+        return true;
+    }
+    if (*c >= n && wall1) {
+        *c = 2 * n - 1 - *c;
+        return true;
+    }
+    return false;
+}
+
 /* The initial state: material at (rho0, T0) moving at -up, the given void
  * fraction (or none), then the [region.*] states in file order. */
 hs_status hs_solver_init(hs_solver *s, const hs_config *cfg, const hs_mesh *mesh,

@@ -28,17 +28,17 @@ static void hourglass_forces(hs_solver *s)
     /* ghost cells that stand for real material push: across periodic
      * edges, and behind walls, where they mirror the cells in front (a
      * wall is a mirror plane: examples/paper-pore.ini, test_mirror) */
-    const bool periodic_x = s->par.bc_x == HS_BC_PERIODIC || s->par.bc_x == HS_BC_WALL;
+    const bool images_x = s->par.bc_x == HS_BC_PERIODIC || s->par.bc_x == HS_BC_WALL;
     const bool periodic_y = s->par.bc_bottom == HS_BC_PERIODIC;
-    const bool wall_y0 = s->par.bc_bottom == HS_BC_WALL;
-    const bool wall_y1 = s->par.bc_top == HS_BC_WALL && ny == (long)f->mesh.ny;
+    const bool images_y0 = periodic_y || s->par.bc_bottom == HS_BC_WALL;
+    const bool images_y1 = periodic_y || (s->par.bc_top == HS_BC_WALL && ny == (long)f->mesh.ny);
 #pragma omp parallel for schedule(static)
     for (long j = -1; j <= ny; ++j)
         for (long i = -1; i <= nx; ++i) {
             const size_t k = hs_c(f, i, j);
             f->hg_u[k] = f->hg_v[k] = 0.0;
-            if (((i < 0 || i >= nx) && !periodic_x) ||
-                (j < 0 && !periodic_y && !wall_y0) || (j >= ny && !periodic_y && !wall_y1))
+            if (((i < 0 || i >= nx) && !images_x) || (j < 0 && !images_y0) ||
+                (j >= ny && !images_y1))
                 continue;
             const double phi = f->vf[k];
             if (phi <= HS_VF_MIN)

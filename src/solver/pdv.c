@@ -39,17 +39,13 @@
  * with its image as a periodic mesh would); false outside. */
 static inline bool near_cell(const hs_solver *s, long i, long j, long di, long dj, size_t *k)
 {
-    const long nx = (long)s->f.mesh.nx, ii = i + di, jj = j + dj;
-    if (jj < 0 || jj >= s->rows)
+    long ii = i + di;
+    const long jj = j + dj;
+    if (jj < 0 || jj >= s->rows ||
+        !hs_edge_cell(&ii, (long)s->f.mesh.nx, s->par.bc_x == HS_BC_PERIODIC,
+                      s->par.bc_x == HS_BC_WALL, s->par.bc_x == HS_BC_WALL))
         return false;
-    if (ii >= 0 && ii < nx)
-        *k = hs_c(&s->f, ii, jj);
-    else if (s->par.bc_x == HS_BC_PERIODIC)
-        *k = hs_c(&s->f, ii < 0 ? ii + nx : ii - nx, jj);
-    else if (s->par.bc_x == HS_BC_WALL)
-        *k = hs_c(&s->f, ii < 0 ? -1 - ii : 2 * nx - 1 - ii, jj);
-    else
-        return false;
+    *k = hs_c(&s->f, ii, jj);
     return true;
 }
 

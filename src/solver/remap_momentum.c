@@ -80,27 +80,6 @@ typedef struct {
     bool wall_a0, wall_a1, wall_b0, wall_b1; /* low and high edges */
 } sweep_edges;
 
-/* Map a cell index across an edge: periodic wraps, a wall mirrors (the cell
- * behind a wall is the image of the one in front); false if outside. */
-static inline bool edge_cell(long *c, long n, bool periodic, bool wall0, bool wall1)
-{
-    if (*c >= 0 && *c < n)
-        return true;
-    if (periodic) {
-        *c += *c < 0 ? n : -n;
-        return true;
-    }
-    if (*c < 0 && wall0) {
-        *c = -1 - *c;
-        return true;
-    }
-    if (*c >= n && wall1) {
-        *c = 2 * n - 1 - *c;
-        return true;
-    }
-    return false;
-}
-
 /* Sum over the material cells around node (a, b) of weight (times scale
  * if given). A node on a wall counts its interior cells' images behind the
  * wall: it stands for its mirror half too, so the kinetic energy it loses
@@ -115,8 +94,8 @@ static double node_material_sum(const hs_solver *s, const hs_sweep *w, long a, l
     for (int db = -1; db <= 0; ++db)
         for (int da = -1; da <= 0; ++da) {
             long ca = a + da, cb = b + db;
-            if (!edge_cell(&ca, w->n_along, e->per_a, e->wall_a0, e->wall_a1) ||
-                !edge_cell(&cb, w->n_across, e->per_b, e->wall_b0, e->wall_b1))
+            if (!hs_edge_cell(&ca, w->n_along, e->per_a, e->wall_a0, e->wall_a1) ||
+                !hs_edge_cell(&cb, w->n_across, e->per_b, e->wall_b0, e->wall_b1))
                 continue;
             const size_t k = sweep_cell(f, w, ca, cb);
             if (f->vf_1[k] > HS_VF_MIN)
