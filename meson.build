@@ -121,14 +121,20 @@ adapters_lib = static_library('hotspot_adapters', adapter_src,
 
 deps = [m_dep, gsl_dep, hdf5_dep, hdf5_hl_dep, inih_dep, plplot_dep, cjson_dep, omp_dep]
 
+# The hot loops call the EOS and strength models across files: link-time
+# optimization inlines them (the C++ adapters stay out of it).
+lto_args = ['-flto=auto', '-ffat-lto-objects']
+
 hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src + run_src + study_src + reduce_src,
   include_directories : inc,
   dependencies : deps,
+  c_args : lto_args,
   link_with : adapters_lib)
 
 hotspot_dep = declare_dependency(
   include_directories : inc,
   link_with : [hotspot_lib, adapters_lib],
+  link_args : lto_args,
   dependencies : deps + cgal_deps + openvdb_deps)
 
 cli_src = files(

@@ -52,9 +52,9 @@ typedef struct {
 
     /* faces */
     double *vol_flux_x, *vol_flux_y, *mass_flux_x, *mass_flux_y, *mat_flux_x, *mat_flux_y;
-    /* per-sweep scratch in the node layout: energy and tally fluxes of the
-     * cell sweep, then (remap_momentum.c) the nodes' kinetic energy before
-     * the sweep and the x-momentum fluxes */
+    /* per-sweep scratch in the node layout: the energy fluxes and (a line
+     * of) the tally fluxes of the cell sweep, then (remap_momentum.c) the
+     * nodes' kinetic energy before the sweep and the x-momentum fluxes */
     double *ener_flux, *tally_flux;
 } hs_fields;
 

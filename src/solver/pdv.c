@@ -31,6 +31,7 @@
  * (the jet and the pore wall), and energy is conserved either way. */
 #include <math.h>
 
+#include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
 /* Cell (i + di, j + dj) of the stepped rows, wrapped across x when x is
@@ -130,26 +131,26 @@ void hs_pdv(hs_solver *s, bool predict)
                     if (dV < 0.0) {
                         /* void closes first; the work matches the forces */
                         closing = true;
-                        dVm = fmin(0.0, dV + voids);
+                        dVm = hs_min(0.0, dV + voids);
                         work = phi * (f->p[k] + f->q[k]) * dV;
                     } else {
                         /* the material relaxes to zero pressure, then void opens */
                         const double stiffness = (m / Vm) * f->c[k] * f->c[k];
                         if (stiffness > 0.0)
-                            dVm = fmin(dV, fmax(0.0, f->p[k] * Vm / stiffness));
+                            dVm = hs_min(dV, hs_max(0.0, f->p[k] * Vm / stiffness));
                         if (s->rho_min > 0.0)
-                            dVm = fmin(dVm, fmax(0.0, m / s->rho_min - Vm));
+                            dVm = hs_min(dVm, hs_max(0.0, m / s->rho_min - Vm));
                         /* the work that matches the forces, but never more
                          * than half the heat above the 0 K isentrope */
                         const double cold = hs_eos_energy_from_temperature(
                             &s->eos, m / (Vm + dVm), 0.0);
-                        const double spare = 0.5 * m * fmax(0.0, e1 - cold);
-                        work = fmax(f->p[k] * dVm, fmin(phi * f->p[k] * dV, spare));
+                        const double spare = 0.5 * m * hs_max(0.0, e1 - cold);
+                        work = hs_max(f->p[k] * dVm, hs_min(phi * f->p[k] * dV, spare));
                     }
                 }
                 if (dV > 0.0 && s->rho_min > 0.0 && dVm > m / s->rho_min - Vm) {
                     /* cavitation: no material below the EOS's lowest density */
-                    dVm = fmax(0.0, m / s->rho_min - Vm);
+                    dVm = hs_max(0.0, m / s->rho_min - Vm);
                     work = f->p[k] * dVm;
                 }
                 if (!predict && closing) {

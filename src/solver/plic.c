@@ -32,16 +32,8 @@
 
 #include <math.h>
 
-/* min and max as plain comparisons: they compile to minsd/maxsd, where
- * fmin/fmax are library calls (NaN rules); no NaN reaches them here. */
-static inline double min2(double a, double b)
-{
-    return a < b ? a : b;
-}
-static inline double max2(double a, double b)
-{
-    return a > b ? a : b;
-}
+#include "hotspot/minmax.h"
+
 
 /* The values of n.x at the corners of [x0,x1]x[y0,y1] where it is least and
  * greatest, without branching on the signs of nx, ny. The inverse and the
@@ -51,8 +43,8 @@ static inline void corner_range(double nx, double ny, double x0, double x1, doub
                                 double *lo, double *hi)
 {
     const double ax = nx * x0, bx = nx * x1, ay = ny * y0, by = ny * y1;
-    *lo = min2(ax, bx) + min2(ay, by);
-    *hi = max2(ax, bx) + max2(ay, by);
+    *lo = hs_min(ax, bx) + hs_min(ay, by);
+    *hi = hs_max(ax, bx) + hs_max(ay, by);
 }
 
 /* Fraction of the unit square under m1 X + m2 Y <= a, 0 <= m1 <= m2,
@@ -62,7 +54,7 @@ static inline void corner_range(double nx, double ny, double x0, double x1, doub
 static inline double canonical_volume(double m1, double m2, double a)
 {
     const double s = m1 + m2, d = 2.0 * m1 * m2;
-    const double b = min2(a, s - a);                     /* SZ symmetry: V(s - a) = 1 - V(a) */
+    const double b = hs_min(a, s - a);                     /* SZ symmetry: V(s - a) = 1 - V(a) */
     const double triangle = b * b / (d > 0.0 ? d : 1.0); /* SZ, a < m1 */
     const double trapezoid = (b - 0.5 * m1) / m2;        /* SZ, m1 <= a <= m2 */
     const double v = b < m1 ? triangle : trapezoid;
@@ -75,7 +67,7 @@ static inline double canonical_volume(double m1, double m2, double a)
 static inline double canonical_alpha(double m1, double m2, double v)
 {
     const double s = m1 + m2;
-    const double u = min2(v, 1.0 - v);
+    const double u = hs_min(v, 1.0 - v);
     const double triangle = sqrt(2.0 * m1 * m2 * u); /* u < V1 */
     const double trapezoid = m2 * u + 0.5 * m1;      /* V1 <= u <= 1/2 */
     const double b = 2.0 * m2 * u < m1 ? triangle : trapezoid;
@@ -110,7 +102,7 @@ double hs_plic_alpha(double nx, double ny, double w, double h, double frac)
     if (frac <= 0.0)
         return lo;
     const double p = fabs(nx) * w, q = fabs(ny) * h;
-    return lo + canonical_alpha(min2(p, q), max2(p, q), frac);
+    return lo + canonical_alpha(hs_min(p, q), hs_max(p, q), frac);
 }
 
 double hs_plic_area(double nx, double ny, double alpha, double x0, double x1, double y0, double y1)
@@ -125,7 +117,7 @@ double hs_plic_area(double nx, double ny, double alpha, double x0, double x1, do
     if (alpha <= lo)
         return 0.0;
     const double p = fabs(nx) * w, q = fabs(ny) * h;
-    const double m1 = min2(p, q), m2 = max2(p, q);
-    const double a = min2(alpha - lo, m1 + m2); /* reflected so that n >= 0 */
+    const double m1 = hs_min(p, q), m2 = hs_max(p, q);
+    const double a = hs_min(alpha - lo, m1 + m2); /* reflected so that n >= 0 */
     return canonical_volume(m1, m2, a) * w * h;
 }

@@ -7,7 +7,11 @@
  * stresses are mass-weighted donor cell. A pore moving with the flow
  * neither heats nor loses mass (DESIGN §8, numerical pitfalls). */
 #include <math.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
+#include "hotspot/minmax.h"
 #include "hotspot/plic.h"
 #include "remap.h"
 
@@ -18,7 +22,7 @@ static inline double limited(double up, double donor, double down, double sigma)
     if (duw * ddw <= 0.0)
         return 0.0;
     const double auw = fabs(duw), adw = fabs(ddw);
-    const double lim = fmin(fmin(auw, adw), ((1.0 + sigma) * auw + (2.0 - sigma) * adw) / 6.0);
+    const double lim = hs_min(hs_min(auw, adw), ((1.0 + sigma) * auw + (2.0 - sigma) * adw) / 6.0);
     return (1.0 - sigma) * (ddw > 0.0 ? lim : -lim);
 }
 
@@ -110,11 +114,11 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
             } else if (!plic) {
                 mat = phi * F;
             } else {
-                const double width = f->pre_vol[d] / dx, delta = fmin(fabs(F) / dx, width);
+                const double width = f->pre_vol[d] / dx, delta = hs_min(fabs(F) / dx, width);
                 const double x0 = F > 0.0 ? width - delta : 0.0;
                 const double area = hs_plic_area(f->normal_x[d], f->normal_y[d], f->alpha[d], x0,
                                                  x0 + delta, 0.0, dx);
-                mat = copysign(fmin(fmax(area, 0.0), fmin(fabs(F), phi * f->pre_vol[d])), F);
+                mat = copysign(hs_min(hs_max(area, 0.0), hs_min(fabs(F), phi * f->pre_vol[d])), F);
             }
             double mass = 0.0, ener = 0.0;
             if (mat != 0.0) {
@@ -131,7 +135,7 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
                 mass = mat * (rho_d + lim_rho);
                 if (smooth) {
                     const double sigma_m = fabs(mass) / (f->rho_1[d] * f->pre_vol[d]);
-                    lim_e = limited(f->e_1[u], f->e_1[d], f->e_1[v], fmin(sigma_m, 1.0));
+                    lim_e = limited(f->e_1[u], f->e_1[d], f->e_1[v], hs_min(sigma_m, 1.0));
                 }
                 ener = mass * (f->e_1[d] + lim_e);
             }
@@ -141,38 +145,71 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
         }
 }
 
-/* Mass-weighted donor-cell fields, up to three at a time: fluxes first
- * (into scratch face arrays the cell update no longer needs), then the
- * update. */
+/* Mass-weighted donor-cell fields (tallies, stresses), all n in one pass:
+ * each line along the sweep is walked in order, the flux through a cell's
+ * far face taken before the cell is updated (that face's donor may be the
+ * cell itself) and kept for the next cell. Lines across are independent,
+ * so threads share them: rows in an x sweep, blocks of columns in a y
+ * sweep (each thread keeps the fluxes of its columns' last faces). */
+enum { MAX_TALLIES = 8 };
+
+static inline void tally_face(const hs_fields *f, const hs_sweep *w, double *const *t, int n,
+                              long a, long b, double *flux)
+{
+    const size_t face = sweep_face(f, w, a, b);
+    const size_t donor = sweep_cell(f, w, w->flux[face] > 0.0 ? a - 1 : a, b);
+    const double m = w->mass_flux[face];
+    for (int q = 0; q < n; ++q)
+        flux[q] = m * t[q][donor];
+}
+
+static inline void tally_cell(const hs_fields *f, const hs_sweep *w, double *const *t, int n,
+                              long a, long b, const double *in, const double *out)
+{
+    const size_t k = sweep_cell(f, w, a, b);
+    const double post = f->post_mass[k], pre = f->pre_mass[k];
+    for (int q = 0; q < n; ++q)
+        t[q][k] = post > 1e-300 ? (t[q][k] * pre + in[q] - out[q]) / post : 0.0;
+}
+
 static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int n)
 {
-    hs_fields *f = &s->f;
-    double *flux[3] = {f->tally_flux, f->ener_flux, w->mat_flux};
-    const sweep_box faces = sweep_box_of(w, 0, w->n_along, 0, w->n_across - 1);
+    const hs_fields *f = &s->f;
+    const long na = w->n_along, nb = w->n_across;
+    if (w->dir == 0) {
 #pragma omp parallel for schedule(static)
-    for (long o = faces.o0; o <= faces.o1; ++o)
-        for (long in = faces.i0; in <= faces.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t face = sweep_face(f, w, a, b);
-            const size_t donor = sweep_cell(f, w, w->flux[face] > 0.0 ? a - 1 : a, b);
-            for (int q = 0; q < n; ++q)
-                flux[q][face] = w->mass_flux[face] * t[q][donor];
+        for (long b = 0; b < nb; ++b) {
+            double in[MAX_TALLIES], out[MAX_TALLIES];
+            tally_face(f, w, t, n, 0, b, in);
+            for (long a = 0; a < na; ++a) {
+                tally_face(f, w, t, n, a + 1, b, out);
+                tally_cell(f, w, t, n, a, b, in, out);
+                for (int q = 0; q < n; ++q)
+                    in[q] = out[q];
+            }
         }
-    const sweep_box cells = sweep_box_of(w, 0, w->n_along - 1, 0, w->n_across - 1);
-#pragma omp parallel for schedule(static)
-    for (long o = cells.o0; o <= cells.o1; ++o)
-        for (long in = cells.i0; in <= cells.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t k = sweep_cell(f, w, a, b);
-            const size_t lf = sweep_face(f, w, a, b), rf = sweep_face(f, w, a + 1, b);
-            const double post = f->post_mass[k];
-            for (int q = 0; q < n; ++q)
-                t[q][k] = post > 1e-300
-                              ? (t[q][k] * f->pre_mass[k] + flux[q][lf] - flux[q][rf]) / post
-                              : 0.0;
-        }
+        return;
+    }
+    double *line = f->tally_flux; /* the fluxes into each column's next cell, n per column */
+#pragma omp parallel
+    {
+        long b0 = 0, b1 = nb;
+#ifdef _OPENMP
+        const long nt = omp_get_num_threads(), id = omp_get_thread_num();
+        b0 = nb * id / nt;
+        b1 = nb * (id + 1) / nt;
+#endif
+        for (long b = b0; b < b1; ++b)
+            tally_face(f, w, t, n, 0, b, line + (size_t)n * (size_t)b);
+        for (long a = 0; a < na; ++a)
+            for (long b = b0; b < b1; ++b) {
+                double *in = line + (size_t)n * (size_t)b, out[MAX_TALLIES];
+                tally_face(f, w, t, n, a + 1, b, out);
+                tally_cell(f, w, t, n, a, b, in, out);
+                for (int q = 0; q < n; ++q)
+                    in[q] = out[q];
+            }
+    }
 }
 
 void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
@@ -201,12 +238,10 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
                             ? (f->e_1[k] * pre_mass + f->ener_flux[lf] - f->ener_flux[rf]) / post_mass
                             : 0.0;
             f->rho_1[k] = post_mass / f->post_vol[k];
-            f->vf_1[k] = fmin(fmax(mat / f->post_vol[k], 0.0), 1.0);
+            f->vf_1[k] = hs_min(hs_max(mat / f->post_vol[k], 0.0), 1.0);
         }
     /* without strength the stresses, plastic strain and plastic heat stay 0 */
     double *tallies[] = {f->heat_visc, f->p_peak, f->shocked, f->heat_plastic,
                          f->eps_p,     f->sxx,    f->syy,     f->sxy};
-    const int n_tallies = s->par.strength == HS_STRENGTH_NONE ? 3 : 8;
-    for (int q = 0; q < n_tallies; q += 3)
-        remap_tallies(s, w, tallies + q, n_tallies - q < 3 ? n_tallies - q : 3);
+    remap_tallies(s, w, tallies, s->par.strength == HS_STRENGTH_NONE ? 3 : MAX_TALLIES);
 }

@@ -16,6 +16,7 @@
  * leave it out). */
 #include <math.h>
 
+#include "hotspot/minmax.h"
 #include "remap.h"
 
 static inline double limited_velocity(double up, double donor, double down, double sigma)
@@ -24,11 +25,14 @@ static inline double limited_velocity(double up, double donor, double down, doub
     if (duw * ddw <= 0.0)
         return donor;
     const double auw = fabs(duw), adw = fabs(ddw);
-    const double lim = fmin(fmin(auw, adw), ((2.0 - sigma) * adw + (1.0 + sigma) * auw) / 6.0);
+    const double lim = hs_min(hs_min(auw, adw), ((2.0 - sigma) * adw + (1.0 + sigma) * auw) / 6.0);
     return donor + (1.0 - sigma) * (ddw > 0.0 ? lim : -lim);
 }
 
-static void carry(hs_solver *s, const hs_sweep *w, double *vel)
+/* One velocity component carried across the dual faces: the momentum
+ * fluxes go to mom_flux (kept for DeBar's return), the velocities are
+ * updated in place. */
+static void carry(hs_solver *s, const hs_sweep *w, double *vel, double *mom_flux)
 {
     hs_fields *f = &s->f;
     const bool second_order = s->par.remap == HS_REMAP_VANLEER;
@@ -45,12 +49,12 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel)
             const long down = F > 0.0 ? a + 1 : a;
             const size_t nd = sweep_node(f, w, donor, b);
             const double m = f->node_mass_pre[nd];
-            const double sigma = m > 0.0 ? fmin(fabs(F) / m, 1.0) : 1.0;
+            const double sigma = m > 0.0 ? hs_min(fabs(F) / m, 1.0) : 1.0;
             const double v = second_order
                                  ? limited_velocity(vel[sweep_node(f, w, up, b)], vel[nd],
                                                     vel[sweep_node(f, w, down, b)], sigma)
                                  : vel[nd];
-            f->mom_flux[n] = v * F;
+            mom_flux[n] = v * F;
         }
     const sweep_box box2 = sweep_box_of(w, 0, w->n_along, 0, w->n_across);
 #pragma omp parallel for schedule(static)
@@ -62,8 +66,8 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel)
             const double post = f->node_mass_post[n];
             if (!(post >= s->node_mass_min))
                 continue;
-            vel[n] = (vel[n] * f->node_mass_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] -
-                      f->mom_flux[n]) /
+            vel[n] = (vel[n] * f->node_mass_pre[n] + mom_flux[sweep_node(f, w, a - 1, b)] -
+                      mom_flux[n]) /
                      post;
         }
 }
@@ -91,11 +95,13 @@ static double node_material_sum(const hs_solver *s, const hs_sweep *w, long a, l
 {
     const hs_fields *f = &s->f;
     double sum = 0.0;
+    const bool inside = a > 0 && a < w->n_along && b > 0 && b < w->n_across;
     for (int db = -1; db <= 0; ++db)
         for (int da = -1; da <= 0; ++da) {
             long ca = a + da, cb = b + db;
-            if (!hs_edge_cell(&ca, w->n_along, e->per_a, e->wall_a0, e->wall_a1) ||
-                !hs_edge_cell(&cb, w->n_across, e->per_b, e->wall_b0, e->wall_b1))
+            if (!inside && /* else the four cells are in the mesh: no edge to map */
+                (!hs_edge_cell(&ca, w->n_along, e->per_a, e->wall_a0, e->wall_a1) ||
+                 !hs_edge_cell(&cb, w->n_across, e->per_b, e->wall_b0, e->wall_b1)))
                 continue;
             const size_t k = sweep_cell(f, w, ca, cb);
             if (f->vf_1[k] > HS_VF_MIN)
@@ -130,7 +136,7 @@ static void cell_heat(hs_solver *s, const hs_sweep *w, const double *take, long 
                 continue;
             const double rho_m = f->rho_1[k] / f->vf_1[k];
             const double cold = hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0);
-            f->heat[k] = fmax(0.0, f->e_1[k] - cold);
+            f->heat[k] = hs_max(0.0, f->e_1[k] - cold);
         }
 }
 
@@ -189,7 +195,7 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
                 continue;
             const double thermal =
                 node_material_sum(s, w, a, b, &edges, f->post_mass, f->heat);
-            take[n] = thermal > 0.0 ? fmax(take[n], -0.125 * thermal) / thermal : 0.0;
+            take[n] = thermal > 0.0 ? hs_max(take[n], -0.125 * thermal) / thermal : 0.0;
         }
     const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
@@ -227,6 +233,8 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
                         w->mass_flux[sweep_face(f, w, a + 1, b - 1)] +
                         w->mass_flux[sweep_face(f, w, a + 1, b)]);
         }
+    /* node masses, and the kinetic energy before the sweep */
+    double *ke_pre = f->ener_flux;
     const sweep_box box7 = sweep_box_of(w, -1, w->n_along + 1, 0, w->n_across);
 #pragma omp parallel for schedule(static)
     for (long o = box7.o0; o <= box7.o1; ++o)
@@ -239,27 +247,9 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
                         f->post_mass[sweep_cell(f, w, a - 1, b)] + f->post_mass[sweep_cell(f, w, a, b)]);
             f->node_mass_pre[n] = f->node_mass_post[n] - f->node_flux[sweep_node(f, w, a - 1, b)] +
                                   f->node_flux[n];
-        }
-    double *ke_pre = f->ener_flux;
-    const sweep_box box8 = sweep_box_of(w, 0, w->n_along, 0, w->n_across);
-#pragma omp parallel for schedule(static)
-    for (long o = box8.o0; o <= box8.o1; ++o)
-        for (long in = box8.i0; in <= box8.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t n = sweep_node(f, w, a, b);
             ke_pre[n] = node_ke(f, n, f->node_mass_pre[n]);
         }
-    carry(s, w, f->u_1);
-    const sweep_box box9 = sweep_box_of(w, -1, w->n_along, 0, w->n_across);
-#pragma omp parallel for schedule(static)
-    for (long o = box9.o0; o <= box9.o1; ++o)
-        for (long in = box9.i0; in <= box9.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t n = sweep_node(f, w, a, b);
-            f->tally_flux[n] = f->mom_flux[n];
-        }
-    carry(s, w, f->v_1);
+    carry(s, w, f->u_1, f->tally_flux);
+    carry(s, w, f->v_1, f->mom_flux);
     return_kinetic_energy(s, w, ke_pre);
 }

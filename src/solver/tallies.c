@@ -4,6 +4,7 @@
  * the strength update). */
 #include <math.h>
 
+#include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
 void hs_tallies(hs_solver *s)
@@ -17,7 +18,7 @@ void hs_tallies(hs_solver *s)
             const size_t k = hs_c(f, i, j);
             if (f->vf[k] <= HS_VF_MIN)
                 continue;
-            f->p_peak[k] = fmax(f->p_peak[k], f->p[k]);
+            f->p_peak[k] = hs_max(f->p_peak[k], f->p[k]);
             if (up > 0.0) {
                 const double v = 0.25 * (f->v_1[hs_n(f, i, j)] + f->v_1[hs_n(f, i + 1, j)] +
                                          f->v_1[hs_n(f, i, j + 1)] + f->v_1[hs_n(f, i + 1, j + 1)]);

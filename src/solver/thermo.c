@@ -24,6 +24,7 @@
  * within 0.2 ps and the run stopped on the time step at 68.8 ps. */
 #include <math.h>
 
+#include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
 /* the relative density span above rho_min over which a mixed cell's
@@ -44,11 +45,11 @@ void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict 
                 const double rho_m = rho[k] / vf[k];
                 double c2;
                 hs_eos_state(&s->eos, rho_m, e[k], &p[k], &c2);
-                c[k] = sqrt(fmax(c2, 0.0));
+                c[k] = sqrt(hs_max(c2, 0.0));
                 if (vf[k] < 1.0 - HS_VF_FULL) {
-                    p[k] = fmax(p[k], 0.0);
+                    p[k] = hs_max(p[k], 0.0);
                     if (s->rho_min > 0.0)
-                        p[k] *= fmin(1.0, fmax(0.0, (rho_m / s->rho_min - 1.0) / FLOOR_RAMP));
+                        p[k] *= hs_min(1.0, hs_max(0.0, (rho_m / s->rho_min - 1.0) / FLOOR_RAMP));
                 }
             } else {
                 p[k] = 0.0;

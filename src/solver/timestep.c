@@ -3,6 +3,7 @@
  * the flow speed at the cell's nodes; no more than 1.5 x the last step. */
 #include <math.h>
 
+#include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
 double hs_timestep(const hs_solver *s)
@@ -22,7 +23,7 @@ double hs_timestep(const hs_solver *s)
                                      hs_n(f, i + 1, j + 1)};
             for (int q = 0; q < 4; ++q) {
                 const double u = f->u_0[nodes[q]], v = f->v_0[nodes[q]];
-                speed2 = fmax(speed2, u * u + v * v);
+                speed2 = hs_max(speed2, u * u + v * v);
             }
             double speed = sqrt(speed2);
             if (f->vf[k] > HS_VF_MIN) {
@@ -30,9 +31,9 @@ double hs_timestep(const hs_solver *s)
                 speed += sqrt(f->c[k] * f->c[k] + shear / rho_m + 2.0 * f->q[k] / rho_m);
             }
             if (speed > 0.0)
-                dt = fmin(dt, s->par.cfl * dx / speed);
+                dt = hs_min(dt, s->par.cfl * dx / speed);
         }
     if (s->dt_prev > 0.0)
-        dt = fmin(dt, 1.5 * s->dt_prev);
+        dt = hs_min(dt, 1.5 * s->dt_prev);
     return dt;
 }

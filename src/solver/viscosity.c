@@ -14,6 +14,7 @@
  * the elastic precursor rings past the HEL by 3%). */
 #include <math.h>
 
+#include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
 /* Velocity jump across cell (i, j) along x (dir 0) or y (dir 1). */
@@ -30,7 +31,7 @@ static inline double jump(const hs_fields *f, const double *u, const double *v, 
 static inline double limiter(double left, double centre, double right)
 {
     const double rl = left / centre, rr = right / centre;
-    return fmax(0.0, fmin(fmin(0.5 * (rl + rr), 2.0 * rl), fmin(2.0 * rr, 1.0)));
+    return hs_max(0.0, hs_min(hs_min(0.5 * (rl + rr), 2.0 * rl), hs_min(2.0 * rr, 1.0)));
 }
 
 void hs_viscosity(hs_solver *s)
