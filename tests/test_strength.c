@@ -251,6 +251,25 @@ static void test_melt(void)
         CHECK(S[0] == 0.0 && S[1] == 0.0 && S[2] == 0.0, "S = (%g, %g, %g)", S[0], S[1], S[2]);
         CHECK(r.q == 0.0 && r.work == 0.0, "melted q %g work %g", r.q, r.work);
     }
+    /* the shortcut for cold compressed material (strength.c) against T_m
+     * itself, on densities 0.5..6 rho0 (across its range, 3 Gamma0 rho0 =
+     * 4.875 rho0) and temperatures straddling both T_m0 and T_m(rho) */
+    int n = 0;
+    for (int a = 0; a <= 110; ++a)
+        for (int b = -20; b <= 20; ++b) {
+            const double r = m.rho0 * (0.5 + 0.05 * a);
+            const double T_melt = hs_strength_melt_temperature(&m, r);
+            for (int c = 0; c < 2; ++c) {
+                const double T = (c ? T_melt : m.T_m0) * (1.0 + 1e-3 * b);
+                const bool fluid = !(T < T_melt);
+                CHECK((hs_strength_flow_stress(&m, 1e6, T, r) == 0.0) == fluid,
+                      "melt at rho %g, T %g: T_m %g", r, T, T_melt);
+                CHECK((hs_strength_return(&m, 3e8, m.G0, 1e-12, T, r).q == 0.0) == fluid,
+                      "return at rho %g, T %g: T_m %g", r, T, T_melt);
+                ++n;
+            }
+        }
+    printf("melt: %d (rho, T) points, fluid exactly at T >= T_m\n", n);
 }
 
 /* (7) Homogeneous uniaxial strain, l_yy = -eps_dot: at steady flow the

@@ -251,9 +251,19 @@ double hs_sgl_rate(const hs_strength *m, double y_t, double T)
     return t * y_t / (y_t + m->C2 * t);                        /* (R) */
 }
 
+/* At or above T_m the material is a fluid. T_m grows with rho on [rho0,
+ * 3 Gamma0 rho0] (d ln T_m / d ln rho = 2 Gamma0 rho0 / rho - 2/3 >= 0), so
+ * there T_m >= T_m0, and colder material is solid without the exponential. */
+static bool melted(const hs_strength *m, double T, double rho)
+{
+    if (T < m->T_m0 && rho >= m->rho0 && rho <= 3.0 * m->gamma0 * m->rho0)
+        return false;
+    return !(T < hs_strength_melt_temperature(m, rho));
+}
+
 double hs_strength_flow_stress(const hs_strength *m, double rate, double T, double rho)
 {
-    if (m->model == HS_STRENGTH_NONE || !(T < hs_strength_melt_temperature(m, rho)))
+    if (m->model == HS_STRENGTH_NONE || melted(m, T, rho))
         return 0.0;
     if (m->model == HS_STRENGTH_HYDRO)
         return m->Y_A;
@@ -265,7 +275,7 @@ hs_return hs_strength_return(const hs_strength *m, double q_trial, double G, dou
 {
     if (m->model == HS_STRENGTH_NONE)
         return (hs_return){0};
-    if (!(T < hs_strength_melt_temperature(m, rho))) /* fluid: the whole trial deviator flows */
+    if (melted(m, T, rho)) /* fluid: the whole trial deviator flows */
         return (hs_return){.dep = q_trial / (3.0 * G)};
     if (!(q_trial > m->Y_A))
         return (hs_return){.q = q_trial}; /* elastic */
