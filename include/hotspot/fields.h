@@ -56,6 +56,10 @@ typedef struct {
      * of) the tally fluxes of the cell sweep, then (remap_momentum.c) the
      * nodes' kinetic energy before the sweep and the x-momentum fluxes */
     double *ener_flux, *tally_flux;
+
+    /* per-row partial sums (sy entries), added in row order afterwards so
+     * that a sum does not depend on the threads or their schedule */
+    double *row_sum;
 } hs_fields;
 
 static inline size_t hs_c(const hs_fields *f, long i, long j)

@@ -49,6 +49,11 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
             return -1;
         }
     }
+    f->row_sum = calloc(f->sy, sizeof(double));
+    if (!f->row_sum) {
+        hs_fields_free(f);
+        return -1;
+    }
     return 0;
 }
 
@@ -60,4 +65,6 @@ void hs_fields_free(hs_fields *f)
         free(*s[k].slot);
         *s[k].slot = NULL;
     }
+    free(f->row_sum);
+    f->row_sum = NULL;
 }

@@ -21,9 +21,11 @@ void hs_stress(hs_solver *s)
     const double h = 0.5 / f->mesh.dx, dt = s->dt, V = f->mesh.dx * f->mesh.dx;
     const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
     const double *restrict u1 = f->u_1, *restrict v1 = f->v_1;
-    double work = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : work)
-    for (long j = 0; j < ny; ++j)
+    /* the cost of a cell varies (elastic, a plastic return, void): rows are
+     * handed out in small chunks, and the plastic work summed by row */
+#pragma omp parallel for schedule(dynamic, 4)
+    for (long j = 0; j < ny; ++j) {
+        double work = 0.0;
         for (long i = 0; i < nx; ++i) {
             const size_t k = hs_c(f, i, j);
             const double phi = f->vf_1[k];
@@ -73,5 +75,8 @@ void hs_stress(hs_solver *s)
             f->eps_p[k] += r.dep;
             work += r.work * phi * f->vol_1[k];
         }
-    s->plastic_work += work;
+        f->row_sum[j] = work;
+    }
+    for (long j = 0; j < ny; ++j)
+        s->plastic_work += f->row_sum[j];
 }
