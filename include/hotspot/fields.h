@@ -44,6 +44,7 @@ typedef struct {
     double *rho_1, *vf_1, *e_1, *vol_1; /* vol_1: Lagrangian cell volume */
     /* remap scratch */
     double *pre_vol, *post_vol, *pre_mass, *post_mass, *heat; /* heat: scratch */
+    double *rho_m; /* material density rho_1 / vf_1 before a sweep (0 in void) */
     double *normal_x, *normal_y, *alpha; /* PLIC line per mixed cell */
 
     /* nodes */

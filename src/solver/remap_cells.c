@@ -38,6 +38,8 @@ static void volumes(hs_solver *s, const hs_sweep *w, bool first)
             sweep_ab(w, o, in, &a, &b);
             const size_t k = sweep_cell(f, w, a, b);
             const double dF = w->flux[sweep_face(f, w, a + 1, b)] - w->flux[sweep_face(f, w, a, b)];
+            const double phi = f->vf_1[k];
+            f->rho_m[k] = phi > HS_VF_MIN ? f->rho_1[k] / phi : 0.0; /* for face_fluxes */
             if (first) {
                 long i, j;
                 sweep_ij(w, a, b, &i, &j);
@@ -123,14 +125,13 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
             double mass = 0.0, ener = 0.0;
             if (mat != 0.0) {
                 const size_t u = sweep_cell(f, w, up, b), v = sweep_cell(f, w, down, b);
-                const double rho_d = f->rho_1[d] / phi;
+                const double rho_d = f->rho_m[d];
                 double lim_rho = 0.0, lim_e = 0.0;
                 const bool smooth = second_order && phi >= 1.0 - HS_VF_MIN &&
                                     f->vf_1[u] > HS_VF_MIN && f->vf_1[v] > HS_VF_MIN;
                 if (smooth) {
                     const double sigma = fabs(F) / f->pre_vol[d];
-                    lim_rho = limited(f->rho_1[u] / f->vf_1[u], rho_d, f->rho_1[v] / f->vf_1[v],
-                                      sigma);
+                    lim_rho = limited(f->rho_m[u], rho_d, f->rho_m[v], sigma);
                 }
                 mass = mat * (rho_d + lim_rho);
                 if (smooth) {
