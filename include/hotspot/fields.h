@@ -13,6 +13,8 @@
 #include "hotspot/mesh.h"
 
 enum { HS_GHOST = 2 };
+/* Most donor-cell fields the remap carries (remap_cells.c). */
+enum { HS_TALLY_MAX = 8 };
 
 /* Below this material fraction a cell is void for the thermodynamics (its
  * mass is kept). */
@@ -53,14 +55,17 @@ typedef struct {
 
     /* faces */
     double *vol_flux_x, *vol_flux_y, *mass_flux_x, *mass_flux_y, *mat_flux_x, *mat_flux_y;
-    /* per-sweep scratch in the node layout: the energy fluxes and (a line
-     * of) the tally fluxes of the cell sweep, then (remap_momentum.c) the
-     * nodes' kinetic energy before the sweep and the x-momentum fluxes */
-    double *ener_flux, *tally_flux;
+    /* per-sweep scratch in the node layout: the energy fluxes of the cell
+     * sweep, then (remap_momentum.c) the nodes' kinetic energy before the
+     * sweep; the u-momentum fluxes (mom_flux holds the v ones) */
+    double *ener_flux, *mom_flux_u;
 
     /* per-row partial sums (sy entries), added in row order afterwards so
      * that a sum does not depend on the threads or their schedule */
     double *row_sum;
+    /* the tally fluxes into each column's next cell in a y sweep
+     * (HS_TALLY_MAX per column, sx columns; remap_cells.c) */
+    double *tally_line;
 } hs_fields;
 
 static inline size_t hs_c(const hs_fields *f, long i, long j)

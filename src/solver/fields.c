@@ -22,7 +22,7 @@ static size_t slots(hs_fields *f, field_slot *out)
     double **nodes[] = {&f->u_0,         &f->v_0,          &f->u_1,         &f->v_1,
                         &f->node_flux,   &f->node_mass_pre, &f->node_mass_post, &f->mom_flux,
                         &f->vol_flux_x,  &f->vol_flux_y,   &f->mass_flux_x, &f->mass_flux_y,
-                        &f->mat_flux_x,  &f->mat_flux_y,   &f->ener_flux,   &f->tally_flux};
+                        &f->mat_flux_x,  &f->mat_flux_y,   &f->ener_flux,   &f->mom_flux_u};
     size_t n = 0;
     for (size_t k = 0; k < sizeof cells / sizeof cells[0]; ++k)
         out[n++] = (field_slot){cells[k], 0};
@@ -50,7 +50,8 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
         }
     }
     f->row_sum = calloc(f->sy, sizeof(double));
-    if (!f->row_sum) {
+    f->tally_line = calloc(HS_TALLY_MAX * f->sx, sizeof(double));
+    if (!f->row_sum || !f->tally_line) {
         hs_fields_free(f);
         return -1;
     }
@@ -66,5 +67,6 @@ void hs_fields_free(hs_fields *f)
         *s[k].slot = NULL;
     }
     free(f->row_sum);
-    f->row_sum = NULL;
+    free(f->tally_line);
+    f->row_sum = f->tally_line = NULL;
 }

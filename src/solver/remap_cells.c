@@ -152,8 +152,6 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
  * cell itself) and kept for the next cell. Lines across are independent,
  * so threads share them: rows in an x sweep, blocks of columns in a y
  * sweep (each thread keeps the fluxes of its columns' last faces). */
-enum { MAX_TALLIES = 8 };
-
 static inline void tally_face(const hs_fields *f, const hs_sweep *w, double *const *t, int n,
                               long a, long b, double *flux)
 {
@@ -180,7 +178,7 @@ static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int
     if (w->dir == 0) {
 #pragma omp parallel for schedule(static)
         for (long b = 0; b < nb; ++b) {
-            double in[MAX_TALLIES], out[MAX_TALLIES];
+            double in[HS_TALLY_MAX], out[HS_TALLY_MAX];
             tally_face(f, w, t, n, 0, b, in);
             for (long a = 0; a < na; ++a) {
                 tally_face(f, w, t, n, a + 1, b, out);
@@ -191,7 +189,7 @@ static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int
         }
         return;
     }
-    double *line = f->tally_flux; /* the fluxes into each column's next cell, n per column */
+    double *line = f->tally_line; /* the fluxes into each column's next cell, n per column */
 #pragma omp parallel
     {
         long b0 = 0, b1 = nb;
@@ -204,7 +202,7 @@ static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int
             tally_face(f, w, t, n, 0, b, line + (size_t)n * (size_t)b);
         for (long a = 0; a < na; ++a)
             for (long b = b0; b < b1; ++b) {
-                double *in = line + (size_t)n * (size_t)b, out[MAX_TALLIES];
+                double *in = line + (size_t)n * (size_t)b, out[HS_TALLY_MAX];
                 tally_face(f, w, t, n, a + 1, b, out);
                 tally_cell(f, w, t, n, a, b, in, out);
                 for (int q = 0; q < n; ++q)
@@ -244,5 +242,5 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
     /* without strength the stresses, plastic strain and plastic heat stay 0 */
     double *tallies[] = {f->heat_visc, f->p_peak, f->shocked, f->heat_plastic,
                          f->eps_p,     f->sxx,    f->syy,     f->sxy};
-    remap_tallies(s, w, tallies, s->par.strength == HS_STRENGTH_NONE ? 3 : MAX_TALLIES);
+    remap_tallies(s, w, tallies, s->par.strength == HS_STRENGTH_NONE ? 3 : HS_TALLY_MAX);
 }

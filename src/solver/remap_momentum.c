@@ -165,7 +165,7 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             const double F = f->node_flux[n];
-            const double mu = f->tally_flux[n], mv = f->mom_flux[n];
+            const double mu = f->mom_flux_u[n], mv = f->mom_flux[n];
             f->mom_flux[n] = F != 0.0 ? 0.5 * (mu * mu + mv * mv) / F : 0.0;
         }
     const sweep_box box4 = sweep_box_of(w, 0, last_a, 0, last_b);
@@ -249,7 +249,7 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
                                   f->node_flux[n];
             ke_pre[n] = node_ke(f, n, f->node_mass_pre[n]);
         }
-    carry(s, w, f->u_1, f->tally_flux);
+    carry(s, w, f->u_1, f->mom_flux_u);
     carry(s, w, f->v_1, f->mom_flux);
     return_kinetic_energy(s, w, ke_pre);
 }
