@@ -162,13 +162,19 @@ static inline void tally_face(const hs_fields *f, const hs_sweep *w, double *con
         flux[q] = m * t[q][donor];
 }
 
-static inline void tally_cell(const hs_fields *f, const hs_sweep *w, double *const *t, int n,
-                              long a, long b, const double *in, const double *out)
+/* Cell a of line b: the flux through its far face, then its update from
+ * the flux in (through its near face), which then becomes the far one. */
+static inline void tally_step(const hs_fields *f, const hs_sweep *w, double *const *t, int n,
+                              long a, long b, double *in)
 {
+    double out[HS_TALLY_MAX];
+    tally_face(f, w, t, n, a + 1, b, out);
     const size_t k = sweep_cell(f, w, a, b);
     const double post = f->post_mass[k], pre = f->pre_mass[k];
-    for (int q = 0; q < n; ++q)
+    for (int q = 0; q < n; ++q) {
         t[q][k] = post > 1e-300 ? (t[q][k] * pre + in[q] - out[q]) / post : 0.0;
+        in[q] = out[q];
+    }
 }
 
 static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int n)
@@ -178,14 +184,10 @@ static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int
     if (w->dir == 0) {
 #pragma omp parallel for schedule(static)
         for (long b = 0; b < nb; ++b) {
-            double in[HS_TALLY_MAX], out[HS_TALLY_MAX];
+            double in[HS_TALLY_MAX];
             tally_face(f, w, t, n, 0, b, in);
-            for (long a = 0; a < na; ++a) {
-                tally_face(f, w, t, n, a + 1, b, out);
-                tally_cell(f, w, t, n, a, b, in, out);
-                for (int q = 0; q < n; ++q)
-                    in[q] = out[q];
-            }
+            for (long a = 0; a < na; ++a)
+                tally_step(f, w, t, n, a, b, in);
         }
         return;
     }
@@ -201,13 +203,8 @@ static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int
         for (long b = b0; b < b1; ++b)
             tally_face(f, w, t, n, 0, b, line + (size_t)n * (size_t)b);
         for (long a = 0; a < na; ++a)
-            for (long b = b0; b < b1; ++b) {
-                double *in = line + (size_t)n * (size_t)b, out[HS_TALLY_MAX];
-                tally_face(f, w, t, n, a + 1, b, out);
-                tally_cell(f, w, t, n, a, b, in, out);
-                for (int q = 0; q < n; ++q)
-                    in[q] = out[q];
-            }
+            for (long b = b0; b < b1; ++b)
+                tally_step(f, w, t, n, a, b, line + (size_t)n * (size_t)b);
     }
 }
 
