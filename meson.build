@@ -14,6 +14,29 @@ cxx = meson.get_compiler('cpp')
 add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-D_DEFAULT_SOURCE', language : 'c')
 # Messages are cut to their buffers on purpose.
 add_project_arguments('-Wno-format-truncation', language : ['c', 'cpp'])
+# Floating point as written: no fused multiply-add contraction (every
+# verification figure was measured without it), and no errno from sqrt and
+# the like (it puts a branch into every loop that takes a root, which stops
+# the loop from vectorising; nothing here reads errno after a math call).
+add_project_arguments('-ffp-contract=off', '-fno-math-errno', language : ['c', 'cpp'])
+# The instruction set (meson_options.txt): vectorised loops give the same
+# results at every level, since without -ffast-math nothing is reassociated.
+isa = get_option('isa')
+isa_args = []
+if isa == 'native'
+  isa_args = ['-march=native']
+elif isa != 'baseline' and host_machine.cpu_family() == 'x86_64'
+  isa_args = ['-march=' + isa, '-mtune=generic']
+endif
+foreach a : isa_args
+  if not cc.has_argument(a)
+    error('the compiler does not take ' + a + ': configure with -Disa=baseline')
+  endif
+endforeach
+add_project_arguments(isa_args, language : ['c', 'cpp'])
+add_project_link_arguments(isa_args, language : ['c', 'cpp'])
+add_project_arguments('-DHOTSPOT_ISA="' + (isa_args.length() > 0 ? isa : 'baseline') + '"',
+                      language : ['c', 'cpp'])
 
 m_dep = cc.find_library('m')
 gsl_dep = dependency('gsl')

@@ -43,7 +43,31 @@ typedef struct {
     long rows;
     double *quiet_rho, *quiet_vf, *quiet_e;
     double cell_steps; /* cells stepped, summed over the steps */
+    /* wall seconds spent in each stage (hs_stage), summed over the steps;
+     * NULL (the default) times nothing: hotspot bench solver --stages */
+    double *stage_wall;
 } hs_solver;
+
+/* The stages of a step as timed by hotspot bench solver --stages. */
+typedef enum {
+    HS_STAGE_EOS,       /* still-material ghosts, thermo, halos */
+    HS_STAGE_VISCOSITY, /* q and its halo */
+    HS_STAGE_TIMESTEP,
+    HS_STAGE_PREDICTOR, /* PdV predictor, thermo at the half step, halos */
+    HS_STAGE_ACCELERATE,
+    HS_STAGE_FLUXES,
+    HS_STAGE_CORRECTOR, /* PdV corrector with void closure */
+    HS_STAGE_STRESS,
+    HS_STAGE_TALLIES,   /* tallies and the Lagrangian state's halos */
+    HS_STAGE_REMAP_CELLS,
+    HS_STAGE_REMAP_MOMENTUM, /* with DeBar's return and the node halos */
+    HS_STAGE_GUARD,     /* reset, void velocities, guard, window */
+    HS_STAGE_COUNT
+} hs_stage;
+const char *hs_stage_name(hs_stage st);
+
+/* Add the wall time since *t to stage st (when timing) and restart *t. */
+void hs_stage_lap(hs_solver *s, hs_stage st, double *t);
 
 /* Is the solver stepping a window below still material? */
 static inline bool hs_windowed(const hs_solver *s) { return s->rows < (long)s->f.mesh.ny; }

@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "hotspot/clock.h"
@@ -36,93 +37,232 @@ static double mean_pore_area(const hs_distribution *d)
 
 static void usage(FILE *out)
 {
-    fprintf(out, "usage: hotspot bench pack [CONFIG.ini] [-n N ...]\n"
-                 "  Time sampling, packing and the CGAL non-overlap proof for N pores\n"
-                 "  (default N = 1e4, 1e5, 1e6) on one core; voxelization is not timed.\n"
-                 "usage: hotspot bench solver [-s STEPS]\n"
-                 "  Grind time (ns per cell per step) of the hydrocode on a pore-free\n"
-                 "  1000 x 1000 piston problem and on the default slab, strength none, hydro\n"
-                 "  and sgl, 1 and 2 threads, every cell stepped ([run] quiescent = compute).\n");
+    fprintf(out,
+            "usage: hotspot bench pack [CONFIG.ini] [-n N ...]\n"
+            "  Time sampling, packing and the CGAL non-overlap proof for N pores\n"
+            "  (default N = 1e4, 1e5, 1e6) on one core; voxelization is not timed.\n"
+            "usage: hotspot bench solver [-s STEPS] [--case LIST] [--model LIST] [--threads LIST]\n"
+            "                            [--stages]\n"
+            "  Grind time (ns per stepped cell per step) of the hydrocode after 3 warm-up\n"
+            "  steps (default 20 steps), and resident bytes per cell (the solver's RSS\n"
+            "  over its cells). Cases (default all):\n"
+            "    flat    pore-free 1000 x 1000 HNS piston, every cell stepped\n"
+            "    slab    the default slab (15 x 25 um, 20 nm: 750 x 1250), its first steps,\n"
+            "            every cell stepped\n"
+            "    midrun  a 15 x 6 um strip of the default slab's microstructure at 20 nm,\n"
+            "            run until the shock is 4 um in (pores collapsed behind it, hot\n"
+            "            spots, mixed cells; [run] quiescent = skip as in a real run),\n"
+            "            then timed: the cost per stepped cell of a real run\n"
+            "  --model LIST    none,hydro,sgl (default all)\n"
+            "  --threads LIST  thread counts, each timed in turn (default 1,2); in midrun\n"
+            "                  each count continues from where the last one stopped\n"
+            "  --stages        also the time of each stage of the step per cell-step\n");
 }
 
-/* Grind time of `steps` steps after 3 warm-up steps. */
-static double grind(const hs_config *cfg, const hs_mesh *mesh, const double *vf, int threads,
-                    long steps, hs_error *err)
+/* Resident bytes of this process (Linux /proc/self/statm). */
+static double resident_bytes(void)
+{
+    FILE *fp = fopen("/proc/self/statm", "r");
+    long pages = 0, resident = 0;
+    if (fp) {
+        if (fscanf(fp, "%ld %ld", &pages, &resident) != 2)
+            resident = 0;
+        fclose(fp);
+    }
+    return (double)resident * (double)sysconf(_SC_PAGESIZE);
+}
+
+static void set_threads(int threads)
 {
 #ifdef _OPENMP
     omp_set_num_threads(threads);
 #else
     (void)threads;
 #endif
-    hs_solver s;
-    if (hs_solver_init(&s, cfg, mesh, vf, err) != HS_OK)
-        return NAN;
-    double wall = NAN;
-    for (long k = 0; k < steps + 3; ++k) {
-        if (k == 3)
-            wall = hs_now();
-        if (hs_hydro_step(&s, 1.0, err) != HS_OK) {
-            hs_solver_free(&s);
-            return NAN;
+}
+
+typedef struct {
+    double grind;                    /* ns per stepped cell per step */
+    double stage[HS_STAGE_COUNT];    /* ns per stepped cell per step */
+} timing;
+
+/* `steps` steps of s on `threads` threads, timed. */
+static hs_status time_steps(hs_solver *s, int threads, long steps, bool stages, timing *out,
+                            hs_error *err)
+{
+    set_threads(threads);
+    double wall_stage[HS_STAGE_COUNT] = {0};
+    s->stage_wall = stages ? wall_stage : NULL;
+    const double cells0 = s->cell_steps, wall0 = hs_now();
+    hs_status st = HS_OK;
+    for (long k = 0; k < steps && st == HS_OK; ++k)
+        st = hs_hydro_step(s, 1.0, err);
+    const double wall = hs_now() - wall0, cells = s->cell_steps - cells0;
+    s->stage_wall = NULL;
+    out->grind = 1e9 * wall / cells;
+    for (int k = 0; k < HS_STAGE_COUNT; ++k)
+        out->stage[k] = 1e9 * wall_stage[k] / cells;
+    return st;
+}
+
+/* Run s (quiescent skip) until its shock front is at height y. */
+static hs_status run_to_front(hs_solver *s, double y, hs_error *err)
+{
+    hs_status st = HS_OK;
+    for (long k = 0; st == HS_OK; ++k) {
+        if (k % 20 == 0) {
+            const double front = hs_shock_front(s);
+            if (isfinite(front) && front >= y)
+                break;
         }
+        st = hs_hydro_step(s, 1.0, err);
     }
-    wall = hs_now() - wall;
+    return st;
+}
+
+typedef struct {
+    const char *name, *label;
+    hs_config cfg;
+    hs_micro micro; /* its mesh and void fraction */
+    bool midrun;
+} bench_case;
+
+static bool listed(const char *list, const char *name)
+{
+    if (!list)
+        return true;
+    const size_t n = strlen(name);
+    for (const char *p = list; (p = strstr(p, name)) != NULL; p += n)
+        if ((p == list || p[-1] == ',') && (p[n] == ',' || p[n] == '\0'))
+            return true;
+    return false;
+}
+
+static void print_stages(const timing *t)
+{
+    printf("    stages (ns per cell-step):");
+    for (int k = 0; k < HS_STAGE_COUNT; ++k)
+        printf("%s %s %.1f", k ? "," : "", hs_stage_name((hs_stage)k), t->stage[k]);
+    printf("\n");
+}
+
+static hs_status bench_case_run(const bench_case *c, int model, const int *threads, int n_threads,
+                                long steps, bool stages, hs_error *err)
+{
+    static const char *const models[] = {"none", "hydro", "sgl"};
+    hs_config cfg = c->cfg;
+    cfg.run.strength = model;
+    hs_solver s;
+    const double rss0 = resident_bytes();
+    if (hs_solver_init(&s, &cfg, &c->micro.mesh, c->micro.void_fraction, err) != HS_OK)
+        return HS_ERUN;
+    hs_status st = HS_OK;
+    if (c->midrun)
+        st = run_to_front(&s, 4e-6, err);
+    for (long k = 0; k < 3 && st == HS_OK; ++k) /* warm-up */
+        st = hs_hydro_step(&s, 1.0, err);
+    const double cells = (double)hs_mesh_cells(&c->micro.mesh);
+    printf("%-8s %-6s", c->name, models[model]);
+    timing t[8];
+    for (int k = 0; k < n_threads && st == HS_OK; ++k) {
+        st = time_steps(&s, threads[k], steps, stages, &t[k], err);
+        printf(" %8.1f ns (%d)", t[k].grind, threads[k]);
+    }
+    if (st == HS_OK) {
+        printf("   %5.0f B/cell", (resident_bytes() - rss0) / cells);
+        if (c->midrun)
+            printf("   %3.0f%% of rows stepped", 100.0 * (double)s.rows / (double)s.f.mesh.ny);
+        printf("\n");
+        if (stages)
+            for (int k = 0; k < n_threads; ++k) {
+                printf("  %d thread%s\n", threads[k], threads[k] > 1 ? "s" : "");
+                print_stages(&t[k]);
+            }
+    }
+    fflush(stdout);
     hs_solver_free(&s);
-    return 1e9 * wall / ((double)steps * (double)hs_mesh_cells(mesh));
+    return st;
 }
 
 static int bench_solver(int argc, char **argv)
 {
     hs_error err = {HS_OK, ""};
     long steps = 20;
+    const char *case_list = NULL, *model_list = NULL;
+    int threads[8] = {1, 2}, n_threads = 2;
+    bool stages = false;
     for (int k = 2; k < argc; ++k) {
         if (strcmp(argv[k], "-s") == 0 && k + 1 < argc && atol(argv[k + 1]) > 0) {
             steps = atol(argv[++k]);
+        } else if (strcmp(argv[k], "--case") == 0 && k + 1 < argc) {
+            case_list = argv[++k];
+        } else if (strcmp(argv[k], "--model") == 0 && k + 1 < argc) {
+            model_list = argv[++k];
+        } else if (strcmp(argv[k], "--threads") == 0 && k + 1 < argc) {
+            n_threads = 0;
+            for (char *p = argv[++k], *end; *p && n_threads < 8; p = *end ? end + 1 : end) {
+                const long n = strtol(p, &end, 10);
+                if (end == p || n < 1 || n > 1024 || (*end && *end != ',')) {
+                    hs_fail(&err, HS_EINPUT, "--threads %s: expected a list of counts in [1, 1024]",
+                            argv[k]);
+                    return hs_cli_fail("bench", &err);
+                }
+                threads[n_threads++] = (int)n;
+            }
+        } else if (strcmp(argv[k], "--stages") == 0) {
+            stages = true;
         } else {
             hs_fail(&err, HS_EINPUT, "unexpected argument %s (see hotspot bench --help)",
                     argv[k]);
             return hs_cli_fail("bench", &err);
         }
     }
-    hs_config flat, slab;
-    char *flat_over[] = {"pores.distribution=none", "slab.width=20 um", "slab.height=20 um"};
-    if (hs_cli_config(NULL, flat_over, 3, &flat, &err) != HS_OK ||
-        hs_cli_config(NULL, NULL, 0, &slab, &err) != HS_OK)
-        return hs_cli_fail("bench", &err);
-    hs_mesh flat_mesh;
-    if (hs_mesh_make(&flat_mesh, flat.slab.width, flat.slab.height, flat.mesh.cell, &err) != HS_OK)
-        return hs_cli_fail("bench", &err);
-    hs_micro m;
-    if (hs_micro_build(&slab, NULL, &m, &err) != HS_OK)
-        return hs_cli_fail("bench", &err);
-    printf("hotspot bench solver: %ld steps after 3 warm-up steps\n", steps);
-    printf("%-34s %-6s %12s %12s\n", "problem", "model", "1 thread", "2 threads");
+    bench_case cases[3];
+    memset(cases, 0, sizeof cases);
+    cases[0].name = "flat";
+    cases[0].label = "pore-free piston, 1000 x 1000";
+    cases[1].name = "slab";
+    cases[1].label = "default slab, 750 x 1250, first steps";
+    cases[2].name = "midrun";
+    cases[2].label = "default slab's pores, 750 x 300, shock 4 um in";
+    cases[2].midrun = true;
+    char *flat_over[] = {"pores.distribution=none", "slab.width=20 um", "slab.height=20 um",
+                         "run.quiescent=compute"};
+    char *slab_over[] = {"run.quiescent=compute"};
+    char *mid_over[] = {"slab.height=6 um", "run.quiescent=skip"};
+    char **over[] = {flat_over, slab_over, mid_over};
+    const int n_over[] = {4, 1, 2};
+    for (int c = 0; c < 3; ++c) {
+        if (!listed(case_list, cases[c].name))
+            continue;
+        if (hs_cli_config(NULL, over[c], n_over[c], &cases[c].cfg, &err) != HS_OK)
+            return hs_cli_fail("bench", &err);
+    }
+    printf("hotspot bench solver (%s): %ld steps after 3 warm-up steps; ns per stepped cell "
+           "per step (threads)\n",
+           HOTSPOT_ISA, steps);
     static const char *const models[] = {"none", "hydro", "sgl"};
-    const struct {
-        const char *name;
-        const hs_config *cfg;
-        const hs_mesh *mesh;
-        const double *vf;
-    } cases[] = {{"pore-free piston, 1000 x 1000", &flat, &flat_mesh, NULL},
-                 {"default slab, 750 x 1250", &slab, &m.mesh, m.void_fraction}};
-    for (size_t c = 0; c < 2; ++c)
-        for (int model = HS_STRENGTH_NONE; model <= HS_STRENGTH_SGL; ++model) {
-            hs_config cfg = *cases[c].cfg;
-            cfg.run.strength = model;
-            /* every cell stepped: the grind of the solver itself */
-            cfg.run.quiescent = HS_QUIESCENT_COMPUTE;
-            const double g1 = grind(&cfg, cases[c].mesh, cases[c].vf, 1, steps, &err);
-            const double g2 = grind(&cfg, cases[c].mesh, cases[c].vf, 2, steps, &err);
-            if (isnan(g1) || isnan(g2)) {
-                hs_micro_free(&m);
+    int rc = 0;
+    for (int c = 0; c < 3 && rc == 0; ++c) {
+        if (!listed(case_list, cases[c].name))
+            continue;
+        hs_micro *m = &cases[c].micro;
+        if (hs_config_no_pores(&cases[c].cfg)) {
+            memset(m, 0, sizeof *m);
+            if (hs_mesh_make(&m->mesh, cases[c].cfg.slab.width, cases[c].cfg.slab.height,
+                             cases[c].cfg.mesh.cell, &err) != HS_OK)
                 return hs_cli_fail("bench", &err);
-            }
-            printf("%-34s %-6s %9.1f ns %9.1f ns   (speed-up %.2f)\n", cases[c].name,
-                   models[model], g1, g2, g1 / g2);
-            fflush(stdout);
+        } else if (hs_micro_build(&cases[c].cfg, NULL, m, &err) != HS_OK) {
+            return hs_cli_fail("bench", &err);
         }
-    hs_micro_free(&m);
-    return 0;
+        printf("%s:\n", cases[c].label);
+        for (int model = HS_STRENGTH_NONE; model <= HS_STRENGTH_SGL && rc == 0; ++model)
+            if (listed(model_list, models[model]) &&
+                bench_case_run(&cases[c], model, threads, n_threads, steps, stages, &err) != HS_OK)
+                rc = hs_cli_fail("bench", &err);
+        hs_micro_free(&cases[c].micro);
+    }
+    return rc;
 }
 
 int hs_cmd_bench(int argc, char **argv)

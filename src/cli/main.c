@@ -1,4 +1,5 @@
 /* hotspot: mesoscale shock physics of porous explosives (DESIGN §11). */
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -31,8 +32,28 @@ static void usage(FILE *out)
         fprintf(out, "  %-8s %s\n", commands[k].name, commands[k].summary);
 }
 
+/* A build for x86-64-v3 (meson option isa) on a CPU without AVX2 would
+ * die of an illegal instruction somewhere in the solver: say so first. */
+static bool cpu_supports_build(void)
+{
+#if defined(__x86_64__) && defined(__GNUC__)
+    __builtin_cpu_init();
+    if (strcmp(HOTSPOT_ISA, "x86-64-v3") == 0)
+        return __builtin_cpu_supports("x86-64-v3");
+    if (strcmp(HOTSPOT_ISA, "x86-64-v2") == 0)
+        return __builtin_cpu_supports("x86-64-v2");
+#endif
+    return true;
+}
+
 int main(int argc, char **argv)
 {
+    if (!cpu_supports_build()) {
+        fprintf(stderr, "hotspot: built for %s, which this CPU does not support; rebuild with "
+                        "`meson configure build -Disa=baseline && ninja -C build`\n",
+                HOTSPOT_ISA);
+        return 1;
+    }
     if (argc < 2) {
         usage(stderr);
         return 2;
@@ -42,7 +63,7 @@ int main(int argc, char **argv)
         return 0;
     }
     if (strcmp(argv[1], "--version") == 0) {
-        printf("hotspot %s\n", HOTSPOT_VERSION);
+        printf("hotspot %s (%s)\n", HOTSPOT_VERSION, HOTSPOT_ISA);
         return 0;
     }
     for (size_t k = 0; k < sizeof commands / sizeof commands[0]; ++k)

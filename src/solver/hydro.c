@@ -5,6 +5,7 @@
  * the waves. */
 #include <math.h>
 
+#include "hotspot/clock.h"
 #include "hotspot/solver.h"
 
 static void halo(hs_solver *s, double *a, double *b, double *c)
@@ -33,15 +34,36 @@ static void reset(hs_solver *s)
     swap(&f->v_0, &f->v_1);
 }
 
+const char *hs_stage_name(hs_stage st)
+{
+    static const char *const names[HS_STAGE_COUNT] = {
+        "eos",     "viscosity", "timestep", "predictor",   "accelerate",     "fluxes",
+        "corrector", "stress",  "tallies",  "remap cells", "remap momentum", "guard"};
+    return st < HS_STAGE_COUNT ? names[st] : "?";
+}
+
+void hs_stage_lap(hs_solver *s, hs_stage st, double *t)
+{
+    if (!s->stage_wall)
+        return;
+    const double now = hs_now();
+    s->stage_wall[st] += now - *t;
+    *t = now;
+}
+
 hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
 {
     hs_fields *f = &s->f;
+    double t = s->stage_wall ? hs_now() : 0.0; /* the stage laps (bench --stages) */
     hs_quiescent_ghosts(s);
     hs_thermo(s, f->rho, f->vf, f->e);
     halo(s, f->p, f->c, NULL);
+    hs_stage_lap(s, HS_STAGE_EOS, &t);
     hs_viscosity(s);
     halo(s, f->q, NULL, NULL);
+    hs_stage_lap(s, HS_STAGE_VISCOSITY, &t);
     const double dt_cfl = hs_timestep(s);
+    hs_stage_lap(s, HS_STAGE_TIMESTEP, &t);
     if (s->step == 0)
         s->dt_min = 1e-4 * dt_cfl;
     s->dt = fmin(dt_cfl, dt_max);
@@ -54,14 +76,21 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
     hs_pdv(s, true);
     hs_thermo(s, f->rho_1, f->vf_1, f->e_1);
     halo(s, f->p, f->vf_1, NULL);
+    hs_stage_lap(s, HS_STAGE_PREDICTOR, &t);
     hs_accelerate(s);
+    hs_stage_lap(s, HS_STAGE_ACCELERATE, &t);
     hs_fluxes(s);
+    hs_stage_lap(s, HS_STAGE_FLUXES, &t);
     hs_pdv(s, false);
+    hs_stage_lap(s, HS_STAGE_CORRECTOR, &t);
     hs_stress(s);
+    hs_stage_lap(s, HS_STAGE_STRESS, &t);
     hs_tallies(s);
     halo(s, f->rho_1, f->vf_1, f->e_1);
+    hs_stage_lap(s, HS_STAGE_TALLIES, &t);
 
-    hs_remap(s);
+    hs_remap(s); /* laps its cell and momentum sweeps itself */
+    t = s->stage_wall ? hs_now() : 0.0;
     reset(s);
     hs_void_velocities(s, f->u_0, f->v_0);
     hs_halo_nodes(s, f->u_0, f->v_0);
@@ -72,5 +101,6 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
     const hs_status st = hs_guard(s, err);
     if (st == HS_OK)
         hs_quiescent_advance(s);
+    hs_stage_lap(s, HS_STAGE_GUARD, &t);
     return st;
 }

@@ -1,6 +1,7 @@
 /* The remap back to the fixed mesh (DESIGN §8): two directional sweeps,
  * x then y on one step and y then x on the next; each sweeps the cells,
  * refreshes their ghosts, then sweeps the nodal momentum. */
+#include "hotspot/clock.h"
 #include "remap.h"
 
 static void halo_after_cells(hs_solver *s)
@@ -23,10 +24,13 @@ static void sweep(hs_solver *s, int dir, bool first)
                         dir == 0 ? f->vol_flux_x : f->vol_flux_y,
                         dir == 0 ? f->mass_flux_x : f->mass_flux_y,
                         dir == 0 ? f->mat_flux_x : f->mat_flux_y};
+    double t = s->stage_wall ? hs_now() : 0.0;
     hs_sweep_cells(s, &w, first);
     halo_after_cells(s);
+    hs_stage_lap(s, HS_STAGE_REMAP_CELLS, &t);
     hs_sweep_momentum(s, &w);
     hs_halo_nodes(s, f->u_1, f->v_1);
+    hs_stage_lap(s, HS_STAGE_REMAP_MOMENTUM, &t);
 }
 
 void hs_remap(hs_solver *s)
