@@ -45,7 +45,7 @@ typedef struct {
     /* after the Lagrangian step */
     double *rho_1, *vf_1, *e_1, *vol_1; /* vol_1: Lagrangian cell volume */
     /* remap scratch */
-    double *pre_vol, *post_vol, *pre_mass, *post_mass, *heat; /* heat: scratch */
+    double *pre_vol, *post_vol, *pre_mass, *post_mass;
     double *rho_m; /* material density rho_1 / vf_1 before a sweep (0 in void) */
     double *normal_x, *normal_y, *alpha; /* PLIC line per mixed cell */
 
@@ -66,6 +66,9 @@ typedef struct {
     /* the tally fluxes into each column's next cell in a y sweep
      * (HS_TALLY_MAX per column, sx columns; remap_cells.c) */
     double *tally_line;
+    /* node rows with kinetic energy to return in a momentum sweep (sny
+     * entries; remap_momentum.c) */
+    unsigned char *row_active;
 } hs_fields;
 
 static inline size_t hs_c(const hs_fields *f, long i, long j)

@@ -17,7 +17,7 @@ static size_t slots(hs_fields *f, field_slot *out)
                         &f->p_peak,    &f->shocked, &f->hg_u, &f->hg_v,   &f->closure, &f->near_mass,
                         &f->rho_1,    &f->vf_1,
                         &f->e_1,       &f->vol_1,     &f->pre_vol,  &f->post_vol,
-                        &f->pre_mass,  &f->post_mass, &f->heat,  &f->rho_m, &f->normal_x,
+                        &f->pre_mass,  &f->post_mass, &f->rho_m, &f->normal_x,
                         &f->normal_y,  &f->alpha};
     double **nodes[] = {&f->u_0,         &f->v_0,          &f->u_1,         &f->v_1,
                         &f->node_flux,   &f->node_mass_pre, &f->node_mass_post, &f->mom_flux,
@@ -51,7 +51,8 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
     }
     f->row_sum = calloc(f->sy, sizeof(double));
     f->tally_line = calloc(HS_TALLY_MAX * f->sx, sizeof(double));
-    if (!f->row_sum || !f->tally_line) {
+    f->row_active = calloc(f->sny, 1);
+    if (!f->row_sum || !f->tally_line || !f->row_active) {
         hs_fields_free(f);
         return -1;
     }
@@ -68,5 +69,7 @@ void hs_fields_free(hs_fields *f)
     }
     free(f->row_sum);
     free(f->tally_line);
+    free(f->row_active);
     f->row_sum = f->tally_line = NULL;
+    f->row_active = NULL;
 }

@@ -84,14 +84,26 @@ typedef struct {
     bool wall_a0, wall_a1, wall_b0, wall_b1; /* low and high edges */
 } sweep_edges;
 
-/* Sum over the material cells around node (a, b) of weight (times scale
- * if given). A node on a wall counts its interior cells' images behind the
- * wall: it stands for its mirror half too, so the kinetic energy it loses
- * (its whole mass's) is shared with the images, and the interior takes its
- * own half (before, it took all, and the cells along a wall at x heated
- * twice as much as those on a mirror plane inside a periodic mesh). */
+/* Specific thermal energy above the 0 K isentrope of material cell k (the
+ * share a node that gained kinetic energy may take back); 0 in void. */
+static inline double cell_heat(const hs_solver *s, size_t k)
+{
+    const hs_fields *f = &s->f;
+    if (f->vf_1[k] <= HS_VF_MIN)
+        return 0.0;
+    const double rho_m = f->rho_1[k] / f->vf_1[k];
+    return hs_max(0.0, f->e_1[k] - hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0));
+}
+
+/* Sum over the material cells around node (a, b) of their mass, or (thermal)
+ * of their mass times their heat. A node on a wall counts its interior
+ * cells' images behind the wall: it stands for its mirror half too, so the
+ * kinetic energy it loses (its whole mass's) is shared with the images, and
+ * the interior takes its own half (before, it took all, and the cells along
+ * a wall at x heated twice as much as those on a mirror plane inside a
+ * periodic mesh). */
 static double node_material_sum(const hs_solver *s, const hs_sweep *w, long a, long b,
-                                const sweep_edges *e, const double *weight, const double *scale)
+                                const sweep_edges *e, bool thermal)
 {
     const hs_fields *f = &s->f;
     double sum = 0.0;
@@ -105,44 +117,28 @@ static double node_material_sum(const hs_solver *s, const hs_sweep *w, long a, l
                 continue;
             const size_t k = sweep_cell(f, w, ca, cb);
             if (f->vf_1[k] > HS_VF_MIN)
-                sum += weight[k] * (scale ? scale[k] : 1.0);
+                sum += f->post_mass[k] * (thermal ? cell_heat(s, k) : 1.0);
         }
     return sum;
 }
 
-/* Specific thermal energy above the 0 K isentrope of the material cells
- * next to a node that must take energy back (the only ones that need it:
- * the EOS call is not cheap). */
-static void cell_heat(hs_solver *s, const hs_sweep *w, const double *take, long last_a,
-                      long last_b)
+/* Kinetic energy carried through dual face n by the momentum fluxes. */
+static inline double ke_flux(const hs_fields *f, size_t n)
 {
-    hs_fields *f = &s->f;
-    const sweep_box box = sweep_box_of(w, 0, w->n_along - 1, 0, w->n_across - 1);
-#pragma omp parallel for schedule(static)
-    for (long o = box.o0; o <= box.o1; ++o)
-        for (long in = box.i0; in <= box.i1; ++in) {
-            long ca, cb;
-            sweep_ab(w, o, in, &ca, &cb);
-            const size_t k = sweep_cell(f, w, ca, cb);
-            f->heat[k] = 0.0;
-            if (f->vf_1[k] <= HS_VF_MIN)
-                continue;
-            bool needed = false;
-            for (long nb = cb; nb <= cb + 1; ++nb)
-                for (long na = ca; na <= ca + 1; ++na)
-                    needed = needed || take[sweep_node(f, w, na > last_a ? 0 : na,
-                                                       nb > last_b ? 0 : nb)] < 0.0;
-            if (!needed)
-                continue;
-            const double rho_m = f->rho_1[k] / f->vf_1[k];
-            const double cold = hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0);
-            f->heat[k] = hs_max(0.0, f->e_1[k] - cold);
-        }
+    const double F = f->node_flux[n], mu = f->mom_flux_u[n], mv = f->mom_flux[n];
+    return F != 0.0 ? 0.5 * (mu * mu + mv * mv) / F : 0.0;
 }
 
 /* Return the kinetic energy the sweep dissipated at each node to its cells:
  * per node the energy per unit mass to add (gain) or the share of heat to
- * take (take), then each cell gathers from its four nodes (no races). */
+ * take (take), then each cell gathers from its four nodes (no races).
+ * Sparse: a node whose kinetic energy balances exactly (a uniform flow; in
+ * a pore-free piston 99.5% of the nodes) has nothing to return, so the
+ * node rows that have something are flagged (row_active, by memory row
+ * j, which is the outer loop of every box whatever the sweep's direction)
+ * and the heat and gather passes visit only the rows next to them; the
+ * cells' heat is evaluated only next to a node that takes. A skipped node
+ * or cell would have added exactly zero. */
 static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double *ke_pre)
 {
     hs_fields *f = &s->f;
@@ -156,66 +152,76 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
     const bool per_a = edges.per_a, per_b = edges.per_b;
     const long last_a = per_a ? w->n_along - 1 : w->n_along;
     const long last_b = per_b ? w->n_across - 1 : w->n_across;
-    double *gain = f->node_mass_pre, *take = f->node_flux;
-    const sweep_box box3 = sweep_box_of(w, -1, w->n_along, 0, w->n_across);
-#pragma omp parallel for schedule(static)
-    for (long o = box3.o0; o <= box3.o1; ++o)
-        for (long in = box3.i0; in <= box3.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t n = sweep_node(f, w, a, b);
-            const double F = f->node_flux[n];
-            const double mu = f->mom_flux_u[n], mv = f->mom_flux[n];
-            f->mom_flux[n] = F != 0.0 ? 0.5 * (mu * mu + mv * mv) / F : 0.0;
-        }
+    /* gain reuses the pre-sweep node masses, take this direction's material
+     * face fluxes: both are dead once the velocities are carried */
+    double *gain = f->node_mass_pre, *take = w->mat_flux;
+    unsigned char *active = f->row_active;
     const sweep_box box4 = sweep_box_of(w, 0, last_a, 0, last_b);
 #pragma omp parallel for schedule(static)
-    for (long o = box4.o0; o <= box4.o1; ++o)
+    for (long o = box4.o0; o <= box4.o1; ++o) {
+        bool any = false;
         for (long in = box4.i0; in <= box4.i1; ++in) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
-            const double lost = ke_pre[n] + f->mom_flux[sweep_node(f, w, a - 1, b)] -
-                                f->mom_flux[n] - node_ke(f, n, f->node_mass_post[n]);
-            const double mass = node_material_sum(s, w, a, b, &edges, f->post_mass, NULL);
-            gain[n] = lost >= 0.0 && mass > 0.0 ? lost / mass : 0.0;
+            const double lost = ke_pre[n] + ke_flux(f, sweep_node(f, w, a - 1, b)) -
+                                ke_flux(f, n) - node_ke(f, n, f->node_mass_post[n]);
+            double mass = 0.0;
+            if (lost > 0.0)
+                mass = node_material_sum(s, w, a, b, &edges, false);
+            gain[n] = lost > 0.0 && mass > 0.0 ? lost / mass : 0.0;
             take[n] = lost < 0.0 ? lost : 0.0;
+            any = any || gain[n] != 0.0 || take[n] != 0.0;
         }
-    cell_heat(s, w, take, last_a, last_b);
+        active[o] = any;
+    }
+    /* node rows: the cells of row j gather from rows j and j + 1 (the last
+     * wraps to 0 when periodic in y) */
+    const long ny = s->rows, last_y = per_y ? ny - 1 : ny;
     /* a node that gained kinetic energy takes it from its cells' heat, each
      * in proportion; an eighth at most per node, so a cell (four nodes)
      * keeps at least half its heat */
 #pragma omp parallel for schedule(static)
-    for (long o = box4.o0; o <= box4.o1; ++o)
+    for (long o = box4.o0; o <= box4.o1; ++o) {
+        if (!active[o])
+            continue;
         for (long in = box4.i0; in <= box4.i1; ++in) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
             const size_t n = sweep_node(f, w, a, b);
             if (take[n] == 0.0)
                 continue;
-            const double thermal =
-                node_material_sum(s, w, a, b, &edges, f->post_mass, f->heat);
+            const double thermal = node_material_sum(s, w, a, b, &edges, true);
             take[n] = thermal > 0.0 ? hs_max(take[n], -0.125 * thermal) / thermal : 0.0;
         }
+    }
     const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
-    for (long o = box5.o0; o <= box5.o1; ++o)
+    for (long o = box5.o0; o <= box5.o1; ++o) {
+        if (!active[o] && !active[o + 1 > last_y ? 0 : o + 1])
+            continue;
         for (long in = box5.i0; in <= box5.i1; ++in) {
             long ca, cb;
             sweep_ab(w, o, in, &ca, &cb);
             const size_t k = sweep_cell(f, w, ca, cb);
             if (f->vf_1[k] <= HS_VF_MIN)
                 continue;
+            size_t nodes[4];
+            bool takes = false;
+            for (int q = 0; q < 4; ++q) {
+                const long na = ca + (q & 1), nb = cb + (q >> 1);
+                nodes[q] = sweep_node(f, w, na > last_a ? 0 : na, nb > last_b ? 0 : nb);
+                takes = takes || take[nodes[q]] != 0.0;
+            }
+            const double heat = takes ? cell_heat(s, k) : 0.0;
             double add = 0.0;
-            for (long nb = cb; nb <= cb + 1; ++nb)
-                for (long na = ca; na <= ca + 1; ++na) {
-                    const size_t n = sweep_node(f, w, na > last_a ? 0 : na, nb > last_b ? 0 : nb);
-                    add += gain[n] + take[n] * f->heat[k];
-                }
+            for (int q = 0; q < 4; ++q)
+                add += gain[nodes[q]] + take[nodes[q]] * heat;
             f->e_1[k] += add;
             /* the remap's share of shock and jet dissipation */
             f->heat_visc[k] += add;
         }
+    }
 }
 
 void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
