@@ -15,10 +15,15 @@ add_project_arguments('-D_POSIX_C_SOURCE=200809L', '-D_DEFAULT_SOURCE', language
 # Messages are cut to their buffers on purpose.
 add_project_arguments('-Wno-format-truncation', language : ['c', 'cpp'])
 # Floating point as written: no fused multiply-add contraction (every
-# verification figure was measured without it), and no errno from sqrt and
-# the like (it puts a branch into every loop that takes a root, which stops
-# the loop from vectorising; nothing here reads errno after a math call).
-add_project_arguments('-ffp-contract=off', '-fno-math-errno', language : ['c', 'cpp'])
+# verification figure was measured without it), no errno from sqrt and the
+# like (it puts a branch into every loop that takes a root, which stops the
+# loop from vectorising; nothing here reads errno after a math call), and no
+# floating-point traps (nothing here enables them), so that a division
+# under a condition may be computed in every lane of a vector and the
+# unwanted lanes dropped. None of the three changes a result: nothing is
+# reassociated or contracted.
+add_project_arguments('-ffp-contract=off', '-fno-math-errno', '-fno-trapping-math',
+                      language : ['c', 'cpp'])
 # The instruction set (meson_options.txt): vectorised loops give the same
 # results at every level, since without -ffast-math nothing is reassociated.
 isa = get_option('isa')

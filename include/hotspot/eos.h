@@ -37,9 +37,6 @@ double hs_eos_pressure(const hs_eos *eos, double rho, double e);
 double hs_eos_dp_de(const hs_eos *eos, double rho, double e);   /* at fixed rho */
 double hs_eos_dp_drho(const hs_eos *eos, double rho, double e); /* at fixed e */
 double hs_eos_sound_speed2(const hs_eos *eos, double rho, double e);
-/* Pressure and squared sound speed in one call (the solver's hot loop);
- * equal to hs_eos_pressure and hs_eos_sound_speed2 (tested). */
-void hs_eos_state(const hs_eos *eos, double rho, double e, double *p, double *c2);
 double hs_eos_temperature(const hs_eos *eos, double rho, double e);
 double hs_eos_energy_from_temperature(const hs_eos *eos, double rho, double T);
 /* hs_eos_temperature(rho, e) >= 0, decided without the exponential where
@@ -54,5 +51,8 @@ typedef struct {
     double us, rho, p, e, T;
 } hs_hugoniot;
 hs_hugoniot hs_eos_hugoniot(const hs_eos *eos, double up, double p0);
+
+/* hs_eos_state and the isentrope, inline for the solver's loops. */
+#include "hotspot/eos_inline.h"
 
 #endif

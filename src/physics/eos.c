@@ -37,33 +37,10 @@ static const double EOS_QUAD_EPSREL = 1e-13; /* per table interval */
 
 /* ---- Hugoniot reference, as functions of eta ---------------------------- */
 
-static inline double mg_eta(const hs_eos *eos, double rho)
-{
-    return 1.0 - eos->rho0 / rho;
-}
-
-static inline double hugoniot_p(const hs_eos *eos, double eta) /* (H1) */
-{
-    const double d = 1.0 - eos->s * eta;
-    return eos->rho0 * eos->c0 * eos->c0 * eta / (d * d);
-}
-
 static inline double hugoniot_dp_deta(const hs_eos *eos, double eta) /* d(H1)/deta */
 {
     const double d = 1.0 - eos->s * eta;
     return eos->rho0 * eos->c0 * eos->c0 * (1.0 + eos->s * eta) / (d * d * d);
-}
-
-static inline double hugoniot_e(const hs_eos *eos, double p_h, double eta) /* (H2) */
-{
-    return p_h * eta / (2.0 * eos->rho0);
-}
-
-/* Right-hand side of (S) at eta, given e_s there. */
-static inline double isentrope_slope(const hs_eos *eos, double eta, double e_s)
-{
-    const double p_h = hugoniot_p(eos, eta);
-    return eos->gamma0 * e_s + p_h / eos->rho0 - eos->gamma0 * hugoniot_e(eos, p_h, eta);
 }
 
 /* ---- isentrope table ----------------------------------------------------- */
@@ -72,8 +49,8 @@ static inline double isentrope_slope(const hs_eos *eos, double eta, double e_s)
 static double isentrope_integrand(double x, void *params)
 {
     const hs_eos *eos = params;
-    const double p_h = hugoniot_p(eos, x);
-    return exp(-eos->gamma0 * x) * (p_h / eos->rho0 - eos->gamma0 * hugoniot_e(eos, p_h, x));
+    const double p_h = hs_eos_hugoniot_p(eos, x);
+    return exp(-eos->gamma0 * x) * (p_h / eos->rho0 - eos->gamma0 * hs_eos_hugoniot_e(eos, p_h, x));
 }
 
 static hs_status integrate(const hs_eos *eos, double a, double b, gsl_integration_workspace *w,
@@ -116,8 +93,8 @@ static hs_status fill_isentrope(hs_eos *eos, gsl_integration_workspace *w, hs_er
         I[k] *= exp(eos->gamma0 * (eos->eta_min + (double)k * eos->deta));
     for (size_t k = 0; k + 1 < n; ++k) {
         const double eta0 = eos->eta_min + (double)k * eos->deta;
-        eos->m_left[k] = isentrope_slope(eos, eta0, I[k]) * eos->deta;
-        eos->m_right[k] = isentrope_slope(eos, eta0 + eos->deta, I[k + 1]) * eos->deta;
+        eos->m_left[k] = hs_eos_isentrope_slope(eos, eta0, I[k]) * eos->deta;
+        eos->m_right[k] = hs_eos_isentrope_slope(eos, eta0 + eos->deta, I[k + 1]) * eos->deta;
     }
     return st;
 }
@@ -144,26 +121,6 @@ static hs_status tabulate_isentrope(hs_eos *eos, hs_error *err)
     if (st != HS_OK)
         hs_eos_free(eos);
     return st;
-}
-
-/* e_s(eta): cubic Hermite on the table with slopes from (S), tabulated at
- * start-up exactly as they were evaluated per call; outside the
- * table, the tangent line at the end node (finite, C1 at the joint). */
-static double isentrope_energy(const hs_eos *eos, double eta)
-{
-    const double t = (eta - eos->eta_min) / eos->deta;
-    const size_t last = eos->n_table - 1;
-    if (!(t >= 0.0) || t >= (double)last) {
-        const size_t k = t >= (double)last ? last : 0;
-        const double eta_k = eos->eta_min + (double)k * eos->deta;
-        return eos->e_s[k] + isentrope_slope(eos, eta_k, eos->e_s[k]) * (eta - eta_k);
-    }
-    const size_t k = (size_t)t;
-    const double u = t - (double)k;
-    const double y0 = eos->e_s[k], y1 = eos->e_s[k + 1];
-    const double m0 = eos->m_left[k], m1 = eos->m_right[k];
-    const double v = 1.0 - u;
-    return v * v * ((1.0 + 2.0 * u) * y0 + u * m0) + u * u * ((3.0 - 2.0 * u) * y1 - v * m1);
 }
 
 /* ---- parameters ---------------------------------------------------------- */
@@ -231,17 +188,17 @@ void hs_eos_free(hs_eos *eos)
 
 static double mg_pressure(const hs_eos *eos, double rho, double e)
 {
-    const double eta = mg_eta(eos, rho);
-    const double p_h = hugoniot_p(eos, eta);
-    return p_h + eos->gamma0 * eos->rho0 * (e - hugoniot_e(eos, p_h, eta)); /* (MG) */
+    const double eta = hs_eos_eta(eos, rho);
+    const double p_h = hs_eos_hugoniot_p(eos, eta);
+    return p_h + eos->gamma0 * eos->rho0 * (e - hs_eos_hugoniot_e(eos, p_h, eta)); /* (MG) */
 }
 
 /* d(MG)/drho at fixed e = (dp_H/deta - Gamma0 rho0 de_H/deta) deta/drho, with
  * de_H/deta = (p_H + eta dp_H/deta) / (2 rho0) and deta/drho = rho0/rho^2. */
 static double mg_dp_drho(const hs_eos *eos, double rho)
 {
-    const double eta = mg_eta(eos, rho);
-    const double p_h = hugoniot_p(eos, eta);
+    const double eta = hs_eos_eta(eos, rho);
+    const double p_h = hs_eos_hugoniot_p(eos, eta);
     const double dp_h = hugoniot_dp_deta(eos, eta);
     const double g = eos->gamma0;
     return (dp_h * (1.0 - 0.5 * g * eta) - 0.5 * g * p_h) * eos->rho0 / (rho * rho);
@@ -249,14 +206,14 @@ static double mg_dp_drho(const hs_eos *eos, double rho)
 
 static double mg_temperature(const hs_eos *eos, double rho, double e) /* (T) */
 {
-    const double eta = mg_eta(eos, rho);
-    return eos->T0 * exp(eos->gamma0 * eta) + (e - isentrope_energy(eos, eta)) / eos->cv;
+    const double eta = hs_eos_eta(eos, rho);
+    return eos->T0 * exp(eos->gamma0 * eta) + (e - hs_eos_isentrope_energy(eos, eta)) / eos->cv;
 }
 
 static double mg_energy_from_temperature(const hs_eos *eos, double rho, double T) /* (T) */
 {
-    const double eta = mg_eta(eos, rho);
-    return isentrope_energy(eos, eta) + eos->cv * (T - eos->T0 * exp(eos->gamma0 * eta));
+    const double eta = hs_eos_eta(eos, rho);
+    return hs_eos_isentrope_energy(eos, eta) + eos->cv * (T - eos->T0 * exp(eos->gamma0 * eta));
 }
 
 /* (MG) solved for e; with Gamma0 = 0 the pressure does not depend on e and
@@ -265,9 +222,9 @@ static double mg_energy_from_pressure(const hs_eos *eos, double rho, double p)
 {
     if (eos->gamma0 == 0.0)
         return NAN;
-    const double eta = mg_eta(eos, rho);
-    const double p_h = hugoniot_p(eos, eta);
-    return hugoniot_e(eos, p_h, eta) + (p - p_h) / (eos->gamma0 * eos->rho0);
+    const double eta = hs_eos_eta(eos, rho);
+    const double p_h = hs_eos_hugoniot_p(eos, eta);
+    return hs_eos_hugoniot_e(eos, p_h, eta) + (p - p_h) / (eos->gamma0 * eos->rho0);
 }
 
 /* From rest at (rho0, e = 0): Us = c0 + s up, mass and momentum jumps; the
@@ -328,23 +285,6 @@ double hs_eos_sound_speed2(const hs_eos *eos, double rho, double e)
     return hs_eos_dp_drho(eos, rho, e) + p / (rho * rho) * hs_eos_dp_de(eos, rho, e);
 }
 
-void hs_eos_state(const hs_eos *eos, double rho, double e, double *p, double *c2)
-{
-    if (is_gas(eos)) {
-        const double g1 = eos->gamma - 1.0;
-        *p = g1 * rho * e;
-        *c2 = g1 * e + *p / (rho * rho) * g1 * rho;
-        return;
-    }
-    /* mg_pressure and mg_dp_drho sharing eta and p_h */
-    const double eta = mg_eta(eos, rho), g = eos->gamma0, r0 = eos->rho0;
-    const double d = 1.0 - eos->s * eta, k = r0 * eos->c0 * eos->c0 / (d * d);
-    const double p_h = k * eta, dp_h = k * (1.0 + eos->s * eta) / d;
-    *p = p_h + g * r0 * (e - hugoniot_e(eos, p_h, eta));
-    const double dp_drho = (dp_h * (1.0 - 0.5 * g * eta) - 0.5 * g * p_h) * r0 / (rho * rho);
-    *c2 = dp_drho + *p / (rho * rho) * g * r0;
-}
-
 double hs_eos_temperature(const hs_eos *eos, double rho, double e)
 {
     return is_gas(eos) ? e / eos->cv : mg_temperature(eos, rho, e);
@@ -355,8 +295,8 @@ bool hs_eos_above_zero_kelvin(const hs_eos *eos, double rho, double e)
     if (is_gas(eos))
         return e / eos->cv >= 0.0;
     /* T = T0 exp(Gamma0 eta) + thermal / cv: the first term is positive */
-    const double eta = mg_eta(eos, rho);
-    const double thermal = (e - isentrope_energy(eos, eta)) / eos->cv;
+    const double eta = hs_eos_eta(eos, rho);
+    const double thermal = (e - hs_eos_isentrope_energy(eos, eta)) / eos->cv;
     return thermal >= 0.0 || eos->T0 * exp(eos->gamma0 * eta) + thermal >= 0.0;
 }
 

@@ -7,6 +7,8 @@
 
 #include "hotspot/solver.h"
 
+static inline long hs_min_long(long a, long b) { return a < b ? a : b; }
+
 static hs_status report(const hs_solver *s, long i, long j, const char *field, double value,
                         hs_error *err)
 {
@@ -17,27 +19,78 @@ static hs_status report(const hs_solver *s, long i, long j, const char *field, d
                    value);
 }
 
+/* The exact test of one cell, as reported. */
+static bool cell_ok(const hs_solver *s, long i, long j)
+{
+    const hs_fields *f = &s->f;
+    const size_t k = hs_c(f, i, j);
+    const double phi = f->vf[k];
+    bool ok = isfinite(f->rho[k]) && isfinite(f->e[k]) && phi >= 0.0 && phi <= 1.0 &&
+              f->vol_1[k] > 0.0 && isfinite(f->u_0[hs_n(f, i, j)]) &&
+              isfinite(f->v_0[hs_n(f, i, j)]);
+    if (ok && phi > HS_VF_MIN)
+        ok = f->rho[k] > 0.0 && hs_eos_above_zero_kelvin(&s->eos, f->rho[k] / phi, f->e[k]);
+    return ok;
+}
+
+/* Does row j pass a test that no cell the exact test fails passes, and
+ * that almost every cell of a sound state passes: all of the exact test
+ * but the temperature, where it bounds T from below without the
+ * exponential (inside the isentrope's table; elsewhere the cell fails). Branch-free for one kind of EOS (a constant after
+ * inlining), so that it vectorises: the table is read at a valid index in
+ * every cell and the answer selected. A row that fails it is tested cell
+ * by cell exactly. */
+static inline bool row_sound(const hs_solver *s, hs_eos_kind kind, long j)
+{
+    const hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    const hs_eos eos = s->eos;
+    const double last = (double)(eos.n_table - 1);
+    /* a cell this close to 0 K is left to the exact test, so that round-off
+     * cannot pass what the exact test fails */
+    const double margin = 1e-6 * eos.T0;
+    const size_t k0 = hs_c(f, 0, j), n0 = hs_n(f, 0, j);
+    const double *restrict rho = f->rho, *restrict e = f->e, *restrict vf = f->vf,
+                           *restrict vol = f->vol_1, *restrict u = f->u_0, *restrict v = f->v_0;
+    int sound = 1; /* & rather than &&: no branches */
+    for (long i = 0; i < nx; ++i) {
+        const size_t k = k0 + (size_t)i, n = n0 + (size_t)i;
+        const double phi = vf[k];
+        const int basic = isfinite(rho[k]) & isfinite(e[k]) & (phi >= 0.0) & (phi <= 1.0) &
+                          (vol[k] > 0.0) & isfinite(u[n]) & isfinite(v[n]);
+        int warm;
+        if (kind == HS_EOS_IDEAL_GAS) {
+            warm = e[k] >= 0.0;
+        } else {
+            const double eta = hs_eos_eta(&eos, rho[k] / phi);
+            const double t = (eta - eos.eta_min) / eos.deta;
+            const int in_table = (t >= 0.0) & (t < last);
+            const double e_s = hs_eos_isentrope_table(&eos, in_table ? t : 0.0);
+            /* T = T0 exp(Gamma0 eta) + (e - e_s) / cv, and exp(x) >= 1 + x */
+            const double t_low = eos.T0 * (1.0 + eos.gamma0 * eta) + (e[k] - e_s) / eos.cv;
+            warm = in_table & (t_low >= margin);
+        }
+        sound &= basic & ((phi <= HS_VF_MIN) | ((rho[k] > 0.0) & warm));
+    }
+    return sound;
+}
+
 hs_status hs_guard(const hs_solver *s, hs_error *err)
 {
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
     long bad = LONG_MAX;
 #pragma omp parallel for schedule(static) reduction(min : bad)
-    for (long j = 0; j < ny; ++j)
-        for (long i = 0; i < nx; ++i) {
-            const size_t k = hs_c(f, i, j);
-            const double phi = f->vf[k];
-            bool ok = isfinite(f->rho[k]) && isfinite(f->e[k]) && phi >= 0.0 && phi <= 1.0 &&
-                      f->vol_1[k] > 0.0 && isfinite(f->u_0[hs_n(f, i, j)]) &&
-                      isfinite(f->v_0[hs_n(f, i, j)]);
-            if (ok && phi > HS_VF_MIN)
-                ok = f->rho[k] > 0.0 && hs_eos_above_zero_kelvin(&s->eos, f->rho[k] / phi, f->e[k]);
-            if (!ok) {
-                const long index = j * nx + i;
-                if (index < bad)
-                    bad = index;
+    for (long j = 0; j < ny; ++j) {
+        if (s->eos.kind == HS_EOS_IDEAL_GAS ? row_sound(s, HS_EOS_IDEAL_GAS, j)
+                                            : row_sound(s, HS_EOS_MIE_GRUNEISEN, j))
+            continue;
+        for (long i = 0; i < nx; ++i)
+            if (!cell_ok(s, i, j)) {
+                bad = hs_min_long(bad, j * nx + i);
+                break;
             }
-        }
+    }
     if (bad == LONG_MAX)
         return HS_OK;
     const long i = bad % nx, j = bad / nx;

@@ -31,29 +31,49 @@
  * pressure ramps up from zero */
 #define FLOOR_RAMP 0.01
 
+/* One row, for one kind of EOS (a constant after inlining): branch-free,
+ * so that the loop vectorises. Void cells evaluate the EOS at the
+ * reference density and keep none of it. */
+static inline void thermo_row(const hs_solver *s, hs_eos_kind kind, long j,
+                              const double *restrict rho, const double *restrict vf,
+                              const double *restrict e, double *restrict p, double *restrict c)
+{
+    const hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    const double rho_min = s->rho_min, rho0 = s->eos.rho0 > 0.0 ? s->eos.rho0 : 1.0;
+    const hs_eos eos = s->eos; /* in registers, not reloaded per cell */
+    const size_t k0 = hs_c(f, 0, j);
+    for (long i = 0; i < nx; ++i) {
+        const size_t k = k0 + (size_t)i;
+        const double phi = vf[k];
+        const bool material = phi > HS_VF_MIN, mixed = phi < 1.0 - HS_VF_FULL;
+        const double rho_m = material ? rho[k] / phi : rho0;
+        double pk, c2;
+        if (kind == HS_EOS_IDEAL_GAS)
+            hs_eos_state_gas(&eos, rho_m, e[k], &pk, &c2);
+        else
+            hs_eos_state_mg(&eos, rho_m, e[k], &pk, &c2);
+        /* next to void: no tension, and no push at the cavitation floor */
+        const double ramp = hs_min(1.0, hs_max(0.0, (rho_m / rho_min - 1.0) / FLOOR_RAMP));
+        const double p_mixed = rho_min > 0.0 ? hs_max(pk, 0.0) * ramp : hs_max(pk, 0.0);
+        p[k] = material ? (mixed ? p_mixed : pk) : 0.0;
+        c[k] = material ? sqrt(hs_max(c2, 0.0)) : 0.0;
+    }
+}
+
 void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict vf,
                const double *restrict e)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = s->rows;
+    const long ny = s->rows;
     double *restrict p = f->p, *restrict c = f->c;
+    if (s->eos.kind == HS_EOS_IDEAL_GAS) {
 #pragma omp parallel for schedule(static)
-    for (long j = 0; j < ny; ++j)
-        for (long i = 0; i < nx; ++i) {
-            const size_t k = hs_c(f, i, j);
-            if (vf[k] > HS_VF_MIN) {
-                const double rho_m = rho[k] / vf[k];
-                double c2;
-                hs_eos_state(&s->eos, rho_m, e[k], &p[k], &c2);
-                c[k] = sqrt(hs_max(c2, 0.0));
-                if (vf[k] < 1.0 - HS_VF_FULL) {
-                    p[k] = hs_max(p[k], 0.0);
-                    if (s->rho_min > 0.0)
-                        p[k] *= hs_min(1.0, hs_max(0.0, (rho_m / s->rho_min - 1.0) / FLOOR_RAMP));
-                }
-            } else {
-                p[k] = 0.0;
-                c[k] = 0.0;
-            }
-        }
+        for (long j = 0; j < ny; ++j)
+            thermo_row(s, HS_EOS_IDEAL_GAS, j, rho, vf, e, p, c);
+    } else {
+#pragma omp parallel for schedule(static)
+        for (long j = 0; j < ny; ++j)
+            thermo_row(s, HS_EOS_MIE_GRUNEISEN, j, rho, vf, e, p, c);
+    }
 }

@@ -6,33 +6,54 @@
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
-double hs_timestep(const hs_solver *s)
+enum { SPEED_STRIP = 256 };
+
+/* The fastest signal of row j: flow speed at the cell's nodes plus the
+ * longitudinal wave speed. The speeds of a strip of cells are computed
+ * branch-free, so that the loop vectorises (void cells evaluate the wave
+ * speed at density 1 and keep none of it); their max is taken after it,
+ * passing over a NaN speed as the time step always did. */
+static inline double row_speed(const hs_solver *s, long j, double shear)
 {
     const hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = s->rows;
-    const double dx = f->mesh.dx;
+    const long nx = (long)f->mesh.nx;
+    const double *restrict u = f->u_0, *restrict v = f->v_0;
+    const double *restrict rho = f->rho, *restrict vf = f->vf, *restrict c = f->c,
+                           *restrict q = f->q;
+    double fastest = 0.0, speed[SPEED_STRIP];
+    for (long i0 = 0; i0 < nx; i0 += SPEED_STRIP) {
+        const long m = nx - i0 < SPEED_STRIP ? nx - i0 : SPEED_STRIP;
+        const size_t k0 = hs_c(f, i0, j), a0 = hs_n(f, i0, j), c0 = hs_n(f, i0, j + 1);
+        for (long i = 0; i < m; ++i) {
+            const size_t k = k0 + (size_t)i, a = a0 + (size_t)i, b = a + 1;
+            const size_t cc = c0 + (size_t)i, d = cc + 1;
+            double speed2 = hs_max(0.0, u[a] * u[a] + v[a] * v[a]);
+            speed2 = hs_max(speed2, u[b] * u[b] + v[b] * v[b]);
+            speed2 = hs_max(speed2, u[cc] * u[cc] + v[cc] * v[cc]);
+            speed2 = hs_max(speed2, u[d] * u[d] + v[d] * v[d]);
+            const bool material = vf[k] > HS_VF_MIN;
+            const double rho_m = material ? rho[k] / vf[k] : 1.0;
+            const double wave = sqrt(c[k] * c[k] + shear / rho_m + 2.0 * q[k] / rho_m);
+            speed[i] = sqrt(speed2) + (material ? wave : 0.0);
+        }
+        for (long i = 0; i < m; ++i)
+            fastest = speed[i] > fastest ? speed[i] : fastest;
+    }
+    return fastest;
+}
+
+/* min over cells of cfl dx / speed is cfl dx / (max speed): division is
+ * monotone, so one division after a max gives the same step. */
+double hs_timestep(const hs_solver *s)
+{
+    const long ny = s->rows;
     /* the longitudinal modulus K + 4G/3 with strength */
     const double shear = s->par.strength == HS_STRENGTH_NONE ? 0.0 : 4.0 / 3.0 * s->str.G0;
-    double dt = INFINITY;
-#pragma omp parallel for schedule(static) reduction(min : dt)
+    double fastest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : fastest)
     for (long j = 0; j < ny; ++j)
-        for (long i = 0; i < nx; ++i) {
-            const size_t k = hs_c(f, i, j);
-            double speed2 = 0.0;
-            const size_t nodes[4] = {hs_n(f, i, j), hs_n(f, i + 1, j), hs_n(f, i, j + 1),
-                                     hs_n(f, i + 1, j + 1)};
-            for (int q = 0; q < 4; ++q) {
-                const double u = f->u_0[nodes[q]], v = f->v_0[nodes[q]];
-                speed2 = hs_max(speed2, u * u + v * v);
-            }
-            double speed = sqrt(speed2);
-            if (f->vf[k] > HS_VF_MIN) {
-                const double rho_m = f->rho[k] / f->vf[k];
-                speed += sqrt(f->c[k] * f->c[k] + shear / rho_m + 2.0 * f->q[k] / rho_m);
-            }
-            if (speed > 0.0)
-                dt = hs_min(dt, s->par.cfl * dx / speed);
-        }
+        fastest = hs_max(fastest, row_speed(s, j, shear));
+    double dt = fastest > 0.0 ? s->par.cfl * s->f.mesh.dx / fastest : INFINITY;
     if (s->dt_prev > 0.0)
         dt = hs_min(dt, 1.5 * s->dt_prev);
     return dt;
