@@ -5,6 +5,7 @@
 #include <limits.h>
 #include <math.h>
 
+#include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
 static inline long hs_min_long(long a, long b) { return a < b ? a : b; }
@@ -33,49 +34,64 @@ static bool cell_ok(const hs_solver *s, long i, long j)
     return ok;
 }
 
+enum { GUARD_STRIP = 256 };
+
 /* Does row j pass a test that no cell the exact test fails passes, and
  * that almost every cell of a sound state passes: all of the exact test
  * but the temperature, where it bounds T from below without the
- * exponential (inside the isentrope's table; elsewhere the cell fails). Branch-free for one kind of EOS (a constant after
- * inlining), so that it vectorises: the table is read at a valid index in
- * every cell and the answer selected. A row that fails it is tested cell
- * by cell exactly. */
+ * exponential (inside the isentrope's table; elsewhere the cell fails).
+ * Branch-free for one kind of EOS (a constant after inlining), so that it
+ * vectorises; in strips, the first of which reads the table at a valid
+ * index in every cell (a read under a condition keeps a loop scalar). A
+ * row that fails it is tested cell by cell exactly. */
 static inline bool row_sound(const hs_solver *s, hs_eos_kind kind, long j)
 {
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx;
     const hs_eos eos = s->eos;
-    const double last = (double)(eos.n_table - 1);
+    const double last = (double)(eos.n_table - 1), last_in = last - 0.5;
     /* a cell this close to 0 K is left to the exact test, so that round-off
      * cannot pass what the exact test fails */
     const double margin = 1e-6 * eos.T0;
-    const size_t k0 = hs_c(f, 0, j), n0 = hs_n(f, 0, j);
     const double *restrict rho = f->rho, *restrict e = f->e, *restrict vf = f->vf,
                            *restrict vol = f->vol_1, *restrict u = f->u_0, *restrict v = f->v_0;
     int sound = 1; /* & rather than &&: no branches */
-    for (long i = 0; i < nx; ++i) {
-        const size_t k = k0 + (size_t)i, n = n0 + (size_t)i;
-        const double phi = vf[k];
-        const int basic = isfinite(rho[k]) & isfinite(e[k]) & (phi >= 0.0) & (phi <= 1.0) &
-                          (vol[k] > 0.0) & isfinite(u[n]) & isfinite(v[n]);
-        int warm;
+    double t_low[GUARD_STRIP];
+    for (long i0 = 0; i0 < nx; i0 += GUARD_STRIP) {
+        const long m = nx - i0 < GUARD_STRIP ? nx - i0 : GUARD_STRIP;
+        const size_t k0 = hs_c(f, i0, j), n0 = hs_n(f, i0, j);
         if (kind == HS_EOS_IDEAL_GAS) {
-            warm = e[k] >= 0.0;
+            for (long i = 0; i < m; ++i)
+                t_low[i] = e[k0 + (size_t)i] >= 0.0 ? margin : -1.0;
         } else {
-            const double eta = hs_eos_eta(&eos, rho[k] / phi);
-            const double t = (eta - eos.eta_min) / eos.deta;
-            const int in_table = (t >= 0.0) & (t < last);
-            const double e_s = hs_eos_isentrope_table(&eos, in_table ? t : 0.0);
-            /* T = T0 exp(Gamma0 eta) + (e - e_s) / cv, and exp(x) is at least
-             * its Taylor polynomial of odd order (the remainder x^6 e^c / 720
-             * is not negative): within 0.1 K of T at 300 K and x = 0.8 */
-            const double x = eos.gamma0 * eta;
-            const double exp_low =
-                1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6 + x * (1.0 / 24 + x * (1.0 / 120)))));
-            const double t_low = eos.T0 * exp_low + (e[k] - e_s) / eos.cv;
-            warm = in_table & (t_low >= margin);
+            for (long i = 0; i < m; ++i) {
+                const size_t k = k0 + (size_t)i;
+                const double eta = hs_eos_eta(&eos, rho[k] / vf[k]);
+                const double t = (eta - eos.eta_min) / eos.deta;
+                const int in_table = (t >= 0.0) & (t < last);
+                /* clamped into the table by min and max, not a select (NaN
+                 * goes to 0): the reads are then gathers */
+                const double e_s = hs_eos_isentrope_table(&eos, hs_min(hs_max(t, 0.0), last_in));
+                /* T = T0 exp(Gamma0 eta) + (e - e_s) / cv, and exp(x) is at
+                 * least its Taylor polynomial of odd order (the remainder
+                 * x^6 e^c / 720 is not negative): within 0.1 K of T at 300 K
+                 * and x = 0.8 */
+                const double x = eos.gamma0 * eta;
+                const double exp_low =
+                    1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6 + x * (1.0 / 24 + x * (1.0 / 120)))));
+                const double low = eos.T0 * exp_low + (e[k] - e_s) / eos.cv;
+                /* arithmetic rather than a select, which would put the
+                 * bound's evaluation under a branch */
+                t_low[i] = low - (in_table ? 0.0 : INFINITY);
+            }
         }
-        sound &= basic & ((phi <= HS_VF_MIN) | ((rho[k] > 0.0) & warm));
+        for (long i = 0; i < m; ++i) {
+            const size_t k = k0 + (size_t)i, n = n0 + (size_t)i;
+            const double phi = vf[k];
+            const int basic = isfinite(rho[k]) & isfinite(e[k]) & (phi >= 0.0) & (phi <= 1.0) &
+                              (vol[k] > 0.0) & isfinite(u[n]) & isfinite(v[n]);
+            sound &= basic & ((phi <= HS_VF_MIN) | ((rho[k] > 0.0) & (t_low[i] >= margin)));
+        }
     }
     return sound;
 }
