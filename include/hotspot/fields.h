@@ -54,7 +54,10 @@ typedef struct {
     double *node_flux, *node_mass_pre, *node_mass_post, *mom_flux;
 
     /* faces */
-    double *vol_flux_x, *vol_flux_y, *mass_flux_x, *mass_flux_y, *mat_flux_x, *mat_flux_y;
+    double *vol_flux_x, *vol_flux_y;
+    /* the mass and material volume fluxes of the sweep in progress (each
+     * sweep makes and uses its own: one array for both directions) */
+    double *mass_flux, *mat_flux;
     /* per-sweep scratch in the node layout: the energy fluxes of the cell
      * sweep, then (remap_momentum.c) the nodes' kinetic energy before the
      * sweep; the u-momentum fluxes (mom_flux holds the v ones) */

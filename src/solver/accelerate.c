@@ -9,6 +9,7 @@
  * void next to a surface moves with it. */
 #include <math.h>
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "hotspot/solver.h"
 
@@ -52,46 +53,76 @@ static void hourglass_forces(hs_solver *s)
         }
 }
 
-void hs_accelerate(hs_solver *s)
+/* The nodes of row j, branch-free so that the loop vectorises: without
+ * strength the deviators (all zero) are not read, without hourglass
+ * control its forces are not; a node too light to take a force keeps its
+ * velocity (hs_void_velocities then sets it from its neighbours). */
+static inline void accelerate_row(const hs_solver *s, long j, bool deviators, bool hourglass)
 {
-    hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = s->rows;
-    const double dx = f->mesh.dx, V = dx * dx, dt = s->dt;
+    const hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    const double dx = f->mesh.dx, V = dx * dx, dt = s->dt, min = s->node_mass_min;
     const double *restrict rho = f->rho, *restrict phi = f->vf_1;
     const double *restrict p = f->p, *restrict q = f->q;
     const double *restrict sxx = f->sxx, *restrict syy = f->syy, *restrict sxy = f->sxy;
-    const bool hourglass = s->par.strength != HS_STRENGTH_NONE && s->par.hourglass > 0.0;
+    const double *restrict hu = f->hg_u, *restrict hv = f->hg_v;
+    const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
+    double *restrict u1 = f->u_1, *restrict v1 = f->v_1;
+    /* cells a, b below the node's row and c, d above: offsets from the
+     * row's start, so that every access is affine in i */
+    const ptrdiff_t c0 = (ptrdiff_t)hs_c(f, -1, j - 1), dc = (ptrdiff_t)f->sx;
+    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, j);
+    for (long i = 0; i <= nx; ++i) {
+        const ptrdiff_t a = c0 + i, b = a + 1, c = a + dc, d = c + 1;
+        const double mass = 0.25 * V * (rho[a] + rho[b] + rho[c] + rho[d]);
+        const double sxa = deviators ? sxx[a] : 0.0, sxb = deviators ? sxx[b] : 0.0;
+        const double sxc = deviators ? sxx[c] : 0.0, sxd = deviators ? sxx[d] : 0.0;
+        const double sya = deviators ? syy[a] : 0.0, syb = deviators ? syy[b] : 0.0;
+        const double syc = deviators ? syy[c] : 0.0, syd = deviators ? syy[d] : 0.0;
+        const double xa = phi[a] * (sxa - p[a] - q[a]), xb = phi[b] * (sxb - p[b] - q[b]);
+        const double xc = phi[c] * (sxc - p[c] - q[c]), xd = phi[d] * (sxd - p[d] - q[d]);
+        const double ya = phi[a] * (sya - p[a] - q[a]), yb = phi[b] * (syb - p[b] - q[b]);
+        const double yc = phi[c] * (syc - p[c] - q[c]), yd = phi[d] * (syd - p[d] - q[d]);
+        const double ta = phi[a] * (deviators ? sxy[a] : 0.0);
+        const double tb = phi[b] * (deviators ? sxy[b] : 0.0);
+        const double tc = phi[c] * (deviators ? sxy[c] : 0.0);
+        const double td = phi[d] * (deviators ? sxy[d] : 0.0);
+        double fx = 0.5 * dx * ((xd - xc) + (xb - xa)) + 0.5 * dx * ((td - tb) + (tc - ta));
+        double fy = 0.5 * dx * ((yd - yb) + (yc - ya)) + 0.5 * dx * ((td - tc) + (tb - ta));
+        if (hourglass) {
+            /* this node is corner d of cell a, c of b, b of c, a of d */
+            fx -= (hu[a] - hu[b] - hu[c] + hu[d]);
+            fy -= (hv[a] - hv[b] - hv[c] + hv[d]);
+        }
+        const ptrdiff_t n = n0 + i;
+        const bool heavy = mass >= min;
+        u1[n] = heavy ? u0[n] + dt * fx / mass : u0[n];
+        v1[n] = heavy ? v0[n] + dt * fy / mass : v0[n];
+    }
+}
+
+void hs_accelerate(hs_solver *s)
+{
+    hs_fields *f = &s->f;
+    const long ny = s->rows;
+    const bool deviators = s->par.strength != HS_STRENGTH_NONE;
+    const bool hourglass = deviators && s->par.hourglass > 0.0;
     if (hourglass)
         hourglass_forces(s);
-    const double *restrict hu = f->hg_u, *restrict hv = f->hg_v;
+    /* the feature switches as constants, one loop each */
+    if (hourglass) {
 #pragma omp parallel for schedule(static)
-    for (long j = 0; j <= ny; ++j)
-        for (long i = 0; i <= nx; ++i) {
-            const size_t a = hs_c(f, i - 1, j - 1), b = hs_c(f, i, j - 1);
-            const size_t c = hs_c(f, i - 1, j), d = hs_c(f, i, j);
-            const double mass = 0.25 * V * (rho[a] + rho[b] + rho[c] + rho[d]);
-            const size_t n = hs_n(f, i, j);
-            if (!(mass >= s->node_mass_min)) {
-                f->u_1[n] = f->u_0[n];
-                f->v_1[n] = f->v_0[n];
-                continue;
-            }
-            const double xa = phi[a] * (sxx[a] - p[a] - q[a]), xb = phi[b] * (sxx[b] - p[b] - q[b]);
-            const double xc = phi[c] * (sxx[c] - p[c] - q[c]), xd = phi[d] * (sxx[d] - p[d] - q[d]);
-            const double ya = phi[a] * (syy[a] - p[a] - q[a]), yb = phi[b] * (syy[b] - p[b] - q[b]);
-            const double yc = phi[c] * (syy[c] - p[c] - q[c]), yd = phi[d] * (syy[d] - p[d] - q[d]);
-            const double ta = phi[a] * sxy[a], tb = phi[b] * sxy[b];
-            const double tc = phi[c] * sxy[c], td = phi[d] * sxy[d];
-            double fx = 0.5 * dx * ((xd - xc) + (xb - xa)) + 0.5 * dx * ((td - tb) + (tc - ta));
-            double fy = 0.5 * dx * ((yd - yb) + (yc - ya)) + 0.5 * dx * ((td - tc) + (tb - ta));
-            if (hourglass) {
-                /* this node is corner d of cell a, c of b, b of c, a of d */
-                fx -= (hu[a] - hu[b] - hu[c] + hu[d]);
-                fy -= (hv[a] - hv[b] - hv[c] + hv[d]);
-            }
-            f->u_1[n] = f->u_0[n] + dt * fx / mass;
-            f->v_1[n] = f->v_0[n] + dt * fy / mass;
-        }
+        for (long j = 0; j <= ny; ++j)
+            accelerate_row(s, j, true, true);
+    } else if (deviators) {
+#pragma omp parallel for schedule(static)
+        for (long j = 0; j <= ny; ++j)
+            accelerate_row(s, j, true, false);
+    } else {
+#pragma omp parallel for schedule(static)
+        for (long j = 0; j <= ny; ++j)
+            accelerate_row(s, j, false, false);
+    }
     hs_void_velocities(s, f->u_1, f->v_1);
     hs_halo_nodes(s, f->u_1, f->v_1);
 }
@@ -105,6 +136,22 @@ static inline bool light(const hs_fields *f, double min, long i, long j)
     return !(mass >= min);
 }
 
+/* Is any node of row j light? Branch-free, so that it vectorises: most
+ * rows have none (void is rare), and those are passed over. */
+static bool row_has_light(const hs_fields *f, double min, long j)
+{
+    const long nx = (long)f->mesh.nx;
+    const double *restrict rho = f->rho;
+    const double quarter = 0.25 * f->mesh.dx * f->mesh.dx;
+    const ptrdiff_t a0 = (ptrdiff_t)hs_c(f, -1, j - 1), dc = (ptrdiff_t)f->sx;
+    int any = 0;
+    for (long i = 0; i <= nx; ++i) {
+        const ptrdiff_t a = a0 + i, c = a + dc;
+        any |= !(quarter * (rho[a] + rho[a + 1] + rho[c] + rho[c + 1]) >= min);
+    }
+    return any;
+}
+
 void hs_void_velocities(hs_solver *s, double *u, double *v)
 {
     hs_fields *f = &s->f;
@@ -112,7 +159,9 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
     const double min = s->node_mass_min;
     const bool wall_x = s->par.bc_x == HS_BC_WALL, wall_y = s->par.bc_bottom == HS_BC_WALL;
 #pragma omp parallel for schedule(static)
-    for (long j = 0; j <= ny; ++j)
+    for (long j = 0; j <= ny; ++j) {
+        if (!row_has_light(f, min, j))
+            continue;
         for (long i = 0; i <= nx; ++i) {
             if (!light(f, min, i, j))
                 continue;
@@ -143,4 +192,5 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
                 v[hs_n(f, i, j)] = sv / count;
             }
         }
+    }
 }

@@ -21,8 +21,8 @@ static size_t slots(hs_fields *f, field_slot *out)
                         &f->normal_y,  &f->alpha};
     double **nodes[] = {&f->u_0,         &f->v_0,          &f->u_1,         &f->v_1,
                         &f->node_flux,   &f->node_mass_pre, &f->node_mass_post, &f->mom_flux,
-                        &f->vol_flux_x,  &f->vol_flux_y,   &f->mass_flux_x, &f->mass_flux_y,
-                        &f->mat_flux_x,  &f->mat_flux_y,   &f->ener_flux,   &f->mom_flux_u};
+                        &f->vol_flux_x,  &f->vol_flux_y,   &f->mass_flux,
+                        &f->mat_flux,   &f->ener_flux,   &f->mom_flux_u};
     size_t n = 0;
     for (size_t k = 0; k < sizeof cells / sizeof cells[0]; ++k)
         out[n++] = (field_slot){cells[k], 0};

@@ -22,8 +22,8 @@ static void sweep(hs_solver *s, int dir, bool first)
                         dir == 0 ? nx : ny,
                         dir == 0 ? ny : nx,
                         dir == 0 ? f->vol_flux_x : f->vol_flux_y,
-                        dir == 0 ? f->mass_flux_x : f->mass_flux_y,
-                        dir == 0 ? f->mat_flux_x : f->mat_flux_y};
+                        f->mass_flux,
+                        f->mat_flux};
     double t = s->stage_wall ? hs_now() : 0.0;
     hs_sweep_cells(s, &w, first);
     halo_after_cells(s);
