@@ -3,6 +3,8 @@
 #ifndef HOTSPOT_SOLVER_REMAP_H
 #define HOTSPOT_SOLVER_REMAP_H
 
+#include <stddef.h>
+
 #include "hotspot/solver.h"
 
 typedef struct {
@@ -50,6 +52,30 @@ static inline void sweep_ab(const hs_sweep *w, long o, long in, long *a, long *b
 {
     *a = w->dir == 0 ? in : o;
     *b = w->dir == 0 ? o : in;
+}
+
+/* One step along and across the sweep in the cell and the node (face)
+ * arrays. Loops run along memory whatever the direction (rows j outer, i
+ * inner), so a neighbour along or across is the index plus a stride that
+ * is constant in the loop: no direction test inside it. */
+static inline ptrdiff_t sweep_cell_along(const hs_fields *f, const hs_sweep *w)
+{
+    return w->dir == 0 ? 1 : (ptrdiff_t)f->sx;
+}
+
+static inline ptrdiff_t sweep_cell_across(const hs_fields *f, const hs_sweep *w)
+{
+    return w->dir == 0 ? (ptrdiff_t)f->sx : 1;
+}
+
+static inline ptrdiff_t sweep_node_along(const hs_fields *f, const hs_sweep *w)
+{
+    return w->dir == 0 ? 1 : (ptrdiff_t)f->snx;
+}
+
+static inline ptrdiff_t sweep_node_across(const hs_fields *f, const hs_sweep *w)
+{
+    return w->dir == 0 ? (ptrdiff_t)f->snx : 1;
 }
 
 void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first);

@@ -19,14 +19,15 @@
 #include "hotspot/minmax.h"
 #include "remap.h"
 
+/* Van Leer's limited velocity for a donor value, branch-free (selects).
+ */
 static inline double limited_velocity(double up, double donor, double down, double sigma)
 {
     const double duw = donor - up, ddw = down - donor;
-    if (duw * ddw <= 0.0)
-        return donor;
     const double auw = fabs(duw), adw = fabs(ddw);
     const double lim = hs_min(hs_min(auw, adw), ((2.0 - sigma) * adw + (1.0 + sigma) * auw) / 6.0);
-    return donor + (1.0 - sigma) * (ddw > 0.0 ? lim : -lim);
+    const double limited = donor + (1.0 - sigma) * (ddw > 0.0 ? lim : -lim);
+    return duw * ddw <= 0.0 ? donor : limited;
 }
 
 /* One velocity component carried across the dual faces: the momentum
@@ -36,40 +37,49 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel, double *mom_flux
 {
     hs_fields *f = &s->f;
     const bool second_order = s->par.remap == HS_REMAP_VANLEER;
+    const ptrdiff_t sa = sweep_node_along(f, w);
+    /* the arrays' restrict pointers are declared inside each parallel loop:
+     * those the threads share through OpenMP's data block do not vectorise */
     const sweep_box box1 = sweep_box_of(w, -1, w->n_along, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long o = box1.o0; o <= box1.o1; ++o)
+    for (long o = box1.o0; o <= box1.o1; ++o) {
+        const double *restrict flux = f->node_flux, *restrict mass_pre = f->node_mass_pre;
+        const double *restrict vel_in = vel;
+        double *restrict mflux = mom_flux;
+        const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
         for (long in = box1.i0; in <= box1.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t n = sweep_node(f, w, a, b);
-            const double F = f->node_flux[n];
-            const long donor = F > 0.0 ? a : a + 1;
-            const long up = F > 0.0 ? a - 1 : a + 2;
-            const long down = F > 0.0 ? a + 1 : a;
-            const size_t nd = sweep_node(f, w, donor, b);
-            const double m = f->node_mass_pre[nd];
+            const ptrdiff_t n = n0 + in;
+            const double F = flux[n];
+            /* donor a or a + 1, upwind a - 1 or a + 2, downwind a + 1 or a:
+             * all four read and the values selected, so that the reads are
+             * contiguous (a selected index would be a gather) */
+            const bool pos = F > 0.0;
+            const double v_m = vel_in[n - sa], v_0 = vel_in[n], v_1 = vel_in[n + sa];
+            const double v_2 = vel_in[n + 2 * sa];
+            const double m = pos ? mass_pre[n] : mass_pre[n + sa];
             const double sigma = m > 0.0 ? hs_min(fabs(F) / m, 1.0) : 1.0;
-            const double v = second_order
-                                 ? limited_velocity(vel[sweep_node(f, w, up, b)], vel[nd],
-                                                    vel[sweep_node(f, w, down, b)], sigma)
-                                 : vel[nd];
-            mom_flux[n] = v * F;
+            const double donor = pos ? v_0 : v_1;
+            const double v = second_order ? limited_velocity(pos ? v_m : v_2, donor,
+                                                             pos ? v_1 : v_0, sigma)
+                                          : donor;
+            mflux[n] = v * F;
         }
+    }
     const sweep_box box2 = sweep_box_of(w, 0, w->n_along, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long o = box2.o0; o <= box2.o1; ++o)
+    for (long o = box2.o0; o <= box2.o1; ++o) {
+        const double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
+        const double *restrict mflux = mom_flux;
+        double *restrict vel_out = vel;
+        const double mass_min = s->node_mass_min;
+        const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
         for (long in = box2.i0; in <= box2.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t n = sweep_node(f, w, a, b);
-            const double post = f->node_mass_post[n];
-            if (!(post >= s->node_mass_min))
-                continue;
-            vel[n] = (vel[n] * f->node_mass_pre[n] + mom_flux[sweep_node(f, w, a - 1, b)] -
-                      mom_flux[n]) /
-                     post;
+            const ptrdiff_t n = n0 + in;
+            const double post = mass_post[n];
+            const double carried = (vel_out[n] * mass_pre[n] + mflux[n - sa] - mflux[n]) / post;
+            vel_out[n] = post >= mass_min ? carried : vel_out[n];
         }
+    }
 }
 
 static double node_ke(const hs_fields *f, size_t n, double mass)
@@ -227,35 +237,41 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
 void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
 {
     hs_fields *f = &s->f;
+    const ptrdiff_t na = sweep_node_along(f, w), nb = sweep_node_across(f, w);
+    const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
+    /* the dual-face mass fluxes: the mean of the four faces around (the
+     * restrict pointers inside the parallel loops: see carry) */
     const sweep_box box6 = sweep_box_of(w, -HS_GHOST, w->n_along + 1, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long o = box6.o0; o <= box6.o1; ++o)
+    for (long o = box6.o0; o <= box6.o1; ++o) {
+        const double *restrict mass_flux = w->mass_flux;
+        double *restrict node_flux = f->node_flux;
+        const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
         for (long in = box6.i0; in <= box6.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t n = sweep_node(f, w, a, b);
-            f->node_flux[n] =
-                0.25 * (w->mass_flux[sweep_face(f, w, a, b - 1)] + w->mass_flux[sweep_face(f, w, a, b)] +
-                        w->mass_flux[sweep_face(f, w, a + 1, b - 1)] +
-                        w->mass_flux[sweep_face(f, w, a + 1, b)]);
+            const ptrdiff_t n = n0 + in; /* faces (a, b - 1), (a, b), (a + 1, b - 1), (a + 1, b) */
+            node_flux[n] = 0.25 * (mass_flux[n - nb] + mass_flux[n] + mass_flux[n + na - nb] +
+                                   mass_flux[n + na]);
         }
+    }
     /* node masses, and the kinetic energy before the sweep */
-    double *ke_pre = f->ener_flux;
     const sweep_box box7 = sweep_box_of(w, -1, w->n_along + 1, 0, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long o = box7.o0; o <= box7.o1; ++o)
+    for (long o = box7.o0; o <= box7.o1; ++o) {
+        const double *restrict post_mass = f->post_mass, *restrict node_flux = f->node_flux;
+        const double *restrict u = f->u_1, *restrict v = f->v_1;
+        double *restrict ke_pre = f->ener_flux;
+        double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
+        const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o), k0 = (ptrdiff_t)hs_c(f, 0, o);
         for (long in = box7.i0; in <= box7.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t n = sweep_node(f, w, a, b);
-            f->node_mass_post[n] =
-                0.25 * (f->post_mass[sweep_cell(f, w, a - 1, b - 1)] + f->post_mass[sweep_cell(f, w, a, b - 1)] +
-                        f->post_mass[sweep_cell(f, w, a - 1, b)] + f->post_mass[sweep_cell(f, w, a, b)]);
-            f->node_mass_pre[n] = f->node_mass_post[n] - f->node_flux[sweep_node(f, w, a - 1, b)] +
-                                  f->node_flux[n];
-            ke_pre[n] = node_ke(f, n, f->node_mass_pre[n]);
+            /* cells (a - 1, b - 1), (a, b - 1), (a - 1, b), (a, b) */
+            const ptrdiff_t n = n0 + in, k = k0 + in;
+            mass_post[n] = 0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] +
+                                   post_mass[k - ca] + post_mass[k]);
+            mass_pre[n] = mass_post[n] - node_flux[n - na] + node_flux[n];
+            ke_pre[n] = 0.5 * mass_pre[n] * (u[n] * u[n] + v[n] * v[n]);
         }
+    }
     carry(s, w, f->u_1, f->mom_flux_u);
     carry(s, w, f->v_1, f->mom_flux);
-    return_kinetic_energy(s, w, ke_pre);
+    return_kinetic_energy(s, w, f->ener_flux);
 }
