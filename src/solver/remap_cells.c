@@ -7,6 +7,7 @@
  * stresses are mass-weighted donor cell. A pore moving with the flow
  * neither heats nor loses mass (DESIGN §8, numerical pitfalls). */
 #include <math.h>
+#include <stddef.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -146,52 +147,64 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
         }
 }
 
-/* Mass-weighted donor-cell fields (tallies, stresses), all n in one pass:
- * each line along the sweep is walked in order, the flux through a cell's
- * far face taken before the cell is updated (that face's donor may be the
- * cell itself) and kept for the next cell. Lines across are independent,
- * so threads share them: rows in an x sweep, blocks of columns in a y
- * sweep (each thread keeps the fluxes of its columns' last faces). */
-static inline void tally_face(const hs_fields *f, const hs_sweep *w, double *const *t, int n,
-                              long a, long b, double *flux)
+/* Mass-weighted donor-cell fields (tallies, stresses): the flux through a
+ * face carries the donor's value before the sweep, so each line along the
+ * sweep takes the fluxes of its faces first and then updates its cells.
+ * Vectorised across memory: in an x sweep a row in strips (the fluxes of a
+ * strip's faces, then its cells; the flux into a strip's first cell is
+ * kept from the last strip), in a y sweep a row of cells at a time, all
+ * columns together (the fluxes into the row's cells kept from the last
+ * row, one line per field); threads share rows in an x sweep and blocks of
+ * columns in a y sweep. */
+enum { TALLY_STRIP = 256 };
+
+/* New value of a donor-cell field in a cell: pre and post its masses. */
+static inline double tally_update(double t, double pre, double post, double in, double out)
 {
-    const size_t face = sweep_face(f, w, a, b);
-    const size_t donor = sweep_cell(f, w, w->flux[face] > 0.0 ? a - 1 : a, b);
-    const double m = w->mass_flux[face];
-    for (int q = 0; q < n; ++q)
-        flux[q] = m * t[q][donor];
+    const double updated = (t * pre + in - out) / post;
+    return post > 1e-300 ? updated : 0.0;
 }
 
-/* Cell a of line b: the flux through its far face, then its update from
- * the flux in (through its near face), which then becomes the far one. */
-static inline void tally_step(const hs_fields *f, const hs_sweep *w, double *const *t, int n,
-                              long a, long b, double *in)
-{
-    double out[HS_TALLY_MAX];
-    tally_face(f, w, t, n, a + 1, b, out);
-    const size_t k = sweep_cell(f, w, a, b);
-    const double post = f->post_mass[k], pre = f->pre_mass[k];
-    for (int q = 0; q < n; ++q) {
-        t[q][k] = post > 1e-300 ? (t[q][k] * pre + in[q] - out[q]) / post : 0.0;
-        in[q] = out[q];
-    }
-}
-
-static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int n)
+static void tallies_x(hs_solver *s, const hs_sweep *w, double *const *t, int n)
 {
     const hs_fields *f = &s->f;
     const long na = w->n_along, nb = w->n_across;
-    if (w->dir == 0) {
 #pragma omp parallel for schedule(static)
-        for (long b = 0; b < nb; ++b) {
-            double in[HS_TALLY_MAX];
-            tally_face(f, w, t, n, 0, b, in);
-            for (long a = 0; a < na; ++a)
-                tally_step(f, w, t, n, a, b, in);
+    for (long b = 0; b < nb; ++b) {
+        const double *restrict F = w->flux, *restrict mflux = w->mass_flux;
+        const double *restrict pre = f->pre_mass, *restrict post = f->post_mass;
+        const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, b), n0 = (ptrdiff_t)hs_n(f, 0, b);
+        double face[HS_TALLY_MAX][TALLY_STRIP + 1];
+        for (int q = 0; q < n; ++q) { /* the flux in through face 0 */
+            const double *restrict tq = t[q];
+            face[q][0] = mflux[n0] * (F[n0] > 0.0 ? tq[k0 - 1] : tq[k0]);
         }
-        return;
+        for (long a0 = 0; a0 < na; a0 += TALLY_STRIP) {
+            const long m = na - a0 < TALLY_STRIP ? na - a0 : TALLY_STRIP;
+            for (int q = 0; q < n; ++q) {
+                double *restrict tq = t[q], *restrict fq = face[q];
+                /* faces a0 + 1 .. a0 + m: donor a - 1 or a */
+                for (long a = 1; a <= m; ++a) {
+                    const ptrdiff_t nf = n0 + a0 + a, kf = k0 + a0 + a;
+                    fq[a] = mflux[nf] * (F[nf] > 0.0 ? tq[kf - 1] : tq[kf]);
+                }
+                for (long a = 0; a < m; ++a) {
+                    const ptrdiff_t k = k0 + a0 + a;
+                    tq[k] = tally_update(tq[k], pre[k], post[k], fq[a], fq[a + 1]);
+                }
+                fq[0] = fq[m];
+            }
+        }
     }
-    double *line = f->tally_line; /* the fluxes into each column's next cell, n per column */
+}
+
+static void tallies_y(hs_solver *s, const hs_sweep *w, double *const *t, int n)
+{
+    const hs_fields *f = &s->f;
+    const long na = w->n_along, nb = w->n_across;
+    const ptrdiff_t sx = (ptrdiff_t)f->sx;
+    /* the fluxes into each column's next cell, a line of sx per field */
+    double *line = f->tally_line;
 #pragma omp parallel
     {
         long b0 = 0, b1 = nb;
@@ -200,12 +213,36 @@ static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int
         b0 = nb * id / nt;
         b1 = nb * (id + 1) / nt;
 #endif
-        for (long b = b0; b < b1; ++b)
-            tally_face(f, w, t, n, 0, b, line + (size_t)n * (size_t)b);
-        for (long a = 0; a < na; ++a)
+        const double *restrict F = w->flux, *restrict mflux = w->mass_flux;
+        const double *restrict pre = f->pre_mass, *restrict post = f->post_mass;
+        for (int q = 0; q < n; ++q) {
+            const double *restrict tq = t[q];
+            double *restrict lq = line + (ptrdiff_t)q * sx;
+            const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, 0), n0 = (ptrdiff_t)hs_n(f, 0, 0);
             for (long b = b0; b < b1; ++b)
-                tally_step(f, w, t, n, a, b, line + (size_t)n * (size_t)b);
+                lq[b] = mflux[n0 + b] * (F[n0 + b] > 0.0 ? tq[k0 + b - sx] : tq[k0 + b]);
+        }
+        for (long a = 0; a < na; ++a)
+            for (int q = 0; q < n; ++q) {
+                double *restrict tq = t[q], *restrict lq = line + (ptrdiff_t)q * sx;
+                const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, a), n1 = (ptrdiff_t)hs_n(f, 0, a + 1);
+                /* the far face (a + 1): donor a or a + 1 */
+                for (long b = b0; b < b1; ++b) {
+                    const ptrdiff_t k = k0 + b, nf = n1 + b;
+                    const double out = mflux[nf] * (F[nf] > 0.0 ? tq[k] : tq[k + sx]);
+                    tq[k] = tally_update(tq[k], pre[k], post[k], lq[b], out);
+                    lq[b] = out;
+                }
+            }
     }
+}
+
+static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int n)
+{
+    if (w->dir == 0)
+        tallies_x(s, w, t, n);
+    else
+        tallies_y(s, w, t, n);
 }
 
 void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
