@@ -46,6 +46,7 @@ typedef struct {
     double *rho_1, *vf_1, *e_1, *vol_1; /* vol_1: Lagrangian cell volume */
     /* remap scratch */
     double *pre_vol, *post_vol, *pre_mass, *post_mass;
+    double *heat; /* a cell's heat above 0 K next to a node that takes (remap_momentum.c) */
     double *rho_m; /* material density rho_1 / vf_1 before a sweep (0 in void) */
     double *normal_x, *normal_y, *alpha; /* PLIC line per mixed cell */
 
@@ -72,6 +73,8 @@ typedef struct {
     /* node rows with kinetic energy to return in a momentum sweep (sny
      * entries; remap_momentum.c) */
     unsigned char *row_active;
+    void *block;  /* the allocation that holds every array above (fields.c) */
+    size_t bytes; /* allocated for the fields, in all */
 } hs_fields;
 
 static inline size_t hs_c(const hs_fields *f, long i, long j)

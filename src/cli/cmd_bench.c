@@ -44,8 +44,9 @@ static void usage(FILE *out)
             "usage: hotspot bench solver [-s STEPS] [--case LIST] [--model LIST] [--threads LIST]\n"
             "                            [--stages]\n"
             "  Grind time (ns per stepped cell per step) of the hydrocode after 3 warm-up\n"
-            "  steps (default 20 steps), and resident bytes per cell (the solver's RSS\n"
-            "  over its cells). Cases (default all):\n"
+            "  steps (default 20 steps), and the solver's bytes per cell: allocated, and\n"
+            "  resident (its RSS over its cells: pages never written do not count). Cases\n"
+            "  (default all):\n"
             "    flat    pore-free 1000 x 1000 HNS piston, every cell stepped\n"
             "    slab    the default slab (15 x 25 um, 20 nm: 750 x 1250), its first steps,\n"
             "            every cell stepped\n"
@@ -169,7 +170,9 @@ static hs_status bench_case_run(const bench_case *c, int model, const int *threa
         printf(" %8.1f ns (%d)", t[k].grind, threads[k]);
     }
     if (st == HS_OK) {
-        printf("   %5.0f B/cell", (resident_bytes() - rss0) / cells);
+        const double quiet = s.quiet_rho ? 3.0 * sizeof(double) * cells : 0.0;
+        printf("   %5.0f B/cell allocated, %5.0f resident", ((double)s.f.bytes + quiet) / cells,
+               (resident_bytes() - rss0) / cells);
         if (c->midrun)
             printf("   %3.0f%% of rows stepped", 100.0 * (double)s.rows / (double)s.f.mesh.ny);
         printf("\n");

@@ -1,8 +1,10 @@
 /* Allocation of the solver's fields (include/hotspot/fields.h). */
 #include "hotspot/fields.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 typedef struct {
     double **slot;
@@ -17,7 +19,7 @@ static size_t slots(hs_fields *f, field_slot *out)
                         &f->p_peak,    &f->shocked, &f->hg_u, &f->hg_v,   &f->closure, &f->near_mass,
                         &f->rho_1,    &f->vf_1,
                         &f->e_1,       &f->vol_1,     &f->pre_vol,  &f->post_vol,
-                        &f->pre_mass,  &f->post_mass, &f->rho_m, &f->normal_x,
+                        &f->pre_mass,  &f->post_mass, &f->heat, &f->rho_m, &f->normal_x,
                         &f->normal_y,  &f->alpha};
     double **nodes[] = {&f->u_0,         &f->v_0,          &f->u_1,         &f->v_1,
                         &f->node_flux,   &f->node_mass_pre, &f->node_mass_post, &f->mom_flux,
@@ -41,14 +43,31 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
     f->sny = m->ny + 1 + 2 * HS_GHOST;
     field_slot s[64];
     const size_t n = slots(f, s);
+    /* One block for all the arrays, each starting 64 bytes further round
+     * a 4096-byte page than the last: arrays that each start a page (as
+     * large callocs do) share their cache sets and 4K-alias one another in
+     * every loop that walks several of them in step. calloc maps the block
+     * lazily, so an array never written is never resident. */
+    size_t bytes = 0, offset[64];
     for (size_t k = 0; k < n; ++k) {
         const size_t count = s[k].on_nodes ? f->snx * f->sny : f->sx * f->sy;
-        *s[k].slot = calloc(count, sizeof(double));
-        if (!*s[k].slot) {
-            hs_fields_free(f);
-            return -1;
-        }
+        offset[k] = bytes + 64 * (k % 64);
+        bytes = (offset[k] + count * sizeof(double) + 4095) / 4096 * 4096;
     }
+    f->bytes = bytes + 4096 + f->sy * sizeof(double) + HS_TALLY_MAX * f->sx * sizeof(double) + f->sny;
+    f->block = calloc(bytes + 4096, 1);
+    if (!f->block) {
+        hs_fields_free(f);
+        return -1;
+    }
+    char *base = (char *)(((uintptr_t)f->block + 4095) / 4096 * 4096);
+#ifdef MADV_HUGEPAGE
+    /* transparent huge pages where the system leaves them to the program
+     * (fewer TLB misses in loops that walk a dozen arrays at once); a hint */
+    madvise(base, bytes, MADV_HUGEPAGE);
+#endif
+    for (size_t k = 0; k < n; ++k)
+        *s[k].slot = (double *)(base + offset[k]);
     f->row_sum = calloc(f->sy, sizeof(double));
     f->tally_line = calloc(HS_TALLY_MAX * f->sx, sizeof(double));
     f->row_active = calloc(f->sny, 1);
@@ -63,10 +82,10 @@ void hs_fields_free(hs_fields *f)
 {
     field_slot s[64];
     const size_t n = slots(f, s);
-    for (size_t k = 0; k < n; ++k) {
-        free(*s[k].slot);
+    for (size_t k = 0; k < n; ++k)
         *s[k].slot = NULL;
-    }
+    free(f->block);
+    f->block = NULL;
     free(f->row_sum);
     free(f->tally_line);
     free(f->row_active);

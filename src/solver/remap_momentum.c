@@ -105,15 +105,15 @@ static inline double cell_heat(const hs_solver *s, size_t k)
     return hs_max(0.0, f->e_1[k] - hs_eos_energy_from_temperature(&s->eos, rho_m, 0.0));
 }
 
-/* Sum over the material cells around node (a, b) of their mass, or (thermal)
- * of their mass times their heat. A node on a wall counts its interior
+/* Sum over the material cells around node (a, b) of their mass, or (given
+ * heat) of their mass times their heat. A node on a wall counts its interior
  * cells' images behind the wall: it stands for its mirror half too, so the
  * kinetic energy it loses (its whole mass's) is shared with the images, and
  * the interior takes its own half (before, it took all, and the cells along
  * a wall at x heated twice as much as those on a mirror plane inside a
  * periodic mesh). */
 static double node_material_sum(const hs_solver *s, const hs_sweep *w, long a, long b,
-                                const sweep_edges *e, bool thermal)
+                                const sweep_edges *e, const double *heat)
 {
     const hs_fields *f = &s->f;
     double sum = 0.0;
@@ -127,7 +127,7 @@ static double node_material_sum(const hs_solver *s, const hs_sweep *w, long a, l
                 continue;
             const size_t k = sweep_cell(f, w, ca, cb);
             if (f->vf_1[k] > HS_VF_MIN)
-                sum += f->post_mass[k] * (thermal ? cell_heat(s, k) : 1.0);
+                sum += f->post_mass[k] * (heat ? heat[k] : 1.0);
         }
     return sum;
 }
@@ -178,7 +178,7 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
                                 ke_flux(f, n) - node_ke(f, n, f->node_mass_post[n]);
             double mass = 0.0;
             if (lost > 0.0)
-                mass = node_material_sum(s, w, a, b, &edges, false);
+                mass = node_material_sum(s, w, a, b, &edges, NULL);
             gain[n] = lost > 0.0 && mass > 0.0 ? lost / mass : 0.0;
             take[n] = lost < 0.0 ? lost : 0.0;
             any = any || gain[n] != 0.0 || take[n] != 0.0;
@@ -188,6 +188,25 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
     /* node rows: the cells of row j gather from rows j and j + 1 (the last
      * wraps to 0 when periodic in y) */
     const long ny = s->rows, last_y = per_y ? ny - 1 : ny;
+    /* the heat of the cells next to a node that takes, once per cell */
+    const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
+#pragma omp parallel for schedule(static)
+    for (long o = box5.o0; o <= box5.o1; ++o) {
+        if (!active[o] && !active[o + 1 > last_y ? 0 : o + 1])
+            continue;
+        for (long in = box5.i0; in <= box5.i1; ++in) {
+            long ca, cb;
+            sweep_ab(w, o, in, &ca, &cb);
+            const size_t k = sweep_cell(f, w, ca, cb);
+            bool takes = false;
+            for (int q = 0; q < 4; ++q) {
+                const long na = ca + (q & 1), nb = cb + (q >> 1);
+                takes = takes || take[sweep_node(f, w, na > last_a ? 0 : na,
+                                                 nb > last_b ? 0 : nb)] < 0.0;
+            }
+            f->heat[k] = takes ? cell_heat(s, k) : 0.0;
+        }
+    }
     /* a node that gained kinetic energy takes it from its cells' heat, each
      * in proportion; an eighth at most per node, so a cell (four nodes)
      * keeps at least half its heat */
@@ -201,11 +220,10 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             const size_t n = sweep_node(f, w, a, b);
             if (take[n] == 0.0)
                 continue;
-            const double thermal = node_material_sum(s, w, a, b, &edges, true);
+            const double thermal = node_material_sum(s, w, a, b, &edges, f->heat);
             take[n] = thermal > 0.0 ? hs_max(take[n], -0.125 * thermal) / thermal : 0.0;
         }
     }
-    const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
     for (long o = box5.o0; o <= box5.o1; ++o) {
         if (!active[o] && !active[o + 1 > last_y ? 0 : o + 1])
@@ -217,13 +235,11 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             if (f->vf_1[k] <= HS_VF_MIN)
                 continue;
             size_t nodes[4];
-            bool takes = false;
             for (int q = 0; q < 4; ++q) {
                 const long na = ca + (q & 1), nb = cb + (q >> 1);
                 nodes[q] = sweep_node(f, w, na > last_a ? 0 : na, nb > last_b ? 0 : nb);
-                takes = takes || take[nodes[q]] != 0.0;
             }
-            const double heat = takes ? cell_heat(s, k) : 0.0;
+            const double heat = f->heat[k];
             double add = 0.0;
             for (int q = 0; q < 4; ++q)
                 add += gain[nodes[q]] + take[nodes[q]] * heat;
