@@ -57,7 +57,9 @@ static void usage(FILE *out)
             "  --model LIST    none,hydro,sgl (default all)\n"
             "  --threads LIST  thread counts, each timed in turn (default 1,2); in midrun\n"
             "                  each count continues from where the last one stopped\n"
-            "  --stages        also the time of each stage of the step per cell-step\n");
+            "  --stages        also the time of each stage of the step per cell-step\n"
+            "  First the machine's memory bandwidth (a STREAM-style triad) on each thread\n"
+            "  count: what the streaming passes of the step are bound by.\n");
 }
 
 /* Resident bytes of this process (Linux /proc/self/statm). */
@@ -80,6 +82,37 @@ static void set_threads(int threads)
 #else
     (void)threads;
 #endif
+}
+
+/* This machine's memory bandwidth on `threads` threads: a STREAM-style
+ * triad c = a + 3 b over 3 x 320 MiB, best of 5, counting 24 bytes per
+ * element (what the solver's streaming passes are bound by). 0 when out of
+ * memory. */
+static double triad_bandwidth(int threads)
+{
+    const size_t n = (size_t)40 << 20;
+    double *a = malloc(n * sizeof *a), *b = malloc(n * sizeof *b), *c = malloc(n * sizeof *c);
+    double best = INFINITY;
+    if (a && b && c) {
+        set_threads(threads);
+#pragma omp parallel for schedule(static)
+        for (size_t i = 0; i < n; ++i) {
+            a[i] = 1.0;
+            b[i] = 2.0;
+            c[i] = 0.0;
+        }
+        for (int r = 0; r < 5; ++r) {
+            const double t0 = hs_now();
+#pragma omp parallel for schedule(static)
+            for (size_t i = 0; i < n; ++i)
+                c[i] = a[i] + 3.0 * b[i];
+            best = fmin(best, hs_now() - t0);
+        }
+    }
+    free(a);
+    free(b);
+    free(c);
+    return isfinite(best) ? 3.0 * (double)n * sizeof(double) / best : 0.0;
 }
 
 typedef struct {
@@ -244,6 +277,10 @@ static int bench_solver(int argc, char **argv)
     printf("hotspot bench solver (%s): %ld steps after 3 warm-up steps; ns per stepped cell "
            "per step (threads)\n",
            HOTSPOT_ISA, steps);
+    printf("memory (triad, 24 B per element):");
+    for (int k = 0; k < n_threads; ++k)
+        printf(" %.1f GB/s (%d)", 1e-9 * triad_bandwidth(threads[k]), threads[k]);
+    printf("\n");
     static const char *const models[] = {"none", "hydro", "sgl"};
     int rc = 0;
     for (int c = 0; c < 3 && rc == 0; ++c) {
