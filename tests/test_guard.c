@@ -48,7 +48,7 @@ static void random_cell(hs_solver *s, size_t k, size_t n, double bad_rate)
      * rows pass the row test and a wrong row test would show. */
     const double lo = s->eos.e_s ? s->eos.eta_min : -0.5, hi = s->eos.e_s ? s->eos.eta_max : 0.5;
     const double out = uniform();
-    const double eta = out < 0.005   ? lo - 0.2 * uniform()
+    const double eta = out < 0.005  ? lo - 0.2 * uniform()
                        : out < 0.01 ? hi + 0.02 * uniform()
                                     : lo + (hi - lo) * uniform();
     const double rho_m = s->eos.rho0 / (1.0 - eta);
@@ -80,8 +80,12 @@ static void random_cell(hs_solver *s, size_t k, size_t n, double bad_rate)
 static void trials(const char *material, int n_trials)
 {
     hs_config cfg;
-    const char *over[] = {"slab.width=0.64 um", "slab.height=0.48 um", "mesh.cell=10 nm",
-                          "impact.up=0", material, NULL};
+    const char *over[] = {"slab.width=0.64 um",
+                          "slab.height=0.48 um",
+                          "mesh.cell=10 nm",
+                          "impact.up=0",
+                          material,
+                          NULL};
     if (scene_config(&cfg, over) != 0)
         return;
     hs_solver s;

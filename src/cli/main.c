@@ -49,8 +49,9 @@ static bool cpu_supports_build(void)
 int main(int argc, char **argv)
 {
     if (!cpu_supports_build()) {
-        fprintf(stderr, "hotspot: built for %s, which this CPU does not support; rebuild with "
-                        "`meson configure build -Disa=baseline && ninja -C build`\n",
+        fprintf(stderr,
+                "hotspot: built for %s, which this CPU does not support; rebuild with "
+                "`meson configure build -Disa=baseline && ninja -C build`\n",
                 HOTSPOT_ISA);
         return 1;
     }

@@ -8,7 +8,10 @@
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
-static inline long hs_min_long(long a, long b) { return a < b ? a : b; }
+static inline long hs_min_long(long a, long b)
+{
+    return a < b ? a : b;
+}
 
 static hs_status report(const hs_solver *s, long i, long j, const char *field, double value,
                         hs_error *err)

@@ -139,6 +139,25 @@ static inline double ke_flux(const hs_fields *f, size_t n)
     return F != 0.0 ? 0.5 * (mu * mu + mv * mv) / F : 0.0;
 }
 
+/* The four nodes of cell (ca, cb) in gathering order, the last along or
+ * across wrapped to 0 where the mesh is periodic (last_a, last_b: the last
+ * node of each direction that is not an image). */
+static inline void cell_nodes(const hs_fields *f, const hs_sweep *w, long ca, long cb,
+                              long last_a, long last_b, size_t nodes[4])
+{
+    for (int q = 0; q < 4; ++q) {
+        const long na = ca + (q & 1), nb = cb + (q >> 1);
+        nodes[q] = sweep_node(f, w, na > last_a ? 0 : na, nb > last_b ? 0 : nb);
+    }
+}
+
+/* Does cell row o touch a flagged node row (o or o + 1, the last wrapping
+ * to 0 when periodic in y)? */
+static inline bool near_active(const unsigned char *active, long o, long last_y)
+{
+    return active[o] || active[o + 1 > last_y ? 0 : o + 1];
+}
+
 /* Return the kinetic energy the sweep dissipated at each node to its cells:
  * per node the energy per unit mass to add (gain) or the share of heat to
  * take (take), then each cell gathers from its four nodes (no races).
@@ -192,18 +211,17 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
     const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
     for (long o = box5.o0; o <= box5.o1; ++o) {
-        if (!active[o] && !active[o + 1 > last_y ? 0 : o + 1])
+        if (!near_active(active, o, last_y))
             continue;
         for (long in = box5.i0; in <= box5.i1; ++in) {
             long ca, cb;
             sweep_ab(w, o, in, &ca, &cb);
             const size_t k = sweep_cell(f, w, ca, cb);
+            size_t nodes[4];
+            cell_nodes(f, w, ca, cb, last_a, last_b, nodes);
             bool takes = false;
-            for (int q = 0; q < 4; ++q) {
-                const long na = ca + (q & 1), nb = cb + (q >> 1);
-                takes = takes || take[sweep_node(f, w, na > last_a ? 0 : na,
-                                                 nb > last_b ? 0 : nb)] < 0.0;
-            }
+            for (int q = 0; q < 4; ++q)
+                takes = takes || take[nodes[q]] < 0.0;
             f->heat[k] = takes ? cell_heat(s, k) : 0.0;
         }
     }
@@ -226,7 +244,7 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
     }
 #pragma omp parallel for schedule(static)
     for (long o = box5.o0; o <= box5.o1; ++o) {
-        if (!active[o] && !active[o + 1 > last_y ? 0 : o + 1])
+        if (!near_active(active, o, last_y))
             continue;
         for (long in = box5.i0; in <= box5.i1; ++in) {
             long ca, cb;
@@ -235,10 +253,7 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             if (f->vf_1[k] <= HS_VF_MIN)
                 continue;
             size_t nodes[4];
-            for (int q = 0; q < 4; ++q) {
-                const long na = ca + (q & 1), nb = cb + (q >> 1);
-                nodes[q] = sweep_node(f, w, na > last_a ? 0 : na, nb > last_b ? 0 : nb);
-            }
+            cell_nodes(f, w, ca, cb, last_a, last_b, nodes);
             const double heat = f->heat[k];
             double add = 0.0;
             for (int q = 0; q < 4; ++q)
