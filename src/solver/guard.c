@@ -1,17 +1,15 @@
 /* Guards (DESIGN §8): non-finite values, non-positive material density or
  * Lagrangian volume, negative temperature (energy below the 0 K isentrope),
  * out-of-range fractions: stop naming the step, time, cell and field. The
- * first failing cell in row-major order is reported, whatever the threads. */
+ * first failing cell in row-major order is reported, whatever the threads.
+ * Each row is first tested with a fast conservative test (row_sound), and
+ * only a row that fails it cell by cell (cell_ok); tests/test_guard.c
+ * checks the two together against the plain test. */
 #include <limits.h>
 #include <math.h>
 
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
-
-static inline long hs_min_long(long a, long b)
-{
-    return a < b ? a : b;
-}
 
 static hs_status report(const hs_solver *s, long i, long j, const char *field, double value,
                         hs_error *err)
@@ -111,7 +109,7 @@ hs_status hs_guard(const hs_solver *s, hs_error *err)
             continue;
         for (long i = 0; i < nx; ++i)
             if (!cell_ok(s, i, j)) {
-                bad = hs_min_long(bad, j * nx + i);
+                bad = j * nx + i < bad ? j * nx + i : bad;
                 break;
             }
     }
