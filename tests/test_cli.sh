@@ -32,6 +32,15 @@ expect 0 "" -- "$exe" sample --help
 expect 2 "unknown command" -- "$exe" frobnicate
 expect 2 "x.h5: not an HDF5 file" -- "$exe" reduce x.h5
 expect 2 "cannot open" -- "$exe" run x.ini
+expect 2 "unknown case 'foo'" -- "$exe" bench solver --case flat,foo
+expect 2 "unknown model 'elastic'" -- "$exe" bench solver --model elastic
+expect 2 "--threads 0" -- "$exe" bench solver --threads 0
+
+# bench solver: one step of the flat case prints the grind time, the bytes
+# per cell and every stage
+"$exe" bench solver --case flat --model none --threads 1 -s 1 --stages > bench.txt 2>&1 && ok || bad "bench solver ran: $(cat bench.txt)"
+grep -q "^flat     none .* ns (1) .* B/cell allocated" bench.txt && ok || bad "bench grind line: $(cat bench.txt)"
+grep -q "stages (ns per cell-step): eos .* remap momentum .* guard" bench.txt && ok || bad "bench stages: $(cat bench.txt)"
 
 # sample: CSV with a unit header, N rows, deterministic for a seed
 "$exe" sample "$src/distributions/hns-damm.ini" -n 50 --seed 3 > s1.csv && ok || bad "sample ran"

@@ -253,6 +253,29 @@ static int bench_solver(int argc, char **argv)
             return hs_cli_fail("bench", &err);
         }
     }
+    /* every listed name must be a case or a model */
+    static const char *const case_names[] = {"flat", "slab", "midrun"};
+    static const char *const model_names[] = {"none", "hydro", "sgl"};
+    const char *const lists[] = {case_list, model_list};
+    const char *const *names[] = {case_names, model_names};
+    for (int l = 0; l < 2; ++l) {
+        if (!lists[l])
+            continue;
+        char copy[256];
+        snprintf(copy, sizeof copy, "%s", lists[l]);
+        for (char *save = NULL, *name = strtok_r(copy, ",", &save); name;
+             name = strtok_r(NULL, ",", &save)) {
+            bool known = false;
+            for (int k = 0; k < 3; ++k)
+                known = known || strcmp(name, names[l][k]) == 0;
+            if (!known) {
+                hs_fail(&err, HS_EINPUT, "%s %s: unknown %s '%s'; expected a list of %s",
+                        l == 0 ? "--case" : "--model", lists[l], l == 0 ? "case" : "model", name,
+                        l == 0 ? "flat, slab, midrun" : "none, hydro, sgl");
+                return hs_cli_fail("bench", &err);
+            }
+        }
+    }
     bench_case cases[3];
     memset(cases, 0, sizeof cases);
     cases[0].name = "flat";
