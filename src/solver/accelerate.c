@@ -53,26 +53,27 @@ static void hourglass_forces(hs_solver *s)
         }
 }
 
-/* The nodes of row j, branch-free so that the loop vectorises: without
- * strength the deviators (all zero) are not read, without hourglass
- * control its forces are not; a node too light to take a force keeps its
- * velocity (hs_void_velocities then sets it from its neighbours). */
-static inline void accelerate_row(const hs_solver *s, long j, bool deviators, bool hourglass)
+/* Nodes 0..nx of a row, every node as if it could take a force, with no
+ * condition in the loop so that it vectorises (a condition turns its reads
+ * into masked loads, which lose the restrict). The arrays come as restrict
+ * parameters: GCC honours restrict on parameters, not on local pointers,
+ * and without it the loop needs more run-time alias checks than the
+ * vectoriser will make. Without strength the
+ * deviators (all zero) are not read, without hourglass control its forces
+ * are not. c0: cell (-1, j - 1), dc: the cell row stride, n0: node (0, j). */
+__attribute__((always_inline)) static inline void accelerate_nodes(long nx, ptrdiff_t c0, ptrdiff_t dc, ptrdiff_t n0, double dx,
+                                    double dt, bool deviators, bool hourglass,
+                                    const double *restrict rho, const double *restrict phi,
+                                    const double *restrict p, const double *restrict q,
+                                    const double *restrict sxx, const double *restrict syy,
+                                    const double *restrict sxy, const double *restrict hu,
+                                    const double *restrict hv, const double *restrict u0,
+                                    const double *restrict v0, double *restrict u1,
+                                    double *restrict v1)
 {
-    const hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx;
-    const double dx = f->mesh.dx, V = dx * dx, dt = s->dt, min = s->node_mass_min;
-    const double *restrict rho = f->rho, *restrict phi = f->vf_1;
-    const double *restrict p = f->p, *restrict q = f->q;
-    const double *restrict sxx = f->sxx, *restrict syy = f->syy, *restrict sxy = f->sxy;
-    const double *restrict hu = f->hg_u, *restrict hv = f->hg_v;
-    const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
-    double *restrict u1 = f->u_1, *restrict v1 = f->v_1;
-    /* cells a, b below the node's row and c, d above: offsets from the
-     * row's start, so that every access is affine in i */
-    const ptrdiff_t c0 = (ptrdiff_t)hs_c(f, -1, j - 1), dc = (ptrdiff_t)f->sx;
-    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, j);
+    const double V = dx * dx;
     for (long i = 0; i <= nx; ++i) {
+        /* cells a, b below the node's row and c, d above */
         const ptrdiff_t a = c0 + i, b = a + 1, c = a + dc, d = c + 1;
         const double mass = 0.25 * V * (rho[a] + rho[b] + rho[c] + rho[d]);
         const double sxa = deviators ? sxx[a] : 0.0, sxb = deviators ? sxx[b] : 0.0;
@@ -94,10 +95,53 @@ static inline void accelerate_row(const hs_solver *s, long j, bool deviators, bo
             fx -= (hu[a] - hu[b] - hu[c] + hu[d]);
             fy -= (hv[a] - hv[b] - hv[c] + hv[d]);
         }
-        const ptrdiff_t n = n0 + i;
-        const bool heavy = mass >= min;
-        u1[n] = heavy ? u0[n] + dt * fx / mass : u0[n];
-        v1[n] = heavy ? v0[n] + dt * fy / mass : v0[n];
+        u1[n0 + i] = u0[n0 + i] + dt * fx / mass;
+        v1[n0 + i] = v0[n0 + i] + dt * fy / mass;
+    }
+}
+
+/* Is any node of row j lighter than min, its mass taken as factor times
+ * the sum of its four cells' densities? Branch-free, so that it
+ * vectorises: most rows have none (void is rare), and those are passed
+ * over by the passes that treat light nodes. */
+static bool row_has_light(const hs_fields *f, double min, long j, double factor)
+{
+    const long nx = (long)f->mesh.nx;
+    const double *restrict rho = f->rho;
+    const ptrdiff_t a0 = (ptrdiff_t)hs_c(f, -1, j - 1), dc = (ptrdiff_t)f->sx;
+    int any = 0;
+    for (long i = 0; i <= nx; ++i) {
+        const ptrdiff_t a = a0 + i, c = a + dc;
+        any |= !(factor * (rho[a] + rho[a + 1] + rho[c] + rho[c + 1]) >= min);
+    }
+    return any;
+}
+
+/* Row j: every node accelerated, then a node too light to take a force
+ * given back its velocity (hs_void_velocities then sets it from its
+ * neighbours), in the rows that have one. */
+/* always inlined, so that each of hs_accelerate's loops gets its own copy
+ * with the switches as constants (GCC would keep one copy, switches and
+ * all, and the reads under them would not vectorise) */
+__attribute__((always_inline)) static inline void accelerate_row(const hs_solver *s, long j,
+                                                                  bool deviators, bool hourglass)
+{
+    const hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    const double dx = f->mesh.dx, V = dx * dx, min = s->node_mass_min;
+    const ptrdiff_t c0 = (ptrdiff_t)hs_c(f, -1, j - 1), dc = (ptrdiff_t)f->sx;
+    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, j);
+    accelerate_nodes(nx, c0, dc, n0, dx, s->dt, deviators, hourglass, f->rho, f->vf_1, f->p, f->q,
+                     f->sxx, f->syy, f->sxy, f->hg_u, f->hg_v, f->u_0, f->v_0, f->u_1, f->v_1);
+    if (!row_has_light(f, min, j, 0.25 * V))
+        return;
+    for (long i = 0; i <= nx; ++i) {
+        const ptrdiff_t a = c0 + i, c = a + dc, n = n0 + i;
+        const double mass = 0.25 * V * (f->rho[a] + f->rho[a + 1] + f->rho[c] + f->rho[c + 1]);
+        if (!(mass >= min)) {
+            f->u_1[n] = f->u_0[n];
+            f->v_1[n] = f->v_0[n];
+        }
     }
 }
 
@@ -136,22 +180,6 @@ static inline bool light(const hs_fields *f, double min, long i, long j)
     return !(mass >= min);
 }
 
-/* Is any node of row j light? Branch-free, so that it vectorises: most
- * rows have none (void is rare), and those are passed over. */
-static bool row_has_light(const hs_fields *f, double min, long j)
-{
-    const long nx = (long)f->mesh.nx;
-    const double *restrict rho = f->rho;
-    const double quarter = 0.25 * f->mesh.dx * f->mesh.dx;
-    const ptrdiff_t a0 = (ptrdiff_t)hs_c(f, -1, j - 1), dc = (ptrdiff_t)f->sx;
-    int any = 0;
-    for (long i = 0; i <= nx; ++i) {
-        const ptrdiff_t a = a0 + i, c = a + dc;
-        any |= !(quarter * (rho[a] + rho[a + 1] + rho[c] + rho[c + 1]) >= min);
-    }
-    return any;
-}
-
 void hs_void_velocities(hs_solver *s, double *u, double *v)
 {
     hs_fields *f = &s->f;
@@ -160,7 +188,7 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
     const bool wall_x = s->par.bc_x == HS_BC_WALL, wall_y = s->par.bc_bottom == HS_BC_WALL;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j <= ny; ++j) {
-        if (!row_has_light(f, min, j))
+        if (!row_has_light(f, min, j, 0.25 * f->mesh.dx * f->mesh.dx))
             continue;
         for (long i = 0; i <= nx; ++i) {
             if (!light(f, min, i, j))
