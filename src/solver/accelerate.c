@@ -21,6 +21,32 @@
  * amplitude h = (u_a - u_b + u_d - u_c) / 4 with a force of amplitude
  * kappa phi rho_m c_L dx h on its nodes; the work it does is heat
  * (hs_stress). Off without strength: the remap damps the mode in a fluid. */
+/* One row of hourglass force amplitudes, cells -1..nx (m of them from k0),
+ * in two vectorised loops: every cell's amplitude with no condition (the
+ * arrays as restrict parameters, as in accelerate_nodes), then those of
+ * cells that do not push (void; every cell of a row that stands for
+ * nothing: phi_min infinite) set to zero. */
+__attribute__((always_inline)) static inline void
+hourglass_cells(long m, ptrdiff_t k0, ptrdiff_t a0, ptrdiff_t c0, double kappa, double shear,
+                double dx, double phi_min, const double *restrict rho, const double *restrict vf,
+                const double *restrict c, const double *restrict u, const double *restrict v,
+                double *restrict hu, double *restrict hv)
+{
+    for (long i = 0; i < m; ++i) {
+        const ptrdiff_t k = k0 + i, a = a0 + i, b = a + 1, cc = c0 + i, d = cc + 1;
+        const double phi = vf[k], rho_m = rho[k] / phi;
+        const double coef = kappa * phi * rho_m * sqrt(c[k] * c[k] + shear / rho_m) * dx;
+        hu[k] = coef * 0.25 * (u[a] - u[b] + u[d] - u[cc]);
+        hv[k] = coef * 0.25 * (v[a] - v[b] + v[d] - v[cc]);
+    }
+    for (long i = 0; i < m; ++i) {
+        const ptrdiff_t k = k0 + i;
+        const bool push = vf[k] > phi_min;
+        hu[k] = push ? hu[k] : 0.0;
+        hv[k] = push ? hv[k] : 0.0;
+    }
+}
+
 static void hourglass_forces(hs_solver *s)
 {
     hs_fields *f = &s->f;
@@ -34,23 +60,15 @@ static void hourglass_forces(hs_solver *s)
     const bool images_y0 = periodic_y || s->par.bc_bottom == HS_BC_WALL;
     const bool images_y1 = periodic_y || (s->par.bc_top == HS_BC_WALL && ny == (long)f->mesh.ny);
 #pragma omp parallel for schedule(static)
-    for (long j = -1; j <= ny; ++j)
-        for (long i = -1; i <= nx; ++i) {
-            const size_t k = hs_c(f, i, j);
-            f->hg_u[k] = f->hg_v[k] = 0.0;
-            if (((i < 0 || i >= nx) && !images_x) || (j < 0 && !images_y0) ||
-                (j >= ny && !images_y1))
-                continue;
-            const double phi = f->vf[k];
-            if (phi <= HS_VF_MIN)
-                continue;
-            const double rho_m = f->rho[k] / phi;
-            const double coef = kappa * phi * rho_m * sqrt(f->c[k] * f->c[k] + shear / rho_m) * dx;
-            const size_t a = hs_n(f, i, j), b = hs_n(f, i + 1, j);
-            const size_t c = hs_n(f, i, j + 1), d = hs_n(f, i + 1, j + 1);
-            f->hg_u[k] = coef * 0.25 * (f->u_0[a] - f->u_0[b] + f->u_0[d] - f->u_0[c]);
-            f->hg_v[k] = coef * 0.25 * (f->v_0[a] - f->v_0[b] + f->v_0[d] - f->v_0[c]);
-        }
+    for (long j = -1; j <= ny; ++j) {
+        const bool row = !((j < 0 && !images_y0) || (j >= ny && !images_y1));
+        const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, -1, j);
+        hourglass_cells(nx + 2, k0, (ptrdiff_t)hs_n(f, -1, j), (ptrdiff_t)hs_n(f, -1, j + 1), kappa,
+                        shear, dx, row ? HS_VF_MIN : INFINITY, f->rho, f->vf, f->c, f->u_0, f->v_0,
+                        f->hg_u, f->hg_v);
+        if (!images_x) /* the cells beside the mesh stand for nothing */
+            f->hg_u[k0] = f->hg_v[k0] = f->hg_u[k0 + nx + 1] = f->hg_v[k0 + nx + 1] = 0.0;
+    }
 }
 
 /* Nodes 0..nx of a row, every node as if it could take a force, with no
