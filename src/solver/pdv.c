@@ -30,6 +30,7 @@
  * on the time step. The work is that of the closing void's neighbourhood
  * (the jet and the pore wall), and energy is conserved either way. */
 #include <math.h>
+#include <stddef.h>
 
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
@@ -97,80 +98,176 @@ static void share_closure_heat(hs_solver *s)
         }
 }
 
-void hs_pdv(hs_solver *s, bool predict)
+/* The volume change of cell (i, j) this (half) step. */
+static inline double cell_dV(const hs_solver *s, bool predict, long i, long j)
+{
+    const hs_fields *f = &s->f;
+    const double dx = f->mesh.dx, dt = s->dt;
+    const double *restrict u = f->u_0, *restrict v = f->v_0;
+    if (predict) {
+        const double ur = u[hs_n(f, i + 1, j)] + u[hs_n(f, i + 1, j + 1)];
+        const double ul = u[hs_n(f, i, j)] + u[hs_n(f, i, j + 1)];
+        const double vt = v[hs_n(f, i, j + 1)] + v[hs_n(f, i + 1, j + 1)];
+        const double vb = v[hs_n(f, i, j)] + v[hs_n(f, i + 1, j)];
+        return 0.25 * dt * dx * ((ur - ul) + (vt - vb));
+    }
+    return (f->vol_flux_x[hs_n(f, i + 1, j)] - f->vol_flux_x[hs_n(f, i, j)]) +
+           (f->vol_flux_y[hs_n(f, i, j + 1)] - f->vol_flux_y[hs_n(f, i, j)]);
+}
+
+/* Is a cell neither void nor pure (void in it, or cavitating)? */
+static inline int cell_special(double phi, double V, double m, double dV, double rho_min)
+{
+    const double Vm = phi * V;
+    return (phi > HS_VF_MIN) &
+           ((V - Vm > HS_VF_FULL * V) | ((dV > 0.0) & (rho_min > 0.0) & (dV > m / rho_min - Vm)));
+}
+
+/* Cell (i, j) in full: void, pure, mixed (void closing or opening) and
+ * cavitating. Returns whether it closed void and left closure heat. */
+static bool pdv_cell(hs_solver *s, bool predict, long i, long j)
 {
     hs_fields *f = &s->f;
-    int closing_anywhere = 0;
-    const long nx = (long)f->mesh.nx, ny = s->rows;
-    const double dx = f->mesh.dx, V = dx * dx, dt = s->dt;
-    const double *restrict u = f->u_0, *restrict v = f->v_0;
-#pragma omp parallel for schedule(static) reduction(| : closing_anywhere)
-    for (long j = 0; j < ny; ++j)
-        for (long i = 0; i < nx; ++i) {
-            const size_t k = hs_c(f, i, j);
-            double dV;
-            if (predict) {
-                const double ur = u[hs_n(f, i + 1, j)] + u[hs_n(f, i + 1, j + 1)];
-                const double ul = u[hs_n(f, i, j)] + u[hs_n(f, i, j + 1)];
-                const double vt = v[hs_n(f, i, j + 1)] + v[hs_n(f, i + 1, j + 1)];
-                const double vb = v[hs_n(f, i, j)] + v[hs_n(f, i + 1, j)];
-                dV = 0.25 * dt * dx * ((ur - ul) + (vt - vb));
+    const double V = f->mesh.dx * f->mesh.dx;
+    const size_t k = hs_c(f, i, j);
+    const double dV = cell_dV(s, predict, i, j);
+    const double m = f->rho[k] * V, phi = f->vf[k];
+    double Vm = phi * V, e1 = f->e[k];
+    bool closed = false;
+    if (!predict)
+        f->closure[k] = 0.0;
+    if (phi > HS_VF_MIN) {
+        const double voids = V - Vm;
+        double dVm = dV, work = (f->p[k] + f->q[k]) * dV;
+        bool closing = false;
+        if (voids > HS_VF_FULL * V) {
+            if (dV < 0.0) {
+                /* void closes first; the work matches the forces */
+                closing = true;
+                dVm = hs_min(0.0, dV + voids);
+                work = phi * (f->p[k] + f->q[k]) * dV;
             } else {
-                dV = (f->vol_flux_x[hs_n(f, i + 1, j)] - f->vol_flux_x[hs_n(f, i, j)]) +
-                     (f->vol_flux_y[hs_n(f, i, j + 1)] - f->vol_flux_y[hs_n(f, i, j)]);
+                /* the material relaxes to zero pressure, then void opens */
+                const double stiffness = (m / Vm) * f->c[k] * f->c[k];
+                if (stiffness > 0.0)
+                    dVm = hs_min(dV, hs_max(0.0, f->p[k] * Vm / stiffness));
+                if (s->rho_min > 0.0)
+                    dVm = hs_min(dVm, hs_max(0.0, m / s->rho_min - Vm));
+                /* the work that matches the forces, but never more
+                 * than half the heat above the 0 K isentrope */
+                const double cold =
+                    hs_eos_energy_from_temperature(&s->eos, m / (Vm + dVm), 0.0);
+                const double spare = 0.5 * m * hs_max(0.0, e1 - cold);
+                work = hs_max(f->p[k] * dVm, hs_min(phi * f->p[k] * dV, spare));
             }
-            const double m = f->rho[k] * V, phi = f->vf[k];
-            double Vm = phi * V, e1 = f->e[k];
-            if (!predict)
-                f->closure[k] = 0.0;
-            if (phi > HS_VF_MIN) {
-                const double voids = V - Vm;
-                double dVm = dV, work = (f->p[k] + f->q[k]) * dV;
-                bool closing = false;
-                if (voids > HS_VF_FULL * V) {
-                    if (dV < 0.0) {
-                        /* void closes first; the work matches the forces */
-                        closing = true;
-                        dVm = hs_min(0.0, dV + voids);
-                        work = phi * (f->p[k] + f->q[k]) * dV;
-                    } else {
-                        /* the material relaxes to zero pressure, then void opens */
-                        const double stiffness = (m / Vm) * f->c[k] * f->c[k];
-                        if (stiffness > 0.0)
-                            dVm = hs_min(dV, hs_max(0.0, f->p[k] * Vm / stiffness));
-                        if (s->rho_min > 0.0)
-                            dVm = hs_min(dVm, hs_max(0.0, m / s->rho_min - Vm));
-                        /* the work that matches the forces, but never more
-                         * than half the heat above the 0 K isentrope */
-                        const double cold = hs_eos_energy_from_temperature(
-                            &s->eos, m / (Vm + dVm), 0.0);
-                        const double spare = 0.5 * m * hs_max(0.0, e1 - cold);
-                        work = hs_max(f->p[k] * dVm, hs_min(phi * f->p[k] * dV, spare));
-                    }
-                }
-                if (dV > 0.0 && s->rho_min > 0.0 && dVm > m / s->rho_min - Vm) {
-                    /* cavitation: no material below the EOS's lowest density */
-                    dVm = hs_max(0.0, m / s->rho_min - Vm);
-                    work = f->p[k] * dVm;
-                }
-                if (!predict && closing) {
-                    /* the closure heat goes to the neighbourhood */
-                    e1 -= f->p[k] * dVm / m;
-                    f->closure[k] = f->p[k] * dVm - work;
-                    closing_anywhere |= f->closure[k] != 0.0;
-                } else {
-                    e1 -= work / m;
-                    if (!predict)
-                        f->heat_visc[k] += (f->p[k] * dVm - work) / m;
-                }
-                Vm += dVm;
-            }
-            const double vol = V + dV;
-            f->vol_1[k] = vol;
-            f->rho_1[k] = m / vol;
-            f->vf_1[k] = Vm / vol;
-            f->e_1[k] = e1;
         }
+        if (dV > 0.0 && s->rho_min > 0.0 && dVm > m / s->rho_min - Vm) {
+            /* cavitation: no material below the EOS's lowest density */
+            dVm = hs_max(0.0, m / s->rho_min - Vm);
+            work = f->p[k] * dVm;
+        }
+        if (!predict && closing) {
+            /* the closure heat goes to the neighbourhood */
+            e1 -= f->p[k] * dVm / m;
+            f->closure[k] = f->p[k] * dVm - work;
+            closed = f->closure[k] != 0.0;
+        } else {
+            e1 -= work / m;
+            if (!predict)
+                f->heat_visc[k] += (f->p[k] * dVm - work) / m;
+        }
+        Vm += dVm;
+    }
+    const double vol = V + dV;
+    f->vol_1[k] = vol;
+    f->rho_1[k] = m / vol;
+    f->vf_1[k] = Vm / vol;
+    f->e_1[k] = e1;
+    return closed;
+}
+
+/* The cells of one row as if each were void or pure: pdv_cell's arithmetic
+ * for those, with no condition on a read so that the loop vectorises (the
+ * arrays as restrict parameters: see accelerate.c); a special cell's
+ * results are overwritten afterwards and its viscous heat left alone.
+ * k0: cell (0, j); n0, n1: nodes (0, j) and (0, j + 1). Returns whether the
+ * row has a special cell. */
+__attribute__((always_inline)) static inline int
+pdv_pure(long nx, bool predict, double V, double rho_min, double dtdx4, ptrdiff_t k0, ptrdiff_t n0,
+         ptrdiff_t n1, const double *restrict u, const double *restrict v,
+         const double *restrict flux_x, const double *restrict flux_y, const double *restrict rho,
+         const double *restrict vf, const double *restrict e, const double *restrict p,
+         const double *restrict q, double *restrict vol_1, double *restrict rho_1,
+         double *restrict vf_1, double *restrict e_1, double *restrict heat,
+         double *restrict closure)
+{
+    int special = 0;
+    for (long i = 0; i < nx; ++i) {
+        const ptrdiff_t k = k0 + i, a = n0 + i, c = n1 + i;
+        double dV;
+        if (predict) {
+            const double ur = u[a + 1] + u[c + 1], ul = u[a] + u[c];
+            const double vt = v[c] + v[c + 1], vb = v[a] + v[a + 1];
+            dV = dtdx4 * ((ur - ul) + (vt - vb));
+        } else {
+            dV = (flux_x[a + 1] - flux_x[a]) + (flux_y[c] - flux_y[a]);
+        }
+        const double m = rho[k] * V, phi = vf[k], Vm = phi * V;
+        const bool material = phi > HS_VF_MIN;
+        const double work = (p[k] + q[k]) * dV;
+        const int other = cell_special(phi, V, m, dV, rho_min);
+        special |= other;
+        const double vol = V + dV;
+        vol_1[k] = vol;
+        rho_1[k] = m / vol;
+        vf_1[k] = (material ? Vm + dV : Vm) / vol;
+        e_1[k] = material ? e[k] - work / m : e[k];
+        if (!predict) {
+            closure[k] = 0.0;
+            const double add = (p[k] * dV - work) / m;
+            heat[k] = material && !other ? heat[k] + add : heat[k];
+        }
+    }
+    return special;
+}
+
+/* Row j: every cell as if void or pure, then pdv_cell for the others
+ * (rare). Returns whether some cell closed void. */
+__attribute__((always_inline)) static inline bool pdv_row(hs_solver *s, bool predict, long j)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    const double V = f->mesh.dx * f->mesh.dx, rho_min = s->rho_min;
+    const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, j);
+    const int special =
+        pdv_pure(nx, predict, V, rho_min, 0.25 * s->dt * f->mesh.dx, k0, (ptrdiff_t)hs_n(f, 0, j),
+                 (ptrdiff_t)hs_n(f, 0, j + 1), f->u_0, f->v_0, f->vol_flux_x, f->vol_flux_y,
+                 f->rho, f->vf, f->e, f->p, f->q, f->vol_1, f->rho_1, f->vf_1, f->e_1,
+                 f->heat_visc, f->closure);
+    bool closed = false;
+    if (special)
+        for (long i = 0; i < nx; ++i) {
+            const ptrdiff_t k = k0 + i;
+            if (cell_special(f->vf[k], V, f->rho[k] * V, cell_dV(s, predict, i, j), rho_min))
+                closed |= pdv_cell(s, predict, i, j);
+        }
+    return closed;
+}
+
+void hs_pdv(hs_solver *s, bool predict)
+{
+    const long ny = s->rows;
+    int closing_anywhere = 0;
+    /* predictor and corrector as constants, one loop each */
+    if (predict) {
+#pragma omp parallel for schedule(static)
+        for (long j = 0; j < ny; ++j)
+            pdv_row(s, true, j);
+    } else {
+#pragma omp parallel for schedule(static) reduction(| : closing_anywhere)
+        for (long j = 0; j < ny; ++j)
+            closing_anywhere |= pdv_row(s, false, j);
+    }
     /* the two sharing passes only when some void closed this step */
     if (!predict && closing_anywhere) {
         near_mass(s);
