@@ -79,15 +79,13 @@ static void hourglass_forces(hs_solver *s)
  * vectoriser will make. Without strength the
  * deviators (all zero) are not read, without hourglass control its forces
  * are not. c0: cell (-1, j - 1), dc: the cell row stride, n0: node (0, j). */
-__attribute__((always_inline)) static inline void accelerate_nodes(long nx, ptrdiff_t c0, ptrdiff_t dc, ptrdiff_t n0, double dx,
-                                    double dt, bool deviators, bool hourglass,
-                                    const double *restrict rho, const double *restrict phi,
-                                    const double *restrict p, const double *restrict q,
-                                    const double *restrict sxx, const double *restrict syy,
-                                    const double *restrict sxy, const double *restrict hu,
-                                    const double *restrict hv, const double *restrict u0,
-                                    const double *restrict v0, double *restrict u1,
-                                    double *restrict v1)
+__attribute__((always_inline)) static inline void
+accelerate_nodes(long nx, ptrdiff_t c0, ptrdiff_t dc, ptrdiff_t n0, double dx, double dt,
+                 bool deviators, bool hourglass, const double *restrict rho,
+                 const double *restrict phi, const double *restrict p, const double *restrict q,
+                 const double *restrict sxx, const double *restrict syy, const double *restrict sxy,
+                 const double *restrict hu, const double *restrict hv, const double *restrict u0,
+                 const double *restrict v0, double *restrict u1, double *restrict v1)
 {
     const double V = dx * dx;
     for (long i = 0; i <= nx; ++i) {
@@ -142,7 +140,7 @@ static bool row_has_light(const hs_fields *f, double min, long j, double factor)
  * with the switches as constants (GCC would keep one copy, switches and
  * all, and the reads under them would not vectorise) */
 __attribute__((always_inline)) static inline void accelerate_row(const hs_solver *s, long j,
-                                                                  bool deviators, bool hourglass)
+                                                                 bool deviators, bool hourglass)
 {
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx;

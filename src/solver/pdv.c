@@ -155,8 +155,7 @@ static bool pdv_cell(hs_solver *s, bool predict, long i, long j)
                     dVm = hs_min(dVm, hs_max(0.0, m / s->rho_min - Vm));
                 /* the work that matches the forces, but never more
                  * than half the heat above the 0 K isentrope */
-                const double cold =
-                    hs_eos_energy_from_temperature(&s->eos, m / (Vm + dVm), 0.0);
+                const double cold = hs_eos_energy_from_temperature(&s->eos, m / (Vm + dVm), 0.0);
                 const double spare = 0.5 * m * hs_max(0.0, e1 - cold);
                 work = hs_max(f->p[k] * dVm, hs_min(phi * f->p[k] * dV, spare));
             }
@@ -239,11 +238,10 @@ __attribute__((always_inline)) static inline bool pdv_row(hs_solver *s, bool pre
     const long nx = (long)f->mesh.nx;
     const double V = f->mesh.dx * f->mesh.dx, rho_min = s->rho_min;
     const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, j);
-    const int special =
-        pdv_pure(nx, predict, V, rho_min, 0.25 * s->dt * f->mesh.dx, k0, (ptrdiff_t)hs_n(f, 0, j),
-                 (ptrdiff_t)hs_n(f, 0, j + 1), f->u_0, f->v_0, f->vol_flux_x, f->vol_flux_y,
-                 f->rho, f->vf, f->e, f->p, f->q, f->vol_1, f->rho_1, f->vf_1, f->e_1,
-                 f->heat_visc, f->closure);
+    const int special = pdv_pure(
+        nx, predict, V, rho_min, 0.25 * s->dt * f->mesh.dx, k0, (ptrdiff_t)hs_n(f, 0, j),
+        (ptrdiff_t)hs_n(f, 0, j + 1), f->u_0, f->v_0, f->vol_flux_x, f->vol_flux_y, f->rho, f->vf,
+        f->e, f->p, f->q, f->vol_1, f->rho_1, f->vf_1, f->e_1, f->heat_visc, f->closure);
     bool closed = false;
     if (special)
         for (long i = 0; i < nx; ++i) {
