@@ -16,43 +16,67 @@
 #include "hotspot/plic.h"
 #include "remap.h"
 
-/* Van Leer's limited slope term for a donor value (CloverLeaf's form). */
+/* Van Leer's limited slope term for a donor value (CloverLeaf's form),
+ * branch-free: 0 where the donor is an extremum. */
 static inline double limited(double up, double donor, double down, double sigma)
 {
     const double duw = donor - up, ddw = down - donor;
-    if (duw * ddw <= 0.0)
-        return 0.0;
     const double auw = fabs(duw), adw = fabs(ddw);
     const double lim = hs_min(hs_min(auw, adw), ((1.0 + sigma) * auw + (2.0 - sigma) * adw) / 6.0);
-    return (1.0 - sigma) * (ddw > 0.0 ? lim : -lim);
+    const double slope = (1.0 - sigma) * (ddw > 0.0 ? lim : -lim);
+    return duw * ddw <= 0.0 ? 0.0 : slope;
+}
+
+/* A cell's volumes before and after the sweep, and its material density,
+ * along one memory row of n cells (k: the row's first cell, nd: its first
+ * node; sa: a step along the sweep in the node arrays). First sweep of a
+ * step: the cell starts from its Lagrangian volume (the mesh volume plus
+ * both directions' fluxes) and ends with the other direction's; second
+ * sweep: it ends on the mesh. The arrays as restrict parameters, no
+ * condition on a read: the loop vectorises. */
+__attribute__((always_inline)) static inline void
+volumes_row(long n, double V, bool first, ptrdiff_t sa, ptrdiff_t snx, double *restrict rho_m,
+            double *restrict pre_vol, double *restrict post_vol, const double *restrict vf,
+            const double *restrict rho, const double *restrict flux, const double *restrict flux_x,
+            const double *restrict flux_y)
+{
+#pragma GCC ivdep /* as in face_row */
+    for (long i = 0; i < n; ++i) {
+        const double dF = flux[i + sa] - flux[i];
+        const double phi = vf[i];
+        rho_m[i] = phi > HS_VF_MIN ? rho[i] / phi : 0.0; /* for face_fluxes */
+        if (first) {
+            const double dfx = flux_x[i + 1] - flux_x[i];
+            const double dfy = flux_y[i + snx] - flux_y[i];
+            const double pre = V + (dfx + dfy);
+            pre_vol[i] = pre;
+            post_vol[i] = pre - dF;
+        } else {
+            pre_vol[i] = V + dF;
+            post_vol[i] = V;
+        }
+    }
 }
 
 static void volumes(hs_solver *s, const hs_sweep *w, bool first)
 {
     hs_fields *f = &s->f;
     const double V = f->mesh.dx * f->mesh.dx;
-    const sweep_box box1 = sweep_box_of(w, -HS_GHOST, (w->n_along + HS_GHOST) - 1, -1, w->n_across);
+    const ptrdiff_t sa = sweep_node_along(f, w), snx = (ptrdiff_t)f->snx;
+    const sweep_box box = sweep_box_of(w, -HS_GHOST, (w->n_along + HS_GHOST) - 1, -1, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long o = box1.o0; o <= box1.o1; ++o)
-        for (long in = box1.i0; in <= box1.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t k = sweep_cell(f, w, a, b);
-            const double dF = w->flux[sweep_face(f, w, a + 1, b)] - w->flux[sweep_face(f, w, a, b)];
-            const double phi = f->vf_1[k];
-            f->rho_m[k] = phi > HS_VF_MIN ? f->rho_1[k] / phi : 0.0; /* for face_fluxes */
-            if (first) {
-                long i, j;
-                sweep_ij(w, a, b, &i, &j);
-                const double dfx = f->vol_flux_x[hs_n(f, i + 1, j)] - f->vol_flux_x[hs_n(f, i, j)];
-                const double dfy = f->vol_flux_y[hs_n(f, i, j + 1)] - f->vol_flux_y[hs_n(f, i, j)];
-                f->pre_vol[k] = V + (dfx + dfy);
-                f->post_vol[k] = f->pre_vol[k] - dF;
-            } else {
-                f->pre_vol[k] = V + dF;
-                f->post_vol[k] = V;
-            }
-        }
+    for (long o = box.o0; o <= box.o1; ++o) {
+        const size_t k = hs_c(f, box.i0, o), nd = hs_n(f, box.i0, o);
+        const long n = box.i1 - box.i0 + 1;
+        if (first)
+            volumes_row(n, V, true, sa, snx, f->rho_m + k, f->pre_vol + k, f->post_vol + k,
+                        f->vf_1 + k, f->rho_1 + k, w->flux + nd, f->vol_flux_x + nd,
+                        f->vol_flux_y + nd);
+        else
+            volumes_row(n, V, false, sa, snx, f->rho_m + k, f->pre_vol + k, f->post_vol + k,
+                        f->vf_1 + k, f->rho_1 + k, w->flux + nd, f->vol_flux_x + nd,
+                        f->vol_flux_y + nd);
+    }
 }
 
 static void interfaces(hs_solver *s, const hs_sweep *w)
@@ -88,63 +112,178 @@ static void interfaces(hs_solver *s, const hs_sweep *w)
         }
 }
 
-static inline long clamp_cell(long a, long n) { return a < -HS_GHOST ? -HS_GHOST : a > n + 1 ? n + 1 : a; }
+static inline long clamp_cell(long a, long n)
+{
+    return a < -HS_GHOST ? -HS_GHOST : a > n + 1 ? n + 1 : a;
+}
 
-static void face_fluxes(hs_solver *s, const hs_sweep *w)
+/* Neither void nor pure (NaN counts as mixed, as in face_flux). */
+static inline bool mixed(double phi)
+{
+    return !(phi <= HS_VF_MIN) && !(phi >= 1.0 - HS_VF_MIN);
+}
+
+/* The material volume, mass and energy through face (a, b): the donor is
+ * the upwind cell, its neighbours clamped to the ghost range; a mixed
+ * donor gives its PLIC-truncated share (or phi F without PLIC). The full
+ * code for any face; face_row is its vectorised form for the faces with a
+ * void or pure donor and unclamped neighbours. */
+static void face_flux(hs_solver *s, const hs_sweep *w, long a, long b)
 {
     hs_fields *f = &s->f;
     const double dx = f->mesh.dx;
     const bool second_order = s->par.remap == HS_REMAP_VANLEER;
     const bool plic = s->par.interfaces == HS_INTERFACE_PLIC;
-    const sweep_box box3 = sweep_box_of(w, -HS_GHOST, w->n_along + HS_GHOST, -1, w->n_across);
-#pragma omp parallel for schedule(static)
-    for (long o = box3.o0; o <= box3.o1; ++o)
-        for (long in = box3.i0; in <= box3.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t face = sweep_face(f, w, a, b);
-            const double F = w->flux[face];
-            const long donor = clamp_cell(F > 0.0 ? a - 1 : a, w->n_along);
-            const long up = clamp_cell(F > 0.0 ? a - 2 : a + 1, w->n_along);
-            const long down = clamp_cell(F > 0.0 ? a : a - 1, w->n_along);
-            const size_t d = sweep_cell(f, w, donor, b);
-            const double phi = f->vf_1[d];
-            double mat;
-            if (phi <= HS_VF_MIN) {
-                mat = 0.0;
-            } else if (phi >= 1.0 - HS_VF_MIN) {
-                mat = F;
-            } else if (!plic) {
-                mat = phi * F;
-            } else {
-                const double width = f->pre_vol[d] / dx, delta = hs_min(fabs(F) / dx, width);
-                const double x0 = F > 0.0 ? width - delta : 0.0;
-                const double area = hs_plic_area(f->normal_x[d], f->normal_y[d], f->alpha[d], x0,
-                                                 x0 + delta, 0.0, dx);
-                mat = copysign(hs_min(hs_max(area, 0.0), hs_min(fabs(F), phi * f->pre_vol[d])), F);
-            }
-            double mass = 0.0, ener = 0.0;
-            if (mat != 0.0) {
-                const size_t u = sweep_cell(f, w, up, b), v = sweep_cell(f, w, down, b);
-                const double rho_d = f->rho_m[d];
-                double lim_rho = 0.0, lim_e = 0.0;
-                const bool smooth = second_order && phi >= 1.0 - HS_VF_MIN &&
-                                    f->vf_1[u] > HS_VF_MIN && f->vf_1[v] > HS_VF_MIN;
-                if (smooth) {
-                    const double sigma = fabs(F) / f->pre_vol[d];
-                    lim_rho = limited(f->rho_m[u], rho_d, f->rho_m[v], sigma);
-                }
-                mass = mat * (rho_d + lim_rho);
-                if (smooth) {
-                    const double sigma_m = fabs(mass) / (f->rho_1[d] * f->pre_vol[d]);
-                    lim_e = limited(f->e_1[u], f->e_1[d], f->e_1[v], hs_min(sigma_m, 1.0));
-                }
-                ener = mass * (f->e_1[d] + lim_e);
-            }
-            w->mat_flux[face] = mat;
-            w->mass_flux[face] = mass;
-            f->ener_flux[face] = ener;
+    const size_t face = sweep_face(f, w, a, b);
+    const double F = w->flux[face];
+    const long donor = clamp_cell(F > 0.0 ? a - 1 : a, w->n_along);
+    const long up = clamp_cell(F > 0.0 ? a - 2 : a + 1, w->n_along);
+    const long down = clamp_cell(F > 0.0 ? a : a - 1, w->n_along);
+    const size_t d = sweep_cell(f, w, donor, b);
+    const double phi = f->vf_1[d];
+    double mat;
+    if (phi <= HS_VF_MIN) {
+        mat = 0.0;
+    } else if (phi >= 1.0 - HS_VF_MIN) {
+        mat = F;
+    } else if (!plic) {
+        mat = phi * F;
+    } else {
+        const double width = f->pre_vol[d] / dx, delta = hs_min(fabs(F) / dx, width);
+        const double x0 = F > 0.0 ? width - delta : 0.0;
+        const double area =
+            hs_plic_area(f->normal_x[d], f->normal_y[d], f->alpha[d], x0, x0 + delta, 0.0, dx);
+        mat = copysign(hs_min(hs_max(area, 0.0), hs_min(fabs(F), phi * f->pre_vol[d])), F);
+    }
+    double mass = 0.0, ener = 0.0;
+    if (mat != 0.0) {
+        const size_t u = sweep_cell(f, w, up, b), v = sweep_cell(f, w, down, b);
+        const double rho_d = f->rho_m[d];
+        double lim_rho = 0.0, lim_e = 0.0;
+        const bool smooth = second_order && phi >= 1.0 - HS_VF_MIN && f->vf_1[u] > HS_VF_MIN &&
+                            f->vf_1[v] > HS_VF_MIN;
+        if (smooth) {
+            const double sigma = fabs(F) / f->pre_vol[d];
+            lim_rho = limited(f->rho_m[u], rho_d, f->rho_m[v], sigma);
         }
+        mass = mat * (rho_d + lim_rho);
+        if (smooth) {
+            const double sigma_m = fabs(mass) / (f->rho_1[d] * f->pre_vol[d]);
+            lim_e = limited(f->e_1[u], f->e_1[d], f->e_1[v], hs_min(sigma_m, 1.0));
+        }
+        ener = mass * (f->e_1[d] + lim_e);
+    }
+    w->mat_flux[face] = mat;
+    w->mass_flux[face] = mass;
+    f->ener_flux[face] = ener;
+}
+
+/* face_flux along a memory row of n faces whose neighbours need no clamp
+ * (nd: the first face, k: the cell after it along the sweep, sa: a step
+ * along the sweep in the cell arrays), as if every donor were void or
+ * pure: all four candidate cells read and the donor's values selected (no
+ * gathers, no condition on a read; the arrays as restrict parameters), so
+ * that it vectorises. Its value for a mixed donor is wrong and is
+ * overwritten by face_flux; returns whether the row has one. */
+__attribute__((always_inline)) static inline bool
+face_row(long n, bool second_order, ptrdiff_t sa, double *restrict mat_flux,
+         double *restrict mass_flux, double *restrict ener_flux, const double *restrict flux,
+         const double *restrict vf, const double *restrict rho_m, const double *restrict e,
+         const double *restrict rho, const double *restrict pre_vol)
+{
+    /* a count, not a bool: GCC 12 does not vectorise a bool reduction */
+    long n_mixed = 0;
+    /* the neighbours along are a variable stride away: GCC 12 does not
+     * use restrict to rule out a dependence on them, ivdep says it */
+#pragma GCC ivdep
+    for (long i = 0; i < n; ++i) {
+        const double F = flux[i];
+        const bool pos = F > 0.0;
+        /* cells a - 2, a - 1, a, a + 1: donor a - 1 or a, upwind a - 2 or
+         * a + 1, downwind a or a - 1 */
+        const double f_m2 = vf[i - 2 * sa], f_m1 = vf[i - sa], f_0 = vf[i], f_p1 = vf[i + sa];
+        const double phi = pos ? f_m1 : f_0;
+        const double phi_u = pos ? f_m2 : f_p1, phi_v = pos ? f_0 : f_m1;
+        const double r_m2 = rho_m[i - 2 * sa], r_m1 = rho_m[i - sa], r_0 = rho_m[i];
+        const double r_p1 = rho_m[i + sa];
+        const double e_m2 = e[i - 2 * sa], e_m1 = e[i - sa], e_0 = e[i], e_p1 = e[i + sa];
+        const double rho_d = pos ? r_m1 : r_0, rho_u = pos ? r_m2 : r_p1, rho_v = pos ? r_0 : r_m1;
+        const double e_d = pos ? e_m1 : e_0, e_u = pos ? e_m2 : e_p1, e_v = pos ? e_0 : e_m1;
+        const double pv_m1 = pre_vol[i - sa], pv_0 = pre_vol[i];
+        const double rh_m1 = rho[i - sa], rh_0 = rho[i];
+        const double pv = pos ? pv_m1 : pv_0, rh = pos ? rh_m1 : rh_0;
+        n_mixed += mixed(phi);
+        const double mat = phi <= HS_VF_MIN ? 0.0 : F;
+        const bool smooth =
+            second_order && phi >= 1.0 - HS_VF_MIN && phi_u > HS_VF_MIN && phi_v > HS_VF_MIN;
+        const double lim_rho = smooth ? limited(rho_u, rho_d, rho_v, fabs(F) / pv) : 0.0;
+        const double mass = mat * (rho_d + lim_rho);
+        const double sigma_m = hs_min(fabs(mass) / (rh * pv), 1.0);
+        const double lim_e = smooth ? limited(e_u, e_d, e_v, sigma_m) : 0.0;
+        const double ener = mass * (e_d + lim_e);
+        mat_flux[i] = mat;
+        mass_flux[i] = mat != 0.0 ? mass : 0.0;
+        ener_flux[i] = mat != 0.0 ? ener : 0.0;
+    }
+    return n_mixed > 0;
+}
+
+/* The faces of memory row o whose donor is mixed, in columns in0 .. in1:
+ * face_flux. */
+static void mixed_faces(hs_solver *s, const hs_sweep *w, long o, long in0, long in1)
+{
+    const hs_fields *f = &s->f;
+    for (long in = in0; in <= in1; ++in) {
+        long a, b;
+        sweep_ab(w, o, in, &a, &b);
+        const double F = w->flux[sweep_face(f, w, a, b)];
+        if (mixed(f->vf_1[sweep_cell(f, w, F > 0.0 ? a - 1 : a, b)]))
+            face_flux(s, w, a, b);
+    }
+}
+
+/* Every face of the sweep: face_row over the faces a = 0 .. n_along (their
+ * neighbours a - 2 .. a + 1 lie in the ghost range), then face_flux over
+ * the two faces at each end and the mixed donors. */
+static void face_fluxes(hs_solver *s, const hs_sweep *w)
+{
+    hs_fields *f = &s->f;
+    const bool second_order = s->par.remap == HS_REMAP_VANLEER;
+    const long na = w->n_along;
+    const ptrdiff_t sa = sweep_cell_along(f, w);
+    const sweep_box box = sweep_box_of(w, -HS_GHOST, na + HS_GHOST, -1, w->n_across);
+    /* the faces face_row takes, in memory row o: columns c0 .. c1 */
+    const bool x = w->dir == 0;
+#pragma omp parallel for schedule(static)
+    for (long o = box.o0; o <= box.o1; ++o) {
+        const long c0 = x ? 0 : box.i0, c1 = x ? na : box.i1;
+        if (!x && (o < 0 || o > na)) { /* a row of end faces in a y sweep */
+            for (long in = box.i0; in <= box.i1; ++in) {
+                long a, b;
+                sweep_ab(w, o, in, &a, &b);
+                face_flux(s, w, a, b);
+            }
+            continue;
+        }
+        const size_t nd = hs_n(f, c0, o), k = hs_c(f, c0, o);
+        const long n = c1 - c0 + 1;
+        const bool any_mixed =
+            second_order ? face_row(n, true, sa, w->mat_flux + nd, w->mass_flux + nd,
+                                    f->ener_flux + nd, w->flux + nd, f->vf_1 + k, f->rho_m + k,
+                                    f->e_1 + k, f->rho_1 + k, f->pre_vol + k)
+                         : face_row(n, false, sa, w->mat_flux + nd, w->mass_flux + nd,
+                                    f->ener_flux + nd, w->flux + nd, f->vf_1 + k, f->rho_m + k,
+                                    f->e_1 + k, f->rho_1 + k, f->pre_vol + k);
+        if (any_mixed)
+            mixed_faces(s, w, o, c0, c1);
+        if (x) /* the end faces of an x row */
+            for (long in = box.i0; in <= box.i1; ++in)
+                if (in < c0 || in > c1) {
+                    long a, b;
+                    sweep_ab(w, o, in, &a, &b);
+                    face_flux(s, w, a, b);
+                }
+    }
 }
 
 /* Mass-weighted donor-cell fields (tallies, stresses): the flux through a
@@ -245,6 +384,31 @@ static void remap_tallies(hs_solver *s, const hs_sweep *w, double *const *t, int
         tallies_y(s, w, t, n);
 }
 
+/* The cells of a memory row of n after the sweep: mass, energy, density
+ * and material fraction from the fluxes through their two faces along the
+ * sweep (k: the first cell, nd: its face before it, sa: a step along the
+ * sweep in the face arrays). Vectorised: restrict parameters, selects. */
+__attribute__((always_inline)) static inline void
+update_row(long n, ptrdiff_t sa, double *restrict pre_mass, double *restrict post_mass,
+           double *restrict e, double *restrict rho, double *restrict vf,
+           const double *restrict pre_vol, const double *restrict post_vol,
+           const double *restrict mass_flux, const double *restrict mat_flux,
+           const double *restrict ener_flux)
+{
+#pragma GCC ivdep /* as in face_row */
+    for (long i = 0; i < n; ++i) {
+        const double pre = rho[i] * pre_vol[i];
+        const double post = pre + mass_flux[i] - mass_flux[i + sa];
+        const double mat = vf[i] * pre_vol[i] + mat_flux[i] - mat_flux[i + sa];
+        pre_mass[i] = pre;
+        post_mass[i] = post;
+        const double carried = (e[i] * pre + ener_flux[i] - ener_flux[i + sa]) / post;
+        e[i] = post > 1e-300 ? carried : 0.0;
+        rho[i] = post / post_vol[i];
+        vf[i] = hs_min(hs_max(mat / post_vol[i], 0.0), 1.0);
+    }
+}
+
 void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
 {
     hs_fields *f = &s->f;
@@ -254,25 +418,15 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
     face_fluxes(s, w);
     if (w->dir == 1 && hs_windowed(s))
         hs_quiescent_inflow(s, w);
-    const sweep_box box6 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
+    const ptrdiff_t sa = sweep_node_along(f, w);
+    const sweep_box box = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
-    for (long o = box6.o0; o <= box6.o1; ++o)
-        for (long in = box6.i0; in <= box6.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t k = sweep_cell(f, w, a, b);
-            const size_t lf = sweep_face(f, w, a, b), rf = sweep_face(f, w, a + 1, b);
-            const double pre_mass = f->rho_1[k] * f->pre_vol[k];
-            const double post_mass = pre_mass + w->mass_flux[lf] - w->mass_flux[rf];
-            const double mat = f->vf_1[k] * f->pre_vol[k] + w->mat_flux[lf] - w->mat_flux[rf];
-            f->pre_mass[k] = pre_mass;
-            f->post_mass[k] = post_mass;
-            f->e_1[k] = post_mass > 1e-300
-                            ? (f->e_1[k] * pre_mass + f->ener_flux[lf] - f->ener_flux[rf]) / post_mass
-                            : 0.0;
-            f->rho_1[k] = post_mass / f->post_vol[k];
-            f->vf_1[k] = hs_min(hs_max(mat / f->post_vol[k], 0.0), 1.0);
-        }
+    for (long o = box.o0; o <= box.o1; ++o) {
+        const size_t k = hs_c(f, box.i0, o), nd = hs_n(f, box.i0, o);
+        update_row(box.i1 - box.i0 + 1, sa, f->pre_mass + k, f->post_mass + k, f->e_1 + k,
+                   f->rho_1 + k, f->vf_1 + k, f->pre_vol + k, f->post_vol + k, w->mass_flux + nd,
+                   w->mat_flux + nd, f->ener_flux + nd);
+    }
     /* without strength the stresses, plastic strain and plastic heat stay 0 */
     double *tallies[] = {f->heat_visc, f->p_peak, f->shocked, f->heat_plastic,
                          f->eps_p,     f->sxx,    f->syy,     f->sxy};
