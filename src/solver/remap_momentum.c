@@ -59,9 +59,9 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel, double *mom_flux
             const double m = pos ? mass_pre[n] : mass_pre[n + sa];
             const double sigma = m > 0.0 ? hs_min(fabs(F) / m, 1.0) : 1.0;
             const double donor = pos ? v_0 : v_1;
-            const double v = second_order ? limited_velocity(pos ? v_m : v_2, donor,
-                                                             pos ? v_1 : v_0, sigma)
-                                          : donor;
+            const double v = second_order
+                                 ? limited_velocity(pos ? v_m : v_2, donor, pos ? v_1 : v_0, sigma)
+                                 : donor;
             mflux[n] = v * F;
         }
     }
@@ -142,8 +142,8 @@ static inline double ke_flux(const hs_fields *f, size_t n)
 /* The four nodes of cell (ca, cb) in gathering order, the last along or
  * across wrapped to 0 where the mesh is periodic (last_a, last_b: the last
  * node of each direction that is not an image). */
-static inline void cell_nodes(const hs_fields *f, const hs_sweep *w, long ca, long cb,
-                              long last_a, long last_b, size_t nodes[4])
+static inline void cell_nodes(const hs_fields *f, const hs_sweep *w, long ca, long cb, long last_a,
+                              long last_b, size_t nodes[4])
 {
     for (int q = 0; q < 4; ++q) {
         const long na = ca + (q & 1), nb = cb + (q >> 1);
@@ -158,6 +158,145 @@ static inline bool near_active(const unsigned char *active, long o, long last_y)
     return active[o] || active[o + 1 > last_y ? 0 : o + 1];
 }
 
+/* The row kernels of return_kinetic_energy for the nodes and cells away
+ * from the mesh's edges (no edge to map, no wrap): the arrays as restrict
+ * parameters offset to the row's first node (n) or cell (k), selects for
+ * the cells that are void, ivdep for the strides along and across (sa, sb
+ * in the node arrays, ca, cb in the cell arrays; as in remap_cells.c's
+ * face_row), so that they vectorise. Each gives exactly what the per-node
+ * or per-cell code (node_lost, node_take, cell_gather) gives. */
+
+/* A cell's term in node_material_sum: its weight if it holds material. */
+static inline double material_term(double phi, double weight)
+{
+    return phi > HS_VF_MIN ? weight : 0.0;
+}
+
+/* What each node lost (gain per unit mass) or gained (take, negative) in
+ * kinetic energy; returns how many have something to return. */
+__attribute__((always_inline)) static inline long
+lost_row(long len, ptrdiff_t sa, ptrdiff_t ca, ptrdiff_t cb, double *restrict gain,
+         double *restrict take, const double *restrict ke_pre, const double *restrict F,
+         const double *restrict mu, const double *restrict mv, const double *restrict u,
+         const double *restrict v, const double *restrict mass_post, const double *restrict vf,
+         const double *restrict post_mass)
+{
+    long active = 0;
+#pragma GCC ivdep
+    for (long i = 0; i < len; ++i) {
+        const double kf_in =
+            F[i - sa] != 0.0 ? 0.5 * (mu[i - sa] * mu[i - sa] + mv[i - sa] * mv[i - sa]) / F[i - sa]
+                             : 0.0;
+        const double kf_out = F[i] != 0.0 ? 0.5 * (mu[i] * mu[i] + mv[i] * mv[i]) / F[i] : 0.0;
+        const double ke = 0.5 * mass_post[i] * (u[i] * u[i] + v[i] * v[i]);
+        const double lost = ke_pre[i] + kf_in - kf_out - ke;
+        /* node_material_sum's order: cells (a - 1, b - 1), (a, b - 1),
+         * (a - 1, b), (a, b) */
+        const double mass = (((0.0 + material_term(vf[i - ca - cb], post_mass[i - ca - cb])) +
+                              material_term(vf[i - cb], post_mass[i - cb])) +
+                             material_term(vf[i - ca], post_mass[i - ca])) +
+                            material_term(vf[i], post_mass[i]);
+        const double g = lost > 0.0 && mass > 0.0 ? lost / mass : 0.0;
+        const double t = lost < 0.0 ? lost : 0.0;
+        gain[i] = g;
+        take[i] = t;
+        active += (g != 0.0) + (t != 0.0); /* not ||: that does not vectorise */
+    }
+    return active;
+}
+
+/* A node that gained kinetic energy: its share of its cells' heat. */
+__attribute__((always_inline)) static inline void
+take_row(long len, ptrdiff_t ca, ptrdiff_t cb, double *restrict take, const double *restrict vf,
+         const double *restrict post_mass, const double *restrict heat)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < len; ++i) {
+        const double thermal =
+            (((0.0 + material_term(vf[i - ca - cb], post_mass[i - ca - cb] * heat[i - ca - cb])) +
+              material_term(vf[i - cb], post_mass[i - cb] * heat[i - cb])) +
+             material_term(vf[i - ca], post_mass[i - ca] * heat[i - ca])) +
+            material_term(vf[i], post_mass[i] * heat[i]);
+        const double share = thermal > 0.0 ? hs_max(take[i], -0.125 * thermal) / thermal : 0.0;
+        take[i] = take[i] == 0.0 ? take[i] : share;
+    }
+}
+
+/* Each material cell gathers from its four nodes, in cell_nodes' order. */
+__attribute__((always_inline)) static inline void
+gather_row(long len, ptrdiff_t sa, ptrdiff_t sb, double *restrict e, double *restrict heat_visc,
+           const double *restrict vf, const double *restrict heat, const double *restrict gain,
+           const double *restrict take)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < len; ++i) {
+        const double h = heat[i];
+        const double add = (((0.0 + (gain[i] + take[i] * h)) + (gain[i + sa] + take[i + sa] * h)) +
+                            (gain[i + sb] + take[i + sb] * h)) +
+                           (gain[i + sa + sb] + take[i + sa + sb] * h);
+        const bool material = vf[i] > HS_VF_MIN;
+        e[i] = material ? e[i] + add : e[i];
+        /* the remap's share of shock and jet dissipation */
+        heat_visc[i] = material ? heat_visc[i] + add : heat_visc[i];
+    }
+}
+
+/* The per-node and per-cell code of return_kinetic_energy, for any node or
+ * cell (those at the edges; the kernels above do the others). */
+static void node_lost(hs_solver *s, const hs_sweep *w, long a, long b, const sweep_edges *e,
+                      const double *ke_pre, double *gain, double *take)
+{
+    const hs_fields *f = &s->f;
+    const size_t n = sweep_node(f, w, a, b);
+    const double lost = ke_pre[n] + ke_flux(f, sweep_node(f, w, a - 1, b)) - ke_flux(f, n) -
+                        node_ke(f, n, f->node_mass_post[n]);
+    double mass = 0.0;
+    if (lost > 0.0)
+        mass = node_material_sum(s, w, a, b, e, NULL);
+    gain[n] = lost > 0.0 && mass > 0.0 ? lost / mass : 0.0;
+    take[n] = lost < 0.0 ? lost : 0.0;
+}
+
+static void node_take(hs_solver *s, const hs_sweep *w, long a, long b, const sweep_edges *e,
+                      double *take)
+{
+    const size_t n = sweep_node(&s->f, w, a, b);
+    if (take[n] == 0.0)
+        return;
+    const double thermal = node_material_sum(s, w, a, b, e, s->f.heat);
+    take[n] = thermal > 0.0 ? hs_max(take[n], -0.125 * thermal) / thermal : 0.0;
+}
+
+static void cell_gather(hs_solver *s, const hs_sweep *w, long ca, long cb, long last_a, long last_b,
+                        const double *gain, const double *take)
+{
+    hs_fields *f = &s->f;
+    const size_t k = sweep_cell(f, w, ca, cb);
+    if (f->vf_1[k] <= HS_VF_MIN)
+        return;
+    size_t nodes[4];
+    cell_nodes(f, w, ca, cb, last_a, last_b, nodes);
+    const double heat = f->heat[k];
+    double add = 0.0;
+    for (int q = 0; q < 4; ++q)
+        add += gain[nodes[q]] + take[nodes[q]] * heat;
+    f->e_1[k] += add;
+    /* the remap's share of shock and jet dissipation */
+    f->heat_visc[k] += add;
+}
+
+/* The columns [*c0, *c1] of memory row o that a kernel takes, given the
+ * ranges of a and b it takes; false if none. */
+static bool kernel_columns(const hs_sweep *w, long o, long a0, long a1, long b0, long b1, long *c0,
+                           long *c1)
+{
+    const bool x = w->dir == 0;
+    const long lo = x ? b0 : a0, hi = x ? b1 : a1; /* the row's range */
+    *c0 = x ? a0 : b0;
+    *c1 = x ? a1 : b1;
+    return o >= lo && o <= hi && *c0 <= *c1;
+}
+
 /* Return the kinetic energy the sweep dissipated at each node to its cells:
  * per node the energy per unit mass to add (gain) or the share of heat to
  * take (take), then each cell gathers from its four nodes (no races).
@@ -167,7 +306,9 @@ static inline bool near_active(const unsigned char *active, long o, long last_y)
  * j, which is the outer loop of every box whatever the sweep's direction)
  * and the heat and gather passes visit only the rows next to them; the
  * cells' heat is evaluated only next to a node that takes. A skipped node
- * or cell would have added exactly zero. */
+ * or cell would have added exactly zero. Each pass runs its row kernel
+ * over the nodes or cells away from the edges and the per-node or per-cell
+ * code over the rest. */
 static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double *ke_pre)
 {
     hs_fields *f = &s->f;
@@ -179,46 +320,53 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
                                   ? (sweep_edges){per_x, per_y, wall_x, wall_x, wall_y0, wall_y1}
                                   : (sweep_edges){per_y, per_x, wall_y0, wall_y1, wall_x, wall_x};
     const bool per_a = edges.per_a, per_b = edges.per_b;
-    const long last_a = per_a ? w->n_along - 1 : w->n_along;
-    const long last_b = per_b ? w->n_across - 1 : w->n_across;
+    const long na = w->n_along, nb = w->n_across;
+    const long last_a = per_a ? na - 1 : na;
+    const long last_b = per_b ? nb - 1 : nb;
+    const ptrdiff_t sa = sweep_node_along(f, w), sb = sweep_node_across(f, w);
+    const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
     /* gain reuses the pre-sweep node masses, take this direction's material
      * face fluxes: both are dead once the velocities are carried */
     double *gain = f->node_mass_pre, *take = w->mat_flux;
     unsigned char *active = f->row_active;
+    /* nodes away from the edges: a in 1 .. na - 1, b in 1 .. nb - 1 */
     const sweep_box box4 = sweep_box_of(w, 0, last_a, 0, last_b);
 #pragma omp parallel for schedule(static)
     for (long o = box4.o0; o <= box4.o1; ++o) {
-        bool any = false;
+        long c0, c1, n_active = 0;
+        const bool inner = kernel_columns(w, o, 1, na - 1, 1, nb - 1, &c0, &c1);
+        if (inner) {
+            const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
+            n_active = lost_row(c1 - c0 + 1, sa, ca, cb, gain + n, take + n, ke_pre + n,
+                                f->node_flux + n, f->mom_flux_u + n, f->mom_flux + n, f->u_1 + n,
+                                f->v_1 + n, f->node_mass_post + n, f->vf_1 + k, f->post_mass + k);
+        }
         for (long in = box4.i0; in <= box4.i1; ++in) {
+            if (inner && in >= c0 && in <= c1)
+                continue;
             long a, b;
             sweep_ab(w, o, in, &a, &b);
+            node_lost(s, w, a, b, &edges, ke_pre, gain, take);
             const size_t n = sweep_node(f, w, a, b);
-            const double lost = ke_pre[n] + ke_flux(f, sweep_node(f, w, a - 1, b)) -
-                                ke_flux(f, n) - node_ke(f, n, f->node_mass_post[n]);
-            double mass = 0.0;
-            if (lost > 0.0)
-                mass = node_material_sum(s, w, a, b, &edges, NULL);
-            gain[n] = lost > 0.0 && mass > 0.0 ? lost / mass : 0.0;
-            take[n] = lost < 0.0 ? lost : 0.0;
-            any = any || gain[n] != 0.0 || take[n] != 0.0;
+            n_active += gain[n] != 0.0 || take[n] != 0.0;
         }
-        active[o] = any;
+        active[o] = n_active > 0;
     }
     /* node rows: the cells of row j gather from rows j and j + 1 (the last
      * wraps to 0 when periodic in y) */
     const long ny = s->rows, last_y = per_y ? ny - 1 : ny;
     /* the heat of the cells next to a node that takes, once per cell */
-    const sweep_box box5 = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
+    const sweep_box box5 = sweep_box_of(w, 0, na - 1, 0, nb - 1);
 #pragma omp parallel for schedule(static)
     for (long o = box5.o0; o <= box5.o1; ++o) {
         if (!near_active(active, o, last_y))
             continue;
         for (long in = box5.i0; in <= box5.i1; ++in) {
-            long ca, cb;
-            sweep_ab(w, o, in, &ca, &cb);
-            const size_t k = sweep_cell(f, w, ca, cb);
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
+            const size_t k = sweep_cell(f, w, a, b);
             size_t nodes[4];
-            cell_nodes(f, w, ca, cb, last_a, last_b, nodes);
+            cell_nodes(f, w, a, b, last_a, last_b, nodes);
             bool takes = false;
             for (int q = 0; q < 4; ++q)
                 takes = takes || take[nodes[q]] < 0.0;
@@ -232,36 +380,38 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
     for (long o = box4.o0; o <= box4.o1; ++o) {
         if (!active[o])
             continue;
-        for (long in = box4.i0; in <= box4.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t n = sweep_node(f, w, a, b);
-            if (take[n] == 0.0)
-                continue;
-            const double thermal = node_material_sum(s, w, a, b, &edges, f->heat);
-            take[n] = thermal > 0.0 ? hs_max(take[n], -0.125 * thermal) / thermal : 0.0;
+        long c0, c1;
+        const bool inner = kernel_columns(w, o, 1, na - 1, 1, nb - 1, &c0, &c1);
+        if (inner) {
+            const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
+            take_row(c1 - c0 + 1, ca, cb, take + n, f->vf_1 + k, f->post_mass + k, f->heat + k);
         }
+        for (long in = box4.i0; in <= box4.i1; ++in)
+            if (!inner || in < c0 || in > c1) {
+                long a, b;
+                sweep_ab(w, o, in, &a, &b);
+                node_take(s, w, a, b, &edges, take);
+            }
     }
+    /* cells whose nodes need no wrap: a in 0 .. last_a - 1, b in 0 ..
+     * last_b - 1 */
 #pragma omp parallel for schedule(static)
     for (long o = box5.o0; o <= box5.o1; ++o) {
         if (!near_active(active, o, last_y))
             continue;
-        for (long in = box5.i0; in <= box5.i1; ++in) {
-            long ca, cb;
-            sweep_ab(w, o, in, &ca, &cb);
-            const size_t k = sweep_cell(f, w, ca, cb);
-            if (f->vf_1[k] <= HS_VF_MIN)
-                continue;
-            size_t nodes[4];
-            cell_nodes(f, w, ca, cb, last_a, last_b, nodes);
-            const double heat = f->heat[k];
-            double add = 0.0;
-            for (int q = 0; q < 4; ++q)
-                add += gain[nodes[q]] + take[nodes[q]] * heat;
-            f->e_1[k] += add;
-            /* the remap's share of shock and jet dissipation */
-            f->heat_visc[k] += add;
+        long c0, c1;
+        const bool inner = kernel_columns(w, o, 0, last_a - 1, 0, last_b - 1, &c0, &c1);
+        if (inner) {
+            const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
+            gather_row(c1 - c0 + 1, sa, sb, f->e_1 + k, f->heat_visc + k, f->vf_1 + k, f->heat + k,
+                       gain + n, take + n);
         }
+        for (long in = box5.i0; in <= box5.i1; ++in)
+            if (!inner || in < c0 || in > c1) {
+                long a, b;
+                sweep_ab(w, o, in, &a, &b);
+                cell_gather(s, w, a, b, last_a, last_b, gain, take);
+            }
     }
 }
 
@@ -296,8 +446,8 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
         for (long in = box7.i0; in <= box7.i1; ++in) {
             /* cells (a - 1, b - 1), (a, b - 1), (a - 1, b), (a, b) */
             const ptrdiff_t n = n0 + in, k = k0 + in;
-            mass_post[n] = 0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] +
-                                   post_mass[k - ca] + post_mass[k]);
+            mass_post[n] = 0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] + post_mass[k - ca] +
+                                   post_mass[k]);
             mass_pre[n] = mass_post[n] - node_flux[n - na] + node_flux[n];
             ke_pre[n] = 0.5 * mass_pre[n] * (u[n] * u[n] + v[n] * v[n]);
         }
