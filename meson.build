@@ -136,6 +136,7 @@ study_src = files(
 )
 reduce_src = files(
   'src/reduce/histogram.c',
+  'src/reduce/bulk.c',
   'src/reduce/hotspots.c',
   'src/reduce/report.c',
   'src/reduce/reduce_run.c',

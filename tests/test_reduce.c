@@ -7,6 +7,7 @@
  * for a shift of k bins and matches a fine-grid quadrature; bad options are
  * named; the writers produce what they promise. */
 #include <cjson/cJSON.h>
+#include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <math.h>
 #include <stdlib.h>
@@ -636,13 +637,13 @@ static void test_options(void)
           "metrics with a reversed band: %s", err.msg);
     hs_histogram_free(&h);
 
-    /* two equal peaks: the bulk is the lower */
+    /* two equal peaks: the bulk is the lower one's temperature */
     for (size_t k = 0; k < 16; ++k)
         f.T[k] = k % 2 ? 700.0 : 430.0;
     hs_reduce_options_default(&o);
     CHECK_OK(hs_histogram_build(&h, &v, 8.5, &err), err);
     CHECK_OK(hs_metrics_compute(&m, &v, &h, &o, &err), err);
-    CHECK_NEAR(m.bulk_T, 429.25, 1e-9);
+    CHECK_NEAR(m.bulk_T, 430.0, 1e-6);
     hs_histogram_free(&h);
 
     /* nothing shocked: an empty histogram, NaN temperatures, no spots, nulls in JSON */
@@ -659,6 +660,46 @@ static void test_options(void)
     cJSON_Delete(json);
     hs_hotspots_free(&s);
     hs_histogram_free(&h);
+    field_free(&f);
+}
+
+/* (6b) The bulk temperature does not depend on the bins' origin: a
+ * shocked matrix around 415 K (sd 8 K) with a hot tail above 465 K, binned
+ * from origin 0 and from half a bin further. The bulk moves by under 1 K
+ * and sits at the matrix's mode; the highest bin's centre (the estimator it
+ * replaces) moves by a bin's fraction, which is what makes the test able to
+ * fail. The threshold sensitivity brackets the hot area. */
+static void test_bulk_origin(gsl_rng *r)
+{
+    const double T_mode = 415.0;
+    field f = field_new(300, 200, 4e-8, T_mode, 1900.0);
+    for (size_t k = 0; k < f.nx * f.ny; ++k)
+        f.T[k] = gsl_rng_uniform(r) < 0.9 ? T_mode + 8.0 * gsl_ran_gaussian(r, 1.0)
+                                          : 465.0 + gsl_ran_exponential(r, 80.0);
+    hs_snapshot_view v = view_of(&f, false);
+    hs_reduce_options o;
+    hs_reduce_options_default(&o);
+    hs_error err;
+    hs_metrics m[2];
+    for (int s = 0; s < 2; ++s) {
+        hs_histogram h;
+        CHECK_OK(hs_histogram_build_at(&h, &v, o.bin_width, 0.5 * s * o.bin_width, &err), err);
+        const double edges = (h.T_lo[0] - 0.5 * s * o.bin_width) / o.bin_width;
+        CHECK_NEAR(edges, round(edges), 1e-9); /* the edges sit at origin + k bin_width */
+        CHECK_OK(hs_metrics_compute(&m[s], &v, &h, &o, &err), err);
+        hs_histogram_free(&h);
+    }
+    const double moved = m[1].bulk_T - m[0].bulk_T, moved_bin = m[1].bulk_T_bin - m[0].bulk_T_bin;
+    printf("bulk vs bin origin: %.4f -> %.4f K (moved %.2e K, h %.2f K); highest bin's centre "
+           "%.2f -> %.2f K\n",
+           m[0].bulk_T, m[1].bulk_T, moved, m[0].bulk_bandwidth, m[0].bulk_T_bin, m[1].bulk_T_bin);
+    CHECK(fabs(moved) < 1.0, "bulk moved %g K with the bins' origin", moved);
+    CHECK(fabs(moved_bin) > 1.0, "the highest bin's centre moved only %g K", moved_bin);
+    CHECK_NEAR(m[0].bulk_T, T_mode, 1.0);
+    CHECK(m[0].at_minus.hot_area > m[0].hot_area && m[0].hot_area > m[0].at_plus.hot_area &&
+              m[0].at_minus.potency > m[0].potency && m[0].potency > m[0].at_plus.potency,
+          "threshold -/+ 10 K brackets the hot area and potency");
+    CHECK_NEAR(m[0].at_plus.threshold - m[0].at_minus.threshold, 2.0 * HS_THRESHOLD_DELTA, 1e-9);
     field_free(&f);
 }
 
@@ -706,6 +747,7 @@ int main(void)
     test_labelling_vs_flood_fill(r);
     test_wasserstein(r);
     test_options();
+    test_bulk_origin(r);
     test_timing(r);
     gsl_rng_free(r);
     return check_report("reduce");

@@ -71,6 +71,10 @@ typedef struct {
 
 hs_status hs_histogram_build(hs_histogram *h, const hs_snapshot_view *s, double bin_width,
                              hs_error *err);
+/* The same with the bins' edges at origin + k bin_width (hs_histogram_build:
+ * origin 0 K). */
+hs_status hs_histogram_build_at(hs_histogram *h, const hs_snapshot_view *s, double bin_width,
+                                double origin, hs_error *err);
 void hs_histogram_free(hs_histogram *h);
 /* 1-Wasserstein distance (K) between the area-normalised histograms,
  * integral of |CDF_a - CDF_b| with CDFs linear within bins; any bin edges.
@@ -83,19 +87,41 @@ typedef struct {
     double potency; /* sum a T, K m^2 */
 } hs_band;
 
+/* Hot area and potency at another threshold (the cut's sensitivity). */
+typedef struct {
+    double threshold, hot_area, potency; /* K, m^2, K m^2 */
+} hs_threshold_point;
+
+/* The threshold's sensitivity is reported at threshold -/+ this (K). */
+#define HS_THRESHOLD_DELTA 10.0
+
 /* Sums over hot cells (counted, T >= threshold) unless said otherwise. */
 typedef struct {
-    double bulk_T;         /* K: centre of the highest area bin (tie: lower T) */
+    double bulk_T;         /* K: mode of the area-weighted distribution (hs_bulk_temperature) */
+    double bulk_T_bin;     /* K: centre of the highest area bin (tie: lower T), for reference */
+    double bulk_bandwidth; /* K: the kernel density estimate's bandwidth */
     double threshold;      /* K: bulk_T + threshold_offset */
-    double hot_area;       /* m^2 */
-    double potency;        /* sum a T, K m^2 */
-    double excess_potency; /* sum a (T - bulk_T), K m^2 */
+    hs_threshold_point at_minus, at_plus; /* at threshold -/+ HS_THRESHOLD_DELTA */
+    double hot_area;                      /* m^2 */
+    double potency;                       /* sum a T, K m^2 */
+    double excess_potency;                /* sum a (T - bulk_T), K m^2 */
     size_t n_bands;
     hs_band band[HS_MAX_BANDS];                /* over all counted cells */
     double heat_plastic, heat_viscous;         /* sum m q, J per m of depth */
     double plastic_fraction, viscous_fraction; /* of their sum; NaN if it is 0 */
     double shocked_area, shocked_mass, mean_T; /* all counted cells; mean area weighted */
 } hs_metrics;
+
+/* The bulk temperature (src/reduce/bulk.c): the mode of the area-weighted
+ * temperature distribution of the counted cells by an Epanechnikov kernel
+ * density estimate (Silverman's robust bandwidth, at least HS_BULK_H_MIN),
+ * searched within HS_BULK_WINDOW bins of the histogram's highest bin; it
+ * does not depend on the bins' origin. NaN (and h NaN) for an empty
+ * histogram. */
+#define HS_BULK_H_MIN 0.1  /* K */
+#define HS_BULK_WINDOW 3.0 /* bins either side */
+hs_status hs_bulk_temperature(const hs_snapshot_view *s, const hs_histogram *hist, double *T_bulk,
+                              double *h, hs_error *err);
 
 /* Owns no memory. An empty histogram gives NaN temperatures and zero sums. */
 hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_histogram *h,

@@ -1,5 +1,5 @@
 /* Temperature histograms of the shocked material and the metrics read from
- * them (DESIGN §9): bulk temperature at the main peak, hot-spot potency
+ * them (DESIGN §9): bulk temperature at the main peak (bulk.c), hot-spot potency
  * sum A T and its excess form sum A (T - T_bulk), band potencies, the split of
  * the excess heat between plastic work and viscous heating; and the
  * 1-Wasserstein distance between two histograms (Villani 2009, eq. (6.3) in
@@ -82,6 +82,12 @@ void hs_histogram_free(hs_histogram *h)
 hs_status hs_histogram_build(hs_histogram *h, const hs_snapshot_view *s, double bin_width,
                              hs_error *err)
 {
+    return hs_histogram_build_at(h, s, bin_width, 0.0, err);
+}
+
+hs_status hs_histogram_build_at(hs_histogram *h, const hs_snapshot_view *s, double bin_width,
+                                double origin, hs_error *err)
+{
     *h = (hs_histogram){.bin_width = bin_width};
     hs_status st = hs_snapshot_view_check(s, err);
     if (st)
@@ -89,6 +95,8 @@ hs_status hs_histogram_build(hs_histogram *h, const hs_snapshot_view *s, double 
     if (!(bin_width > 0.0) || !isfinite(bin_width))
         return hs_fail(err, HS_EINPUT, "histogram: bin_width = %g K; accepted: finite and > 0 K",
                        bin_width);
+    if (!isfinite(origin))
+        return hs_fail(err, HS_EINPUT, "histogram: bin origin = %g K; accepted: finite K", origin);
     const size_t ncell = s->nx * s->ny;
     double tmin = INFINITY, tmax = -INFINITY;
     for (size_t k = 0; k < ncell; ++k) {
@@ -105,7 +113,7 @@ hs_status hs_histogram_build(hs_histogram *h, const hs_snapshot_view *s, double 
         return HS_OK; /* nothing shocked */
 
     /* [lo, lo + n bw) holds [tmin, tmax]: gsl bins are half open. */
-    double lo = floor(tmin / bin_width) * bin_width;
+    double lo = origin + floor((tmin - origin) / bin_width) * bin_width;
     if (lo > tmin)
         lo -= bin_width;
     const double nbins = floor((tmax - lo) / bin_width) + 1.0;
@@ -214,22 +222,32 @@ double hs_histogram_wasserstein1(const hs_histogram *a, const hs_histogram *b)
 hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_histogram *h,
                              const hs_reduce_options *o, hs_error *err)
 {
-    *m = (hs_metrics){.bulk_T = NAN, .threshold = NAN, .mean_T = NAN};
+    *m = (hs_metrics){.bulk_T = NAN,
+                      .bulk_T_bin = NAN,
+                      .bulk_bandwidth = NAN,
+                      .threshold = NAN,
+                      .at_minus.threshold = NAN,
+                      .at_plus.threshold = NAN,
+                      .mean_T = NAN};
     hs_status st = hs_reduce_options_check(o, err);
     if (st || (st = hs_snapshot_view_check(s, err)))
         return st;
     m->n_bands = o->n_bands;
     for (size_t b = 0; b < o->n_bands; ++b)
         m->band[b] = (hs_band){o->band_lo[b], o->band_hi[b], 0.0, 0.0};
-    /* The main peak: the first highest area bin, so a tie goes to the lower T. */
+    /* The main peak: the first highest area bin (a tie goes to the lower
+     * T), for reference; the bulk is the distribution's mode near it */
     size_t peak = 0;
     for (size_t k = 1; k < h->n; ++k)
         if (h->area[k] > h->area[peak])
             peak = k;
-    if (h->n > 0) {
-        m->bulk_T = 0.5 * (h->T_lo[peak] + h->T_hi[peak]);
-        m->threshold = m->bulk_T + o->threshold_offset;
-    }
+    if (h->n > 0)
+        m->bulk_T_bin = 0.5 * (h->T_lo[peak] + h->T_hi[peak]);
+    if ((st = hs_bulk_temperature(s, h, &m->bulk_T, &m->bulk_bandwidth, err)))
+        return st;
+    m->threshold = m->bulk_T + o->threshold_offset;
+    m->at_minus.threshold = m->threshold - HS_THRESHOLD_DELTA;
+    m->at_plus.threshold = m->threshold + HS_THRESHOLD_DELTA;
 
     const double dx2 = s->dx * s->dx;
     double sum_aT = 0.0;
@@ -246,6 +264,14 @@ hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_
                 m->band[b].area += a;
                 m->band[b].potency += a * T;
             }
+        if (T >= m->at_minus.threshold) {
+            m->at_minus.hot_area += a;
+            m->at_minus.potency += a * T;
+        }
+        if (T >= m->at_plus.threshold) {
+            m->at_plus.hot_area += a;
+            m->at_plus.potency += a * T;
+        }
         if (!(T >= m->threshold))
             continue;
         m->hot_area += a;

@@ -105,6 +105,22 @@ static cJSON *hotspots_json(const hs_hotspots *h)
     return o;
 }
 
+/* Hot area and potency at the threshold -/+ HS_THRESHOLD_DELTA. */
+static cJSON *threshold_json(const hs_metrics *m)
+{
+    cJSON *o = cJSON_CreateObject();
+    const bool ok = o && add_number(o, "delta_K", HS_THRESHOLD_DELTA) &&
+                    add_number(o, "hot_area_minus_m2", m->at_minus.hot_area) &&
+                    add_number(o, "hot_area_plus_m2", m->at_plus.hot_area) &&
+                    add_number(o, "potency_minus_K_m2", m->at_minus.potency) &&
+                    add_number(o, "potency_plus_K_m2", m->at_plus.potency);
+    if (!ok) {
+        cJSON_Delete(o);
+        return NULL;
+    }
+    return o;
+}
+
 cJSON *hs_metrics_json(const hs_metrics *m, const hs_hotspots *spots, const hs_reduce_options *o)
 {
     cJSON *root = cJSON_CreateObject(), *heat = cJSON_CreateObject();
@@ -113,7 +129,10 @@ cJSON *hs_metrics_json(const hs_metrics *m, const hs_hotspots *spots, const hs_r
         ok = add_number(root, "bin_width_K", o->bin_width) &&
              add_number(root, "threshold_offset_K", o->threshold_offset);
     ok = ok && add_number(root, "bulk_temperature_K", m->bulk_T) &&
+         add_number(root, "bulk_temperature_peak_bin_K", m->bulk_T_bin) &&
+         add_number(root, "bulk_bandwidth_K", m->bulk_bandwidth) &&
          add_number(root, "threshold_K", m->threshold) &&
+         add_item(root, "threshold_sensitivity", threshold_json(m)) &&
          add_number(root, "hot_area_m2", m->hot_area) &&
          add_number(root, "potency_K_m2", m->potency) &&
          add_number(root, "excess_potency_K_m2", m->excess_potency) &&
