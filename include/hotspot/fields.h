@@ -40,11 +40,17 @@ typedef struct {
     double *p_peak;  /* peak pressure seen by the material (Pa) */
     double *shocked; /* mass-weighted shocked flag in [0, 1] */
     double *hg_u, *hg_v; /* hourglass force amplitude per cell (N/m), accelerate.c */
-    double *closure, *near_mass; /* void-closure heat (J/m) and the material mass around
-                                    each cell (kg/m), pdv.c */
+    /* void-closure heat (J/m) and the material mass around each cell
+     * (kg/m), pdv.c: the corrector's own, in the storage of post_vol and
+     * post_mass (fields.c) */
+    double *closure, *near_mass;
     /* after the Lagrangian step */
     double *rho_1, *vf_1, *e_1, *vol_1; /* vol_1: Lagrangian cell volume */
-    /* remap scratch */
+    /* remap scratch: post_mass lives from a cell sweep to the momentum
+     * sweep after it; the others are the cell sweep's own (remap_cells.c)
+     * and share the storage of the momentum sweep's scratch (fields.c):
+     * rho_m node_flux, normal_x node_mass_pre, normal_y node_mass_post,
+     * alpha mom_flux, pre_vol mom_flux_u, pre_mass heat */
     double *pre_vol, *post_vol, *pre_mass, *post_mass;
     double *heat; /* a cell's heat above 0 K next to a node that takes (remap_momentum.c) */
     double *rho_m; /* material density rho_1 / vf_1 before a sweep (0 in void) */

@@ -13,24 +13,49 @@ typedef struct {
 
 static size_t slots(hs_fields *f, field_slot *out)
 {
-    double **cells[] = {&f->rho,       &f->vf,        &f->e,        &f->p,
-                        &f->q,         &f->c,         &f->sxx,      &f->syy,
-                        &f->sxy,       &f->eps_p,     &f->heat_visc, &f->heat_plastic,
-                        &f->p_peak,    &f->shocked, &f->hg_u, &f->hg_v,   &f->closure, &f->near_mass,
-                        &f->rho_1,    &f->vf_1,
-                        &f->e_1,       &f->vol_1,     &f->pre_vol,  &f->post_vol,
-                        &f->pre_mass,  &f->post_mass, &f->heat, &f->rho_m, &f->normal_x,
-                        &f->normal_y,  &f->alpha};
-    double **nodes[] = {&f->u_0,         &f->v_0,          &f->u_1,         &f->v_1,
-                        &f->node_flux,   &f->node_mass_pre, &f->node_mass_post, &f->mom_flux,
-                        &f->vol_flux_x,  &f->vol_flux_y,   &f->mass_flux,
-                        &f->mat_flux,   &f->ener_flux,   &f->mom_flux_u};
+    double **cells[] = {&f->rho,       &f->vf,           &f->e,      &f->p,       &f->q,
+                        &f->c,         &f->sxx,          &f->syy,    &f->sxy,     &f->eps_p,
+                        &f->heat_visc, &f->heat_plastic, &f->p_peak, &f->shocked, &f->hg_u,
+                        &f->hg_v,      &f->rho_1,        &f->vf_1,   &f->e_1,     &f->vol_1,
+                        &f->post_vol,  &f->post_mass,    &f->heat};
+    double **nodes[] = {&f->u_0,
+                        &f->v_0,
+                        &f->u_1,
+                        &f->v_1,
+                        &f->node_flux,
+                        &f->node_mass_pre,
+                        &f->node_mass_post,
+                        &f->mom_flux,
+                        &f->vol_flux_x,
+                        &f->vol_flux_y,
+                        &f->mass_flux,
+                        &f->mat_flux,
+                        &f->ener_flux,
+                        &f->mom_flux_u};
     size_t n = 0;
     for (size_t k = 0; k < sizeof cells / sizeof cells[0]; ++k)
         out[n++] = (field_slot){cells[k], 0};
     for (size_t k = 0; k < sizeof nodes / sizeof nodes[0]; ++k)
         out[n++] = (field_slot){nodes[k], 1};
     return n;
+}
+
+/* Scratch arrays whose lives do not overlap share storage (fields.h): the
+ * cell sweep's live in the momentum sweep's (a node array holds a cell
+ * array; the sweeps alternate, and neither reads what the other leaves),
+ * and the corrector's void-closure arrays in two of the remap's (written
+ * and read within the corrector; the remap writes its own before it reads
+ * them). */
+static void share_scratch(hs_fields *f)
+{
+    f->closure = f->post_vol;
+    f->near_mass = f->post_mass;
+    f->rho_m = f->node_flux;
+    f->normal_x = f->node_mass_pre;
+    f->normal_y = f->node_mass_post;
+    f->alpha = f->mom_flux;
+    f->pre_vol = f->mom_flux_u;
+    f->pre_mass = f->heat;
 }
 
 int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
@@ -54,7 +79,8 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
         offset[k] = bytes + 64 * (k % 64);
         bytes = (offset[k] + count * sizeof(double) + 4095) / 4096 * 4096;
     }
-    f->bytes = bytes + 4096 + f->sy * sizeof(double) + HS_TALLY_MAX * f->sx * sizeof(double) + f->sny;
+    f->bytes =
+        bytes + 4096 + f->sy * sizeof(double) + HS_TALLY_MAX * f->sx * sizeof(double) + f->sny;
     f->block = calloc(bytes + 4096, 1);
     if (!f->block) {
         hs_fields_free(f);
@@ -68,6 +94,7 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
 #endif
     for (size_t k = 0; k < n; ++k)
         *s[k].slot = (double *)(base + offset[k]);
+    share_scratch(f);
     f->row_sum = calloc(f->sy, sizeof(double));
     f->tally_line = calloc(HS_TALLY_MAX * f->sx, sizeof(double));
     f->row_active = calloc(f->sny, 1);
@@ -84,6 +111,7 @@ void hs_fields_free(hs_fields *f)
     const size_t n = slots(f, s);
     for (size_t k = 0; k < n; ++k)
         *s[k].slot = NULL;
+    share_scratch(f);
     free(f->block);
     f->block = NULL;
     free(f->row_sum);
