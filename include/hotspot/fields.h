@@ -39,7 +39,10 @@ typedef struct {
     double *heat_visc, *heat_plastic; /* specific heat tallies (J/kg) */
     double *p_peak;  /* peak pressure seen by the material (Pa) */
     double *shocked; /* mass-weighted shocked flag in [0, 1] */
-    double *hg_u, *hg_v; /* hourglass force amplitude per cell (N/m), accelerate.c */
+    /* hourglass force amplitude per cell (N/m), accelerate.c; from the
+     * acceleration to the stress update, in the storage of node_mass_post
+     * and mom_flux (fields.c) */
+    double *hg_u, *hg_v;
     /* void-closure heat (J/m) and the material mass around each cell
      * (kg/m), pdv.c: the corrector's own, in the storage of post_vol and
      * post_mass (fields.c) */

@@ -13,11 +13,11 @@ typedef struct {
 
 static size_t slots(hs_fields *f, field_slot *out)
 {
-    double **cells[] = {&f->rho,       &f->vf,           &f->e,      &f->p,       &f->q,
-                        &f->c,         &f->sxx,          &f->syy,    &f->sxy,     &f->eps_p,
-                        &f->heat_visc, &f->heat_plastic, &f->p_peak, &f->shocked, &f->hg_u,
-                        &f->hg_v,      &f->rho_1,        &f->vf_1,   &f->e_1,     &f->vol_1,
-                        &f->post_vol,  &f->post_mass,    &f->heat};
+    double **cells[] = {&f->rho,       &f->vf,           &f->e,      &f->p,        &f->q,
+                        &f->c,         &f->sxx,          &f->syy,    &f->sxy,      &f->eps_p,
+                        &f->heat_visc, &f->heat_plastic, &f->p_peak, &f->shocked,  &f->rho_1,
+                        &f->vf_1,      &f->e_1,          &f->vol_1,  &f->post_vol, &f->post_mass,
+                        &f->heat};
     double **nodes[] = {&f->u_0,
                         &f->v_0,
                         &f->u_1,
@@ -43,12 +43,15 @@ static size_t slots(hs_fields *f, field_slot *out)
 /* Scratch arrays whose lives do not overlap share storage (fields.h): the
  * cell sweep's live in the momentum sweep's (a node array holds a cell
  * array; the sweeps alternate, and neither reads what the other leaves),
- * and the corrector's void-closure arrays in two of the remap's (written
- * and read within the corrector; the remap writes its own before it reads
- * them). */
+ * the corrector's void-closure arrays in two of the remap's (written and
+ * read within the corrector; the remap writes its own before it reads
+ * them), and the hourglass forces (from the acceleration to the stress
+ * update) in two of the momentum sweep's. */
 static void share_scratch(hs_fields *f)
 {
     f->closure = f->post_vol;
+    f->hg_u = f->node_mass_post;
+    f->hg_v = f->mom_flux;
     f->near_mass = f->post_mass;
     f->rho_m = f->node_flux;
     f->normal_x = f->node_mass_pre;

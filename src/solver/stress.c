@@ -19,6 +19,7 @@ void hs_stress(hs_solver *s)
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double h = 0.5 / f->mesh.dx, dt = s->dt, V = f->mesh.dx * f->mesh.dx;
+    const bool hourglass = s->par.hourglass > 0.0; /* as in hs_accelerate */
     const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
     const double *restrict u1 = f->u_1, *restrict v1 = f->v_1;
     /* the cost of a cell varies (elastic, a plastic return, void): rows are
@@ -62,13 +63,17 @@ void hs_stress(hs_solver *s)
                 n_yx == 0.0 && n_yy == 0.0 && w_dev == 0.0)
                 continue;
             const double T = hs_eos_temperature(&s->eos, rho_m, f->e_1[k]);
-            const hs_return r = hs_strength_update(&s->str, S, n_xx, n_xy, n_yx, n_yy, dt, T, rho_m);
+            const hs_return r =
+                hs_strength_update(&s->str, S, n_xx, n_xy, n_yx, n_yy, dt, T, rho_m);
             f->sxx[k] = S[0];
             f->syy[k] = S[1];
             f->sxy[k] = S[2];
-            /* the work of the hourglass forces (accelerate.c) is heat */
+            /* the work of the hourglass forces (accelerate.c) is heat; without
+             * hourglass control its arrays hold another stage's scratch */
             const double h_u = 0.5 * (ua - ub + ud - uc), h_v = 0.5 * (va - vb + vd - vc);
-            const double w_hg = 2.0 * (f->hg_u[k] * h_u + f->hg_v[k] * h_v) * dt / (f->rho[k] * V);
+            const double w_hg =
+                hourglass ? 2.0 * (f->hg_u[k] * h_u + f->hg_v[k] * h_v) * dt / (f->rho[k] * V)
+                          : 0.0;
             f->e_1[k] += w_dev + w_hg;
             f->heat_visc[k] += w_hg;
             f->heat_plastic[k] += r.work / rho_m;
