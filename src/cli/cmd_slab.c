@@ -55,9 +55,9 @@ int hs_cmd_slab(int argc, char **argv)
     }
     const char *config, *dir;
     hs_config cfg;
-    const int code = hs_cli_scene(n_rest, rest, "slab", usage,
-                                  HOTSPOT_DATADIR "/examples/hns-slab.ini", "slab-out", &cfg,
-                                  &config, &dir);
+    const int code =
+        hs_cli_scene(n_rest, rest, "slab", usage, HOTSPOT_DATADIR "/examples/hns-slab.ini",
+                     "slab-out", &cfg, &config, &dir);
     free(rest);
     if (code >= 0)
         return code;
@@ -85,8 +85,9 @@ int hs_cmd_slab(int argc, char **argv)
         return hs_cli_fail("slab", &err);
     if (micro_path && (m.mesh.nx != (size_t)llround(cfg.slab.width / cfg.mesh.cell) ||
                        fabs(m.mesh.dx / cfg.mesh.cell - 1.0) > 1e-9)) {
-        hs_fail(&err, HS_EINPUT, "--micro %s: its mesh (%zu x %zu cells of %.4g nm) is not the "
-                                 "configuration's ([mesh] cell = %.4g nm)",
+        hs_fail(&err, HS_EINPUT,
+                "--micro %s: its mesh (%zu x %zu cells of %.4g nm) is not the "
+                "configuration's ([mesh] cell = %.4g nm)",
                 micro_path, m.mesh.nx, m.mesh.ny, m.mesh.dx * 1e9, cfg.mesh.cell * 1e9);
         hs_micro_free(&m);
         return hs_cli_fail("slab", &err);
@@ -126,8 +127,9 @@ int hs_cmd_slab(int argc, char **argv)
         if (st != HS_OK) {
             hs_micro_free(&m);
             if (runs[k].failed)
-                fprintf(stderr, "hotspot slab: %s run failed: %s (kept %s with the snapshots so "
-                                "far)\n",
+                fprintf(stderr,
+                        "hotspot slab: %s run failed: %s (kept %s with the snapshots so "
+                        "far)\n",
                         names[k], err.msg, files[k]);
             return runs[k].failed ? 1 : hs_cli_fail("slab", &err);
         }
@@ -147,8 +149,7 @@ int hs_cmd_slab(int argc, char **argv)
     hs_reduce_options_default(&ro);
     hs_comparison c;
     hs_reduced_run ra, rb;
-    st = hs_cli_compare(files[0], labels[0], files[1], labels[1], -1, &ro, dir, &c, &ra, &rb,
-                        &err);
+    st = hs_cli_compare(files[0], labels[0], files[1], labels[1], -1, &ro, dir, &c, &ra, &rb, &err);
     if (st != HS_OK)
         return hs_cli_fail("slab", &err);
     printf("stage 4/4 reduce and compare: %s/Hydro, %s/SGL, %s/compare.json, figures (%.2f s)\n",
@@ -166,6 +167,21 @@ int hs_cmd_slab(int argc, char **argv)
            1e12 * rb.metrics.potency);
     printf("  %-28s %14.5g %14.5g\n", "excess potency (K um^2)", 1e12 * ra.metrics.excess_potency,
            1e12 * rb.metrics.excess_potency);
+    /* how much of a difference is the cut: the threshold HS_THRESHOLD_DELTA lower, higher */
+    char cut_a[2][40], cut_b[2][40], name_cut[2][40];
+    const hs_metrics *ma = &ra.metrics, *mb = &rb.metrics;
+    snprintf(cut_a[0], sizeof cut_a[0], "%.4g / %.4g", 1e12 * ma->at_minus.hot_area,
+             1e12 * ma->at_plus.hot_area);
+    snprintf(cut_b[0], sizeof cut_b[0], "%.4g / %.4g", 1e12 * mb->at_minus.hot_area,
+             1e12 * mb->at_plus.hot_area);
+    snprintf(cut_a[1], sizeof cut_a[1], "%.5g / %.5g", 1e12 * ma->at_minus.potency,
+             1e12 * ma->at_plus.potency);
+    snprintf(cut_b[1], sizeof cut_b[1], "%.5g / %.5g", 1e12 * mb->at_minus.potency,
+             1e12 * mb->at_plus.potency);
+    snprintf(name_cut[0], sizeof name_cut[0], "hot area, cut -/+%.0f K", HS_THRESHOLD_DELTA);
+    snprintf(name_cut[1], sizeof name_cut[1], "potency, cut -/+%.0f K", HS_THRESHOLD_DELTA);
+    for (int q = 0; q < 2; ++q)
+        printf("  %-28s %14s %14s\n", name_cut[q], cut_a[q], cut_b[q]);
     for (size_t k = 0; k < ro.n_bands; ++k) {
         char name[64];
         if (isinf(ro.band_hi[k]))
