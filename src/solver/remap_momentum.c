@@ -222,6 +222,22 @@ take_row(long len, ptrdiff_t ca, ptrdiff_t cb, double *restrict take, const doub
     }
 }
 
+/* heat_row's mark of a cell next to a node that takes (a heat is never
+ * negative: cell_heat is a max with 0). */
+static const double TAKES = -1.0;
+
+/* Each cell's heat 0, or TAKES where one of its four nodes takes. */
+__attribute__((always_inline)) static inline void
+heat_row(long len, ptrdiff_t sa, ptrdiff_t sb, double *restrict heat, const double *restrict take)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < len; ++i) {
+        const bool takes = (take[i] < 0.0) | (take[i + sa] < 0.0) | (take[i + sb] < 0.0) |
+                           (take[i + sa + sb] < 0.0);
+        heat[i] = takes ? TAKES : 0.0;
+    }
+}
+
 /* Each material cell gathers from its four nodes, in cell_nodes' order. */
 __attribute__((always_inline)) static inline void
 gather_row(long len, ptrdiff_t sa, ptrdiff_t sb, double *restrict e, double *restrict heat_visc,
@@ -355,16 +371,29 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
     /* node rows: the cells of row j gather from rows j and j + 1 (the last
      * wraps to 0 when periodic in y) */
     const long ny = s->rows, last_y = per_y ? ny - 1 : ny;
-    /* the heat of the cells next to a node that takes, once per cell */
+    /* the heat of the cells next to a node that takes, once per cell:
+     * heat_row marks those cells (away from the edges) and zeroes the
+     * others, then only the marked ones and the edges get cell_heat */
     const sweep_box box5 = sweep_box_of(w, 0, na - 1, 0, nb - 1);
 #pragma omp parallel for schedule(static)
     for (long o = box5.o0; o <= box5.o1; ++o) {
         if (!near_active(active, o, last_y))
             continue;
+        long c0, c1;
+        const bool inner = kernel_columns(w, o, 0, last_a - 1, 0, last_b - 1, &c0, &c1);
+        if (inner) {
+            const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
+            heat_row(c1 - c0 + 1, sa, sb, f->heat + k, take + n);
+        }
         for (long in = box5.i0; in <= box5.i1; ++in) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
             const size_t k = sweep_cell(f, w, a, b);
+            if (inner && in >= c0 && in <= c1) {
+                if (f->heat[k] == TAKES)
+                    f->heat[k] = cell_heat(s, k);
+                continue;
+            }
             size_t nodes[4];
             cell_nodes(f, w, a, b, last_a, last_b, nodes);
             bool takes = false;
