@@ -74,28 +74,69 @@ static void near_mass(hs_solver *s)
         }
 }
 
+/* The closure heat a cell gathers from the 3 x 3 cells around it that
+ * closed void, per unit mass, in share_cell's order; for a row of cells
+ * away from the mesh's edges (no mapping), vectorised: every neighbour's
+ * share computed and those that did not close dropped (their near_mass
+ * was not written: the division's value is not kept). k: the row's first
+ * cell, sx: a row of cells. */
+__attribute__((always_inline)) static inline void
+share_row(long n, ptrdiff_t sx, double *restrict e, double *restrict heat,
+          const double *restrict vf, const double *restrict closure,
+          const double *restrict near_mass)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < n; ++i) {
+        double per_mass = 0.0;
+        for (ptrdiff_t dj = -1; dj <= 1; ++dj)
+            for (ptrdiff_t di = -1; di <= 1; ++di) {
+                const ptrdiff_t c = i + dj * sx + di;
+                per_mass += closure[c] != 0.0 ? closure[c] / near_mass[c] : 0.0;
+            }
+        const bool material = vf[i] > HS_VF_MIN;
+        e[i] = material ? e[i] + per_mass : e[i];
+        heat[i] = material ? heat[i] + per_mass : heat[i];
+    }
+}
+
+/* The same for any cell (i, j), its neighbours mapped by near_cell. */
+static void share_cell(hs_solver *s, long i, long j)
+{
+    hs_fields *f = &s->f;
+    const size_t k = hs_c(f, i, j);
+    if (f->vf[k] <= HS_VF_MIN)
+        return;
+    double per_mass = 0.0;
+    for (long dj = -1; dj <= 1; ++dj)
+        for (long di = -1; di <= 1; ++di) {
+            size_t n;
+            if (near_cell(s, i, j, di, dj, &n) && f->closure[n] != 0.0)
+                per_mass += f->closure[n] / f->near_mass[n];
+        }
+    f->e_1[k] += per_mass;
+    f->heat_visc[k] += per_mass;
+}
+
 /* Each material cell gathers its mass share of the closure heat of the
- * 3 x 3 cells around it (no races), as energy and as viscous heat. */
+ * 3 x 3 cells around it (no races), as energy and as viscous heat: the
+ * rows and columns away from the edges by share_row, the others by
+ * share_cell. */
 static void share_closure_heat(hs_solver *s)
 {
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
 #pragma omp parallel for schedule(static)
-    for (long j = 0; j < ny; ++j)
-        for (long i = 0; i < nx; ++i) {
-            const size_t k = hs_c(f, i, j);
-            if (f->vf[k] <= HS_VF_MIN)
-                continue;
-            double per_mass = 0.0;
-            for (long dj = -1; dj <= 1; ++dj)
-                for (long di = -1; di <= 1; ++di) {
-                    size_t n;
-                    if (near_cell(s, i, j, di, dj, &n) && f->closure[n] != 0.0)
-                        per_mass += f->closure[n] / f->near_mass[n];
-                }
-            f->e_1[k] += per_mass;
-            f->heat_visc[k] += per_mass;
+    for (long j = 0; j < ny; ++j) {
+        const bool inner = j > 0 && j < ny - 1 && nx > 2;
+        if (inner) {
+            const size_t k = hs_c(f, 1, j);
+            share_row(nx - 2, (ptrdiff_t)f->sx, f->e_1 + k, f->heat_visc + k, f->vf + k,
+                      f->closure + k, f->near_mass + k);
         }
+        for (long i = 0; i < nx; ++i)
+            if (!inner || i == 0 || i == nx - 1)
+                share_cell(s, i, j);
+    }
 }
 
 /* The volume change of cell (i, j) this (half) step. */
