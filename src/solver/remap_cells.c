@@ -178,13 +178,18 @@ static void face_flux(hs_solver *s, const hs_sweep *w, long a, long b)
     f->ener_flux[face] = ener;
 }
 
+/* face_row's mark of a face with a mixed donor. A NaN: any face whose
+ * flux is NaN (a broken state, which the guard reports) is redone by
+ * face_flux too, which is correct for any face. */
+#define MIXED_MARK NAN
+
 /* face_flux along a memory row of n faces whose neighbours need no clamp
  * (nd: the first face, k: the cell after it along the sweep, sa: a step
  * along the sweep in the cell arrays), as if every donor were void or
  * pure: all four candidate cells read and the donor's values selected (no
  * gathers, no condition on a read; the arrays as restrict parameters), so
- * that it vectorises. Its value for a mixed donor is wrong and is
- * overwritten by face_flux; returns whether the row has one. */
+ * that it vectorises. A face with a mixed donor gets MIXED_MARK as its
+ * material flux, for face_flux to redo; returns whether the row has one. */
 __attribute__((always_inline)) static inline bool
 face_row(long n, bool second_order, ptrdiff_t sa, double *restrict mat_flux,
          double *restrict mass_flux, double *restrict ener_flux, const double *restrict flux,
@@ -221,25 +226,24 @@ face_row(long n, bool second_order, ptrdiff_t sa, double *restrict mat_flux,
         const double sigma_m = hs_min(fabs(mass) / (rh * pv), 1.0);
         const double lim_e = smooth ? limited(e_u, e_d, e_v, sigma_m) : 0.0;
         const double ener = mass * (e_d + lim_e);
-        mat_flux[i] = mat;
+        mat_flux[i] = mixed(phi) ? MIXED_MARK : mat;
         mass_flux[i] = mat != 0.0 ? mass : 0.0;
         ener_flux[i] = mat != 0.0 ? ener : 0.0;
     }
     return n_mixed > 0;
 }
 
-/* The faces of memory row o whose donor is mixed, in columns in0 .. in1:
+/* The faces of memory row o that face_row marked, in columns in0 .. in1:
  * face_flux. */
 static void mixed_faces(hs_solver *s, const hs_sweep *w, long o, long in0, long in1)
 {
-    const hs_fields *f = &s->f;
-    for (long in = in0; in <= in1; ++in) {
-        long a, b;
-        sweep_ab(w, o, in, &a, &b);
-        const double F = w->flux[sweep_face(f, w, a, b)];
-        if (mixed(f->vf_1[sweep_cell(f, w, F > 0.0 ? a - 1 : a, b)]))
+    const double *mat = w->mat_flux + hs_n(&s->f, in0, o);
+    for (long in = in0; in <= in1; ++in)
+        if (isnan(mat[in - in0])) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
             face_flux(s, w, a, b);
-    }
+        }
 }
 
 /* Every face of the sweep: face_row over the faces a = 0 .. n_along (their
