@@ -17,21 +17,48 @@
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
-/* Velocity jump across cell (i, j) along x (dir 0) or y (dir 1). */
-static inline double jump(const hs_fields *f, const double *u, const double *v, int dir, long i,
-                          long j)
-{
-    if (dir == 0)
-        return 0.5 * ((u[hs_n(f, i + 1, j)] + u[hs_n(f, i + 1, j + 1)]) -
-                      (u[hs_n(f, i, j)] + u[hs_n(f, i, j + 1)]));
-    return 0.5 * ((v[hs_n(f, i, j + 1)] + v[hs_n(f, i + 1, j + 1)]) -
-                  (v[hs_n(f, i, j)] + v[hs_n(f, i + 1, j)]));
-}
-
 static inline double limiter(double left, double centre, double right)
 {
     const double rl = left / centre, rr = right / centre;
     return hs_max(0.0, hs_min(hs_min(0.5 * (rl + rr), 2.0 * rl), hs_min(2.0 * rr, 1.0)));
+}
+
+/* q of one row of n cells (k: its first cell; the node arrays offset to
+ * its first node, sn: a row of nodes). Every cell is computed as if it
+ * were compressed material in both directions and the terms that do not
+ * apply dropped by selects (their divisions and square roots are not
+ * kept), so that the loop vectorises; the neighbours' jumps read the ghost
+ * nodes at the row's ends, as the per-cell form did. The arrays as
+ * restrict parameters, ivdep for the row stride. */
+__attribute__((always_inline)) static inline void
+viscosity_row(long n, ptrdiff_t sn, double dx, double dt, double shear, double q_quad, double q_lin,
+              double *restrict q, const double *restrict rho, const double *restrict vf,
+              const double *restrict c_s, const double *restrict u, const double *restrict v)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < n; ++i) {
+        /* the velocity jumps across cells i - 1, i, i + 1 along x (face
+         * averages of u) and across rows j - 1, j, j + 1 along y (of v) */
+        const double du_l = 0.5 * ((u[i] + u[i + sn]) - (u[i - 1] + u[i - 1 + sn]));
+        const double du = 0.5 * ((u[i + 1] + u[i + 1 + sn]) - (u[i] + u[i + sn]));
+        const double du_r = 0.5 * ((u[i + 2] + u[i + 2 + sn]) - (u[i + 1] + u[i + 1 + sn]));
+        const double dv_b = 0.5 * ((v[i] + v[i + 1]) - (v[i - sn] + v[i + 1 - sn]));
+        const double dv = 0.5 * ((v[i + sn] + v[i + 1 + sn]) - (v[i] + v[i + 1]));
+        const double dv_t =
+            0.5 * ((v[i + 2 * sn] + v[i + 1 + 2 * sn]) - (v[i + sn] + v[i + 1 + sn]));
+        const double phi = vf[i];
+        const double div = (du + dv) / dx;
+        /* material, in compression, and not a mixed cell whose void takes
+         * the compression */
+        const bool active = phi > HS_VF_MIN && !(div >= 0.0 || 1.0 - phi > -div * dt);
+        /* the signal speed of the linear term: longitudinal in a solid */
+        const double rho_m = rho[i] / phi, c = sqrt(c_s[i] * c_s[i] + shear / rho_m);
+        const double psi_x = limiter(du_l, du, du_r), psi_y = limiter(dv_b, dv, dv_t);
+        const double term_x = (1.0 - psi_x) * (q_quad * du * du - q_lin * c * du);
+        const double term_y = (1.0 - psi_y) * (q_quad * dv * dv - q_lin * c * dv);
+        const double sum = (0.0 + (du < 0.0 ? term_x : 0.0)) + (dv < 0.0 ? term_y : 0.0);
+        q[i] = active ? rho_m * sum : 0.0;
+    }
 }
 
 void hs_viscosity(hs_solver *s)
@@ -39,32 +66,11 @@ void hs_viscosity(hs_solver *s)
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double dx = f->mesh.dx, dt = s->dt_prev;
-    const double *restrict u = f->u_0, *restrict v = f->v_0;
-    double *restrict q = f->q;
     const double shear = s->par.strength == HS_STRENGTH_NONE ? 0.0 : 4.0 / 3.0 * s->str.G0;
 #pragma omp parallel for schedule(static)
-    for (long j = 0; j < ny; ++j)
-        for (long i = 0; i < nx; ++i) {
-            const size_t k = hs_c(f, i, j);
-            q[k] = 0.0;
-            const double phi = f->vf[k];
-            if (phi <= HS_VF_MIN)
-                continue;
-            const double du = jump(f, u, v, 0, i, j), dv = jump(f, u, v, 1, i, j);
-            const double div = (du + dv) / dx;
-            if (div >= 0.0 || 1.0 - phi > -div * dt)
-                continue;
-            /* the signal speed of the linear term: longitudinal in a solid */
-            const double rho_m = f->rho[k] / phi, c = sqrt(f->c[k] * f->c[k] + shear / rho_m);
-            double sum = 0.0;
-            if (du < 0.0) {
-                const double psi = limiter(jump(f, u, v, 0, i - 1, j), du, jump(f, u, v, 0, i + 1, j));
-                sum += (1.0 - psi) * (s->par.q_quad * du * du - s->par.q_lin * c * du);
-            }
-            if (dv < 0.0) {
-                const double psi = limiter(jump(f, u, v, 1, i, j - 1), dv, jump(f, u, v, 1, i, j + 1));
-                sum += (1.0 - psi) * (s->par.q_quad * dv * dv - s->par.q_lin * c * dv);
-            }
-            q[k] = rho_m * sum;
-        }
+    for (long j = 0; j < ny; ++j) {
+        const size_t k = hs_c(f, 0, j), nd = hs_n(f, 0, j);
+        viscosity_row(nx, (ptrdiff_t)f->snx, dx, dt, shear, s->par.q_quad, s->par.q_lin, f->q + k,
+                      f->rho + k, f->vf + k, f->c + k, f->u_0 + nd, f->v_0 + nd);
+    }
 }
