@@ -115,13 +115,13 @@ typedef struct {
 /* The bulk temperature (src/reduce/bulk.c): the mode of the area-weighted
  * temperature distribution of the counted cells by an Epanechnikov kernel
  * density estimate (Silverman's robust bandwidth, at least HS_BULK_H_MIN),
- * searched within HS_BULK_WINDOW bins of the histogram's highest bin; it
- * does not depend on the bins' origin. NaN (and h NaN) for an empty
- * histogram. */
+ * searched within HS_BULK_WINDOW bins of width bin_width around seed, the
+ * centre of the histogram's highest bin; it does not depend on the bins'
+ * origin. NaN (and h NaN) for a NaN seed (an empty histogram). */
 #define HS_BULK_H_MIN 0.1  /* K */
 #define HS_BULK_WINDOW 3.0 /* bins either side */
-hs_status hs_bulk_temperature(const hs_snapshot_view *s, const hs_histogram *hist, double *T_bulk,
-                              double *h, hs_error *err);
+hs_status hs_bulk_temperature(const hs_snapshot_view *s, double seed, double bin_width,
+                              double *T_bulk, double *h, hs_error *err);
 
 /* Owns no memory. An empty histogram gives NaN temperatures and zero sums. */
 hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_histogram *h,

@@ -13,8 +13,8 @@
  * a^2; never below HS_BULK_H_MIN (cells at one temperature give IQR = 0).
  *
  * The mode is searched within HS_BULK_WINDOW bins either side of the centre
- * of the histogram's highest bin (which a shift of the bins' origin moves
- * by at most one bin): f on a grid of step h / 4, then GSL's Brent
+ * of the histogram's highest bin, the seed (which a shift of the bins'
+ * origin moves by at most one bin): f on a grid of step h / 4, then GSL's Brent
  * minimiser on -f around the grid's maximum. */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
@@ -93,8 +93,8 @@ static double bandwidth(const double *T, const double *a, size_t n)
  * itself where f is not strictly lower at both ends (a flat top). */
 static double refine(bulk_kde *k, double t, double step)
 {
-    const double lo = t - step, hi = t + step;
-    if (!(kde_at(k, t) > kde_at(k, lo) && kde_at(k, t) > kde_at(k, hi)))
+    const double lo = t - step, hi = t + step, f = kde_at(k, t);
+    if (!(f > kde_at(k, lo) && f > kde_at(k, hi)))
         return t;
     gsl_min_fminimizer *m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
     if (!m)
@@ -115,19 +115,13 @@ static double refine(bulk_kde *k, double t, double step)
     return best;
 }
 
-hs_status hs_bulk_temperature(const hs_snapshot_view *s, const hs_histogram *hist, double *T_bulk,
-                              double *h_out, hs_error *err)
+hs_status hs_bulk_temperature(const hs_snapshot_view *s, double seed, double bin_width,
+                              double *T_bulk, double *h_out, hs_error *err)
 {
     *T_bulk = NAN;
     *h_out = NAN;
-    if (hist->n == 0)
+    if (!isfinite(seed))
         return HS_OK;
-    size_t peak = 0; /* the first highest bin: a tie goes to the lower T */
-    for (size_t b = 1; b < hist->n; ++b)
-        if (hist->area[b] > hist->area[peak])
-            peak = b;
-    const double seed = 0.5 * (hist->T_lo[peak] + hist->T_hi[peak]);
-
     const size_t ncell = s->nx * s->ny;
     size_t n = 0;
     for (size_t c = 0; c < ncell; ++c)
@@ -146,7 +140,7 @@ hs_status hs_bulk_temperature(const hs_snapshot_view *s, const hs_histogram *his
     gsl_sort2(T, 1, a, 1, n);
 
     bulk_kde k = {T, a, n, bandwidth(T, a, n)};
-    const double half = HS_BULK_WINDOW * hist->bin_width, step = 0.25 * k.h;
+    const double half = HS_BULK_WINDOW * bin_width, step = 0.25 * k.h;
     const size_t points = (size_t)ceil(2.0 * half / step);
     double best_t = seed, best_f = -1.0;
     for (size_t g = 0; g <= points; ++g) {

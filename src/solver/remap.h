@@ -8,18 +8,12 @@
 #include "hotspot/solver.h"
 
 typedef struct {
-    int dir;        /* 0: x, 1: y */
-    long n_along;   /* cells along the sweep */
-    long n_across;  /* cells across */
-    double *flux;   /* face volume fluxes of this direction */
+    int dir;       /* 0: x, 1: y */
+    long n_along;  /* cells along the sweep */
+    long n_across; /* cells across */
+    double *flux;  /* face volume fluxes of this direction */
     double *mass_flux, *mat_flux;
 } hs_sweep;
-
-static inline void sweep_ij(const hs_sweep *w, long a, long b, long *i, long *j)
-{
-    *i = w->dir == 0 ? a : b;
-    *j = w->dir == 0 ? b : a;
-}
 
 static inline size_t sweep_cell(const hs_fields *f, const hs_sweep *w, long a, long b)
 {

@@ -28,8 +28,9 @@ static inline double limited(double up, double donor, double down, double sigma)
 }
 
 /* A cell's volumes before and after the sweep, and its material density,
- * along one memory row of n cells (k: the row's first cell, nd: its first
- * node; sa: a step along the sweep in the node arrays). First sweep of a
+ * along one memory row of n cells (the cell arrays offset to the row's
+ * first cell, the node arrays to its first node; sa: a step along the
+ * sweep in the node arrays, snx: a row of nodes). First sweep of a
  * step: the cell starts from its Lagrangian volume (the mesh volume plus
  * both directions' fluxes) and ends with the other direction's; second
  * sweep: it ends on the mesh. The arrays as restrict parameters, no
@@ -217,7 +218,8 @@ face_row(long n, bool second_order, ptrdiff_t sa, double *restrict mat_flux,
         const double pv_m1 = pre_vol[i - sa], pv_0 = pre_vol[i];
         const double rh_m1 = rho[i - sa], rh_0 = rho[i];
         const double pv = pos ? pv_m1 : pv_0, rh = pos ? rh_m1 : rh_0;
-        n_mixed += mixed(phi);
+        const bool mix = mixed(phi);
+        n_mixed += mix;
         const double mat = phi <= HS_VF_MIN ? 0.0 : F;
         const bool smooth =
             second_order && phi >= 1.0 - HS_VF_MIN && phi_u > HS_VF_MIN && phi_v > HS_VF_MIN;
@@ -226,20 +228,20 @@ face_row(long n, bool second_order, ptrdiff_t sa, double *restrict mat_flux,
         const double sigma_m = hs_min(fabs(mass) / (rh * pv), 1.0);
         const double lim_e = smooth ? limited(e_u, e_d, e_v, sigma_m) : 0.0;
         const double ener = mass * (e_d + lim_e);
-        mat_flux[i] = mixed(phi) ? MIXED_MARK : mat;
+        mat_flux[i] = mix ? MIXED_MARK : mat;
         mass_flux[i] = mat != 0.0 ? mass : 0.0;
         ener_flux[i] = mat != 0.0 ? ener : 0.0;
     }
     return n_mixed > 0;
 }
 
-/* The faces of memory row o that face_row marked, in columns in0 .. in1:
- * face_flux. */
-static void mixed_faces(hs_solver *s, const hs_sweep *w, long o, long in0, long in1)
+/* face_flux over the faces of memory row o in columns in0 .. in1; with
+ * marked, only those face_row marked. */
+static void faces_in_full(hs_solver *s, const hs_sweep *w, long o, long in0, long in1, bool marked)
 {
-    const double *mat = w->mat_flux + hs_n(&s->f, in0, o);
+    const double *mat = w->mat_flux + hs_n(&s->f, 0, o);
     for (long in = in0; in <= in1; ++in)
-        if (isnan(mat[in - in0])) {
+        if (!marked || isnan(mat[in])) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
             face_flux(s, w, a, b);
@@ -248,7 +250,7 @@ static void mixed_faces(hs_solver *s, const hs_sweep *w, long o, long in0, long 
 
 /* Every face of the sweep: face_row over the faces a = 0 .. n_along (their
  * neighbours a - 2 .. a + 1 lie in the ghost range), then face_flux over
- * the two faces at each end and the mixed donors. */
+ * the faces it marked and the two faces at each end. */
 static void face_fluxes(hs_solver *s, const hs_sweep *w)
 {
     hs_fields *f = &s->f;
@@ -256,19 +258,15 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
     const long na = w->n_along;
     const ptrdiff_t sa = sweep_cell_along(f, w);
     const sweep_box box = sweep_box_of(w, -HS_GHOST, na + HS_GHOST, -1, w->n_across);
-    /* the faces face_row takes, in memory row o: columns c0 .. c1 */
     const bool x = w->dir == 0;
 #pragma omp parallel for schedule(static)
     for (long o = box.o0; o <= box.o1; ++o) {
-        const long c0 = x ? 0 : box.i0, c1 = x ? na : box.i1;
         if (!x && (o < 0 || o > na)) { /* a row of end faces in a y sweep */
-            for (long in = box.i0; in <= box.i1; ++in) {
-                long a, b;
-                sweep_ab(w, o, in, &a, &b);
-                face_flux(s, w, a, b);
-            }
+            faces_in_full(s, w, o, box.i0, box.i1, false);
             continue;
         }
+        /* the faces face_row takes, in memory row o: columns c0 .. c1 */
+        const long c0 = x ? 0 : box.i0, c1 = x ? na : box.i1;
         const size_t nd = hs_n(f, c0, o), k = hs_c(f, c0, o);
         const long n = c1 - c0 + 1;
         const bool any_mixed =
@@ -279,14 +277,11 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
                                     f->ener_flux + nd, w->flux + nd, f->vf_1 + k, f->rho_m + k,
                                     f->e_1 + k, f->rho_1 + k, f->pre_vol + k);
         if (any_mixed)
-            mixed_faces(s, w, o, c0, c1);
-        if (x) /* the end faces of an x row */
-            for (long in = box.i0; in <= box.i1; ++in)
-                if (in < c0 || in > c1) {
-                    long a, b;
-                    sweep_ab(w, o, in, &a, &b);
-                    face_flux(s, w, a, b);
-                }
+            faces_in_full(s, w, o, c0, c1, true);
+        if (x) { /* the end faces of an x row */
+            faces_in_full(s, w, o, box.i0, c0 - 1, false);
+            faces_in_full(s, w, o, c1 + 1, box.i1, false);
+        }
     }
 }
 
