@@ -126,6 +126,7 @@ io_src = files(
   'src/io/outputs.c',
   'src/io/run_h5.c',
   'src/io/run_read.c',
+  'src/io/subgrid_h5.c',
 )
 run_src = files(
   'src/run/simulate.c',
@@ -133,6 +134,7 @@ run_src = files(
 study_src = files(
   'src/study/collapse.c',
   'src/study/scene.c',
+  'src/study/subgrid.c',
 )
 reduce_src = files(
   'src/reduce/histogram.c',
@@ -141,6 +143,7 @@ reduce_src = files(
   'src/reduce/report.c',
   'src/reduce/reduce_run.c',
   'src/reduce/compare.c',
+  'src/reduce/subgrid.c',
 )
 
 adapters_lib = static_library('hotspot_adapters', adapter_src,
@@ -176,6 +179,7 @@ cli_src = files(
   'src/cli/study_collapse.c',
   'src/cli/study_convergence.c',
   'src/cli/study_stability.c',
+  'src/cli/study_subgrid.c',
   'src/cli/cmd_reduce.c',
   'src/cli/cmd_run.c',
   'src/cli/options.c',

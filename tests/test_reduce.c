@@ -523,7 +523,7 @@ static hs_histogram make_histogram(size_t n, double lo, double width, const doub
 {
     hs_histogram h = {
         n,   width, malloc((n + 1) * sizeof(double)), NULL, malloc(2 * n * sizeof(double)), NULL,
-        0.0, 0.0};
+        0.0, 0.0, NULL};
     h.T_hi = h.T_lo + 1;
     h.mass = h.area + n;
     for (size_t k = 0; k <= n; ++k)

@@ -93,6 +93,10 @@ hs_status hs_config_override(hs_config *cfg, const char *assignment, hs_error *e
 /* Resolve what depends on other keys (material built-ins, run.end) and
  * check across keys (d_min < d_max, cell smaller than the slab, regions). */
 hs_status hs_config_validate(hs_config *cfg, hs_error *err);
+/* A copy whose keys read and write the copy (a plain struct copy's keys
+ * still point at the original: its echo would print the original's
+ * values). */
+void hs_config_copy(hs_config *dst, const hs_config *src);
 /* Resolved INI text (malloc'd). */
 char *hs_config_echo(const hs_config *cfg);
 /* Key index by "section", "name" (for hs_keyset_fail). */

@@ -33,7 +33,15 @@ typedef struct {
     const double *density;                     /* mixture density m/V, kg/m^3 */
     const double *shocked;                     /* 0..1 */
     const double *heat_plastic, *heat_viscous; /* J/kg; either may be NULL (no tallies) */
+    size_t n_extra; /* cells after the nx ny grid's: sub-grid parcels (hotspot/subgrid.h),
+                       counted in histograms and metrics, never labelled as hot spots */
 } hs_snapshot_view;
+
+/* All the cells a histogram counts: the grid's and the parcels. */
+static inline size_t hs_view_cells(const hs_snapshot_view *s)
+{
+    return s->nx * s->ny + s->n_extra;
+}
 
 /* HS_EINPUT naming a missing array, a bad dx or a grid too large to label. */
 hs_status hs_snapshot_view_check(const hs_snapshot_view *s, hs_error *err);
@@ -46,11 +54,16 @@ static inline bool hs_cell_counts(const hs_snapshot_view *s, size_t k)
 
 enum { HS_MAX_BANDS = 8 };
 
+struct hs_subgrid_table;
+
 typedef struct {
     double bin_width;        /* K, default 8.5 (the paper's) */
     double threshold_offset; /* K above the bulk temperature, default 50 */
     size_t n_bands;          /* bands [lo, hi) K, sorted, non-overlapping; hi may be INFINITY */
     double band_lo[HS_MAX_BANDS], band_hi[HS_MAX_BANDS];
+    /* the sub-grid hot-spot table (hotspot/subgrid.h) and its file, or NULL: off */
+    const struct hs_subgrid_table *subgrid;
+    const char *subgrid_path;
 } hs_reduce_options;
 
 /* bin 8.5 K, offset 50 K, bands 400-600, 600-1000, 1000-inf K. */
@@ -67,6 +80,7 @@ typedef struct {
     double *area;                  /* [n], m^2 of material */
     double *mass;                  /* [n], kg per m of depth */
     double area_total, mass_total; /* direct sums over the counted cells */
+    double *area_subgrid;          /* [n] or NULL: the sub-grid parcels' share of area */
 } hs_histogram;
 
 hs_status hs_histogram_build(hs_histogram *h, const hs_snapshot_view *s, double bin_width,
@@ -123,6 +137,11 @@ typedef struct {
 hs_status hs_bulk_temperature(const hs_snapshot_view *s, double seed, double bin_width,
                               double *T_bulk, double *h, hs_error *err);
 
+/* The sums of hs_metrics_compute (areas, potencies, bands, heats, at the
+ * thresholds of whole) over cells [k0, k1) of s only: a part's share. */
+void hs_metrics_part(hs_metrics *part, const hs_metrics *whole, const hs_snapshot_view *s,
+                     size_t k0, size_t k1);
+
 /* Owns no memory. An empty histogram gives NaN temperatures and zero sums. */
 hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_histogram *h,
                              const hs_reduce_options *o, hs_error *err);
@@ -141,6 +160,7 @@ typedef struct {
     double potency;  /* sum a T, K m^2 */
     double x, y;     /* area-weighted centroid, m; x in [0, nx dx) */
     double diameter; /* equivalent, sqrt(4 area / pi), m */
+    bool subgrid;    /* a sub-grid hot spot (its cells: the pore's parcels at or over the cut) */
 } hs_hotspot;
 
 /* Diameter bins: 10 per decade from 1 nm to 10 um. */
@@ -160,6 +180,13 @@ typedef struct {
 /* Hot spots: components of counted cells with T >= threshold. */
 hs_status hs_hotspots_find(hs_hotspots *h, const hs_snapshot_view *s, double threshold,
                            hs_error *err);
+/* Append n sub-grid hot spots: pore p's parcels are the view's extra cells
+ * [nx ny + first[p], + count[p]) and it lies at (x[p], y[p]); its hot spot
+ * is its parcels at or over threshold (none: no spot). Sorted by area
+ * after the resolved ones; the size distribution counts both. */
+hs_status hs_hotspots_add_parcels(hs_hotspots *h, const hs_snapshot_view *s, double threshold,
+                                  size_t n, const double *x, const double *y, const size_t *first,
+                                  const size_t *count, hs_error *err);
 void hs_hotspots_free(hs_hotspots *h);
 
 /* Writers (DESIGN §10): plain fopen/fclose; the caller places files atomically. */
@@ -169,5 +196,7 @@ hs_status hs_write_hotspots_csv(const char *path, const hs_hotspots *h, hs_error
  * spots may be NULL (no "hotspots" key). Non-finite numbers become null. */
 cJSON *hs_metrics_json(const hs_metrics *m, const hs_hotspots *spots, const hs_reduce_options *o);
 hs_status hs_write_json(const char *path, const cJSON *json, hs_error *err);
+/* One part's sums (resolved or sub-grid) as a JSON object. */
+cJSON *hs_part_json(const hs_metrics *m, size_t n_spots);
 
 #endif

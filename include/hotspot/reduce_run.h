@@ -10,6 +10,7 @@
 #include "hotspot/io/run_io.h"
 #include "hotspot/keys.h"
 #include "hotspot/reduce.h"
+#include "hotspot/subgrid.h"
 
 typedef struct {
     char path[HS_PATH_MAX];
@@ -18,6 +19,12 @@ typedef struct {
     hs_histogram hist;
     hs_metrics metrics;
     hs_hotspots spots;
+    /* with a sub-grid table (hs_reduce_options.subgrid): the model applied
+     * (the view is its view), and the resolved and sub-grid parts */
+    bool subgrid;
+    hs_subgrid_applied sub;
+    hs_metrics part_resolved, part_subgrid;
+    size_t spots_resolved, spots_subgrid;
 } hs_reduced_run;
 
 /* snapshot < 0: the arrival (else the last). Bad files, snapshots or

@@ -20,6 +20,11 @@ int hs_cmd_study(int argc, char **argv);
 int hs_study_collapse_cmd(int argc, char **argv);
 int hs_study_convergence_cmd(int argc, char **argv);
 int hs_study_stability_cmd(int argc, char **argv);
+int hs_study_subgrid_cmd(int argc, char **argv);
+/* The sub-grid table's diameters: n log-spaced from d_lo (NaN: the
+ * distribution's smallest) to d_hi (NaN: [mesh] resolve x cell). */
+hs_status hs_cli_subgrid_grid(const hs_config *cfg, size_t n, double d_lo, double d_hi, double *d,
+                              hs_error *err);
 int hs_cmd_reduce(int argc, char **argv);
 int hs_cmd_compare(int argc, char **argv);
 
@@ -70,6 +75,9 @@ hs_status hs_cli_compare(const char *file_a, const char *label_a, const char *fi
                    const char *label_b, long snapshot, const hs_reduce_options *o,
                    const char *dir, hs_comparison *c, hs_reduced_run *ra, hs_reduced_run *rb,
                    hs_error *err);
+
+/* The sub-grid model's lines of a reduced run (nothing when it was off). */
+void hs_cli_print_subgrid(const hs_reduced_run *r);
 
 /* The pack report on stdout. */
 void hs_cli_print_micro(const hs_micro *m, const hs_config *cfg);

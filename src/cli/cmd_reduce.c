@@ -1,5 +1,5 @@
 /* hotspot reduce run.h5 [-o DIR] [--snapshot N] [--bin K] [--offset K]
- *                [--bands LO:HI,...]
+ *                [--bands LO:HI,...] [--subgrid TABLE.h5|off]
  * hotspot compare a.h5 b.h5 [-o DIR] [--labels A,B] [same options]
  * The reduction (DESIGN §9): histogram.csv, metrics.json, hotspots.csv of
  * one run; compare.json and the figures of two. */
@@ -18,8 +18,23 @@ typedef struct {
     long snapshot;
     char labels[2][64];
     hs_reduce_options opt;
+    const char *subgrid; /* the table's file, NULL: off */
+    hs_subgrid_table table;
     bool help;
 } reduce_args;
+
+/* Load the table --subgrid names (if any) into a->table for a->opt. */
+static hs_status load_table(reduce_args *a, hs_error *err)
+{
+    if (!a->subgrid)
+        return HS_OK;
+    hs_status st = hs_subgrid_table_read(a->subgrid, &a->table, err);
+    if (st == HS_OK) {
+        a->opt.subgrid = &a->table;
+        a->opt.subgrid_path = a->subgrid;
+    }
+    return st;
+}
 
 static hs_status parse_bands(const char *text, hs_reduce_options *o, hs_error *err)
 {
@@ -70,6 +85,9 @@ static hs_status parse(int argc, char **argv, size_t want_files, reduce_args *a,
             a->opt.threshold_offset = strtod(argv[++k], &end);
             if (*end != '\0' || !isfinite(a->opt.threshold_offset))
                 return hs_fail(err, HS_EINPUT, "--offset %s: expected K above the bulk", val);
+        } else if (strcmp(arg, "--subgrid") == 0 && val) {
+            a->subgrid = strcmp(val, "off") == 0 ? NULL : val;
+            ++k;
         } else if (strcmp(arg, "--bands") == 0 && val) {
             hs_status st = parse_bands(argv[++k], &a->opt, err);
             if (st != HS_OK)
@@ -108,6 +126,23 @@ static void print_metrics(const char *label, const hs_reduced_run *r)
                m->band[k].hi, 1e12 * m->band[k].area, 1e12 * m->band[k].potency);
     printf("       excess heat: plastic %.3g, viscous %.3g (fractions %.3f / %.3f)\n",
            m->heat_plastic, m->heat_viscous, m->plastic_fraction, m->viscous_fraction);
+    hs_cli_print_subgrid(r);
+}
+
+void hs_cli_print_subgrid(const hs_reduced_run *r)
+{
+    if (!r->subgrid)
+        return;
+    const hs_subgrid_stats *x = &r->sub.stats;
+    printf("       sub-grid: %zu unresolved pores, %zu shocked, %zu neighbourhoods (%zu scaled "
+           "down, %zu outside the table); heat %.4g J/m in them, the table asked %.4g, placed "
+           "%.4g\n",
+           x->unresolved, x->shocked, x->groups, x->scaled, x->clamped, x->heat_solver,
+           x->heat_table, x->heat_placed);
+    printf("       resolved: hot area %.4g um^2, potency %.5g K um^2, %zu hot spots; sub-grid: "
+           "hot area %.4g um^2, potency %.5g K um^2, %zu hot spots\n",
+           1e12 * r->part_resolved.hot_area, 1e12 * r->part_resolved.potency, r->spots_resolved,
+           1e12 * r->part_subgrid.hot_area, 1e12 * r->part_subgrid.potency, r->spots_subgrid);
 }
 
 int hs_cmd_reduce(int argc, char **argv)
@@ -117,19 +152,25 @@ int hs_cmd_reduce(int argc, char **argv)
     hs_status st = parse(argc, argv, 1, &a, &err);
     if (st == HS_OK && a.help) {
         printf("usage: hotspot reduce run.h5 [-o DIR] [--snapshot N] [--bin K] [--offset K]\n"
-               "                      [--bands LO:HI,...]\n"
+               "                      [--bands LO:HI,...] [--subgrid TABLE.h5|off]\n"
                "  Temperature histogram of the shocked HNS (void and unshocked material\n"
                "  excluded), potency, bands and hot spots of one snapshot (default: the\n"
                "  shock's arrival at the free surface): DIR/histogram.csv, metrics.json,\n"
                "  hotspots.csv (DIR: reduce). Defaults: --bin 8.5 --offset 50\n"
-               "  --bands 400:600,600:1000,1000:inf.\n");
+               "  --bands 400:600,600:1000,1000:inf. --subgrid TABLE.h5 (from hotspot study\n"
+               "  subgrid) gives the unresolved pores the table's hot spots; default off.\n");
         return 0;
     }
+    if (st == HS_OK)
+        st = load_table(&a, &err);
     if (st != HS_OK)
         return hs_cli_fail("reduce", &err);
     hs_reduced_run r;
-    if ((st = hs_reduce_run(a.files[0], a.snapshot, &a.opt, &r, &err)) != HS_OK)
+    st = hs_reduce_run(a.files[0], a.snapshot, &a.opt, &r, &err);
+    if (st != HS_OK) {
+        hs_subgrid_table_free(&a.table);
         return hs_cli_fail("reduce", &err);
+    }
     const char *dir = a.dir ? a.dir : "reduce";
     st = hs_reduced_run_write(&r, &a.opt, dir, &err);
     if (st == HS_OK) {
@@ -137,6 +178,7 @@ int hs_cmd_reduce(int argc, char **argv)
         printf("wrote %s/histogram.csv, %s/metrics.json, %s/hotspots.csv\n", dir, dir, dir);
     }
     hs_reduced_run_free(&r);
+    hs_subgrid_table_free(&a.table);
     return st == HS_OK ? 0 : hs_cli_fail("reduce", &err);
 }
 
@@ -179,13 +221,16 @@ int hs_cmd_compare(int argc, char **argv)
     hs_status st = parse(argc, argv, 2, &a, &err);
     if (st == HS_OK && a.help) {
         printf("usage: hotspot compare a.h5 b.h5 [-o DIR] [--labels A,B] [--snapshot N]\n"
-               "                       [--bin K] [--offset K] [--bands LO:HI,...]\n"
+               "                       [--bin K] [--offset K] [--bands LO:HI,...] [--subgrid T]\n"
                "  Both runs reduced (DIR/A/, DIR/B/), and DIR/compare.json (each run's\n"
                "  metrics, band-area differences, potency ratio b/a, 1-Wasserstein distance\n"
                "  of the histograms) with DIR/histograms.png, histograms-log.png,\n"
-               "  temperature-maps.png and hotspot-sizes.png (DIR: compare).\n");
+               "  temperature-maps.png and hotspot-sizes.png (DIR: compare). --subgrid\n"
+               "  TABLE.h5|off as for hotspot reduce.\n");
         return 0;
     }
+    if (st == HS_OK)
+        st = load_table(&a, &err);
     if (st != HS_OK)
         return hs_cli_fail("compare", &err);
     const char *dir = a.dir ? a.dir : "compare";
@@ -193,8 +238,10 @@ int hs_cmd_compare(int argc, char **argv)
     hs_reduced_run ra, rb;
     st = hs_cli_compare(a.files[0], a.labels[0], a.files[1], a.labels[1], a.snapshot, &a.opt, dir,
                         &c, &ra, &rb, &err);
-    if (st != HS_OK)
+    if (st != HS_OK) {
+        hs_subgrid_table_free(&a.table);
         return hs_cli_fail("compare", &err);
+    }
     print_metrics(a.labels[0], &ra);
     print_metrics(a.labels[1], &rb);
     printf("potency ratio %s/%s %.4f, excess %.4f, 1-Wasserstein %.3f K\n", a.labels[1],
@@ -202,5 +249,6 @@ int hs_cmd_compare(int argc, char **argv)
     printf("wrote %s/compare.json and figures\n", dir);
     hs_reduced_run_free(&ra);
     hs_reduced_run_free(&rb);
+    hs_subgrid_table_free(&a.table);
     return 0;
 }

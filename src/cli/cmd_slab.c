@@ -116,7 +116,8 @@ int hs_cmd_slab(int argc, char **argv)
     hs_run_result runs[2];
     char files[2][HS_PATH_MAX + 8];
     for (int k = 0; k < 2; ++k) {
-        hs_config c = cfg;
+        hs_config c;
+        hs_config_copy(&c, &cfg); /* its echo in the run file names the model that ran */
         c.run.strength = models[k];
         char run_stem[HS_PATH_MAX], label[64];
         snprintf(run_stem, sizeof run_stem, "%s/%s", dir, names[k]);

@@ -251,6 +251,14 @@ int hs_config_key(const hs_config *cfg, const char *section, const char *name)
     return hs_keyset_find(&cfg->keys, section, name);
 }
 
+void hs_config_copy(hs_config *dst, const hs_config *src)
+{
+    *dst = *src;
+    dst->keys.target = dst;
+    for (size_t r = 0; r < dst->n_regions; ++r)
+        dst->region_keys[r].target = &dst->regions[r];
+}
+
 char *hs_config_echo(const hs_config *cfg)
 {
     char *text = hs_keyset_echo(&cfg->keys);

@@ -13,6 +13,7 @@ hs_status hs_h5_write_matrix(hid_t loc, const char *name, const double *data, si
     hsize_t dims[2] = {rows, cols};
     hid_t space = H5Screate_simple(rank, dims, NULL);
     hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_obj_track_times(plist, 0); /* no time stamps: the same data writes the same bytes */
     if (rows > 0) {
         hsize_t chunk[2] = {rows, cols};
         const size_t row_bytes = (cols ? cols : 1) * sizeof(double);

@@ -88,6 +88,40 @@ hs_status hs_run_read(const char *path, long snapshot, hs_run_snapshot *out, hs_
             st = hs_fail(err, HS_EINPUT, "%s: /snapshots/%s/%s missing or not %zu x %zu", path,
                          name, FIELDS[k], out->ny, out->nx);
     }
+    /* what the sub-grid model reads, where the file has it */
+    if (st == HS_OK) {
+        size_t rows = 0, cols = 0;
+        if (hs_h5_read_matrix(g, "pressure", &out->pressure, &rows, &cols, &why) != HS_OK ||
+            rows != out->ny || cols != out->nx) {
+            free(out->pressure);
+            out->pressure = NULL;
+        }
+        hid_t fields = H5Lexists(file, "fields", H5P_DEFAULT) > 0
+                           ? H5Gopen2(file, "fields", H5P_DEFAULT)
+                           : -1;
+        if (fields < 0 ||
+            hs_h5_read_matrix(fields, "void_fraction", &out->void0, &rows, &cols, &why) != HS_OK ||
+            rows != out->ny || cols != out->nx) {
+            free(out->void0);
+            out->void0 = NULL;
+        }
+        if (fields >= 0)
+            H5Gclose(fields);
+        hid_t micro = H5Lexists(file, "microstructure", H5P_DEFAULT) > 0
+                          ? H5Gopen2(file, "microstructure", H5P_DEFAULT)
+                          : -1;
+        if (micro >= 0 &&
+            hs_h5_read_matrix(micro, "pores", &out->pores, &rows, &cols, &why) == HS_OK &&
+            (cols == 3 || rows == 0))
+            out->n_pores = rows;
+        else {
+            free(out->pores);
+            out->pores = NULL;
+        }
+        if (micro >= 0)
+            H5Gclose(micro);
+        out->config = hs_h5_read_attr_text(file, "config", &why);
+    }
     /* the run's budget from its history (rows may be none for a failed run) */
     if (st == HS_OK) {
         double *h = NULL;
@@ -124,5 +158,11 @@ void hs_run_snapshot_free(hs_run_snapshot *r)
         *arrays[k] = NULL;
     }
     free(r->status);
-    r->status = NULL;
+    free(r->pressure);
+    free(r->void0);
+    free(r->pores);
+    free(r->config);
+    r->status = r->config = NULL;
+    r->pressure = r->void0 = r->pores = NULL;
+    r->n_pores = 0;
 }

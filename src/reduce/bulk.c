@@ -122,7 +122,7 @@ hs_status hs_bulk_temperature(const hs_snapshot_view *s, double seed, double bin
     *h_out = NAN;
     if (!isfinite(seed))
         return HS_OK;
-    const size_t ncell = s->nx * s->ny;
+    const size_t ncell = hs_view_cells(s);
     size_t n = 0;
     for (size_t c = 0; c < ncell; ++c)
         n += hs_cell_counts(s, c);

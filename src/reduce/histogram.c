@@ -76,6 +76,7 @@ void hs_histogram_free(hs_histogram *h)
 {
     free(h->T_lo);
     free(h->area);
+    free(h->area_subgrid);
     *h = (hs_histogram){0};
 }
 
@@ -97,7 +98,7 @@ hs_status hs_histogram_build_at(hs_histogram *h, const hs_snapshot_view *s, doub
                        bin_width);
     if (!isfinite(origin))
         return hs_fail(err, HS_EINPUT, "histogram: bin origin = %g K; accepted: finite K", origin);
-    const size_t ncell = s->nx * s->ny;
+    const size_t ncell = hs_view_cells(s);
     double tmin = INFINITY, tmax = -INFINITY;
     for (size_t k = 0; k < ncell; ++k) {
         if (!hs_cell_counts(s, k))
@@ -219,6 +220,8 @@ double hs_histogram_wasserstein1(const hs_histogram *a, const hs_histogram *b)
     return w;
 }
 
+static void sums(hs_metrics *m, const hs_snapshot_view *s, size_t k0, size_t k1);
+
 hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_histogram *h,
                              const hs_reduce_options *o, hs_error *err)
 {
@@ -250,9 +253,31 @@ hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_
     m->at_minus.threshold = m->threshold - HS_THRESHOLD_DELTA;
     m->at_plus.threshold = m->threshold + HS_THRESHOLD_DELTA;
 
+    sums(m, s, 0, hs_view_cells(s));
+    return HS_OK;
+}
+
+void hs_metrics_part(hs_metrics *part, const hs_metrics *whole, const hs_snapshot_view *s,
+                     size_t k0, size_t k1)
+{
+    *part = *whole;
+    part->at_minus.hot_area = part->at_minus.potency = 0.0;
+    part->at_plus.hot_area = part->at_plus.potency = 0.0;
+    part->hot_area = part->potency = part->excess_potency = 0.0;
+    part->heat_plastic = part->heat_viscous = 0.0;
+    part->shocked_area = part->shocked_mass = 0.0;
+    part->mean_T = NAN;
+    for (size_t b = 0; b < part->n_bands; ++b)
+        part->band[b].area = part->band[b].potency = 0.0;
+    sums(part, s, k0, k1 < hs_view_cells(s) ? k1 : hs_view_cells(s));
+}
+
+/* The sums of m (its thresholds and bands set) over cells [k0, k1). */
+static void sums(hs_metrics *m, const hs_snapshot_view *s, size_t k0, size_t k1)
+{
     const double dx2 = s->dx * s->dx;
     double sum_aT = 0.0;
-    for (size_t k = 0; k < s->nx * s->ny; ++k) {
+    for (size_t k = k0; k < k1; ++k) {
         if (!hs_cell_counts(s, k))
             continue;
         const double T = s->temperature[k];
@@ -288,5 +313,4 @@ hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_
     const double heat = m->heat_plastic + m->heat_viscous;
     m->plastic_fraction = heat != 0.0 ? m->heat_plastic / heat : NAN;
     m->viscous_fraction = heat != 0.0 ? m->heat_viscous / heat : NAN;
-    return HS_OK;
 }

@@ -99,8 +99,17 @@ static int by_area_descending(const void *pa, const void *pb)
     return a->id < b->id ? -1 : a->id > b->id;
 }
 
+static int by_spot_area_descending(const void *a, const void *b)
+{
+    const double x = ((const hs_hotspot *)a)->area, y = ((const hs_hotspot *)b)->area;
+    return (x < y) - (x > y);
+}
+
 static void size_distribution(hs_hotspots *h)
 {
+    h->n_smaller = h->n_larger = 0;
+    for (size_t b = 0; b < HS_HOTSPOT_SIZE_BINS; ++b)
+        h->size_count[b] = 0;
     for (size_t b = 0; b < HS_HOTSPOT_SIZE_BINS; ++b) {
         h->size_lo[b] = HS_HOTSPOT_D_MIN * pow(10.0, (double)b / HS_HOTSPOT_BINS_PER_DECADE);
         h->size_hi[b] = HS_HOTSPOT_D_MIN * pow(10.0, (double)(b + 1) / HS_HOTSPOT_BINS_PER_DECADE);
@@ -235,4 +244,36 @@ fail:
     free(rank);
     hs_hotspots_free(h);
     return st;
+}
+
+hs_status hs_hotspots_add_parcels(hs_hotspots *h, const hs_snapshot_view *s, double threshold,
+                                  size_t n, const double *x, const double *y, const size_t *first,
+                                  const size_t *count, hs_error *err)
+{
+    hs_hotspot *more = realloc(h->spot, (h->n + n + 1) * sizeof *more);
+    if (!more)
+        return hs_fail(err, HS_ERUN, "hotspots: out of memory for %zu sub-grid hot spots", n);
+    h->spot = more;
+    const size_t base = s->nx * s->ny, resolved = h->n;
+    const double dx2 = s->dx * s->dx;
+    for (size_t p = 0; p < n; ++p) {
+        hs_hotspot spot = {.x = x[p], .y = y[p], .subgrid = true};
+        for (size_t k = base + first[p]; k < base + first[p] + count[p]; ++k) {
+            const double T = s->temperature[k];
+            if (!hs_cell_counts(s, k) || !(T >= threshold))
+                continue;
+            const double a = (1.0 - s->void_fraction[k]) * dx2;
+            spot.peak_T = spot.cells++ ? fmax(spot.peak_T, T) : T;
+            spot.area += a;
+            spot.potency += a * T;
+        }
+        if (!spot.cells)
+            continue;
+        spot.mean_T = spot.potency / spot.area;
+        spot.diameter = sqrt(4.0 * spot.area / M_PI);
+        h->spot[h->n++] = spot;
+    }
+    qsort(h->spot + resolved, h->n - resolved, sizeof *h->spot, by_spot_area_descending);
+    size_distribution(h);
+    return HS_OK;
 }

@@ -4,12 +4,122 @@
 
 #include <cjson/cJSON.h>
 #include <errno.h>
+#include <ini.h>
+#include <stdlib.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "hotspot/io/outputs.h"
+#include "hotspot/units.h"
+
+/* [section] key of resolved INI text, into out ("" if absent). */
+typedef struct {
+    const char *section, *key;
+    char *out;
+    size_t size;
+} ini_lookup;
+
+static int ini_find(void *user, const char *section, const char *name, const char *value)
+{
+    ini_lookup *l = user;
+    if (strcmp(section, l->section) == 0 && strcmp(name, l->key) == 0)
+        snprintf(l->out, l->size, "%s", value);
+    return 1;
+}
+
+static void config_value(const char *text, const char *section, const char *key, char *out,
+                         size_t size)
+{
+    ini_lookup l = {section, key, out, size};
+    out[0] = '\0';
+    ini_parse_string(text ? text : "", ini_find, &l);
+}
+
+/* The sub-grid model on the snapshot: the run's model, rho0 and resolve
+ * from its configuration, the table checked against it. */
+static hs_status apply_subgrid(hs_reduced_run *r, const hs_reduce_options *o, hs_error *err)
+{
+    const hs_run_snapshot *s = &r->snap;
+    const char *table = o->subgrid_path ? o->subgrid_path : "the sub-grid table";
+    if (!s->config || !s->pressure || !s->void0 || !s->pores)
+        return hs_fail(err, HS_EINPUT,
+                       "%s: --subgrid needs the run's configuration, pressure, initial void "
+                       "fraction and pores; this file lacks one",
+                       r->path);
+    char strength[32], rho0_text[64], resolve_text[64];
+    config_value(s->config, "run", "strength", strength, sizeof strength);
+    config_value(s->config, "material", "rho0", rho0_text, sizeof rho0_text);
+    config_value(s->config, "mesh", "resolve", resolve_text, sizeof resolve_text);
+    const int model = strcmp(strength, "sgl") == 0     ? HS_STRENGTH_SGL
+                      : strcmp(strength, "hydro") == 0 ? HS_STRENGTH_HYDRO
+                                                       : HS_STRENGTH_NONE;
+    hs_status st = hs_subgrid_table_matches(o->subgrid, table, s->config, model, err);
+    double rho0 = NAN, resolve = NAN;
+    if (st == HS_OK)
+        st = hs_parse_quantity(rho0_text, HS_DIM_DENSITY, &rho0, err);
+    if (st == HS_OK)
+        st = hs_parse_quantity(resolve_text, HS_DIM_NONE, &resolve, err);
+    if (st != HS_OK)
+        return st;
+    hs_pore *pores = malloc((s->n_pores ? s->n_pores : 1) * sizeof *pores);
+    if (!pores)
+        return hs_fail(err, HS_ERUN, "out of memory for %zu pores", s->n_pores);
+    for (size_t p = 0; p < s->n_pores; ++p)
+        pores[p] = (hs_pore){.x = s->pores[3 * p], .y = s->pores[3 * p + 1],
+                             .r = s->pores[3 * p + 2]};
+    st = hs_subgrid_apply(o->subgrid, model, &r->view, s->pressure, s->void0, rho0, pores,
+                          s->n_pores, resolve, &r->sub, err);
+    free(pores);
+    if (st != HS_OK)
+        return st;
+    r->subgrid = true;
+    r->view = r->sub.view;
+    return HS_OK;
+}
+
+/* The resolved and sub-grid parts: sums, histogram shares, hot spots. */
+static hs_status subgrid_parts(hs_reduced_run *r, hs_error *err)
+{
+    const size_t grid = r->view.nx * r->view.ny, all = hs_view_cells(&r->view);
+    hs_metrics_part(&r->part_resolved, &r->metrics, &r->view, 0, grid);
+    hs_metrics_part(&r->part_subgrid, &r->metrics, &r->view, grid, all);
+    hs_histogram *h = &r->hist;
+    if (h->n && !(h->area_subgrid = calloc(h->n, sizeof *h->area_subgrid)))
+        return hs_fail(err, HS_ERUN, "out of memory");
+    const double dx2 = r->view.dx * r->view.dx;
+    for (size_t k = grid; k < all && h->n; ++k) {
+        if (!hs_cell_counts(&r->view, k))
+            continue;
+        const double T = r->view.temperature[k];
+        long b = lround(floor((T - h->T_lo[0]) / h->bin_width));
+        b = b < 0 ? 0 : b >= (long)h->n ? (long)h->n - 1 : b;
+        while (b > 0 && T < h->T_lo[b])
+            --b;
+        while (b + 1 < (long)h->n && T >= h->T_hi[b])
+            ++b;
+        h->area_subgrid[b] += (1.0 - r->view.void_fraction[k]) * dx2;
+    }
+    const size_t n = r->sub.n_spots;
+    double *xy = malloc(2 * (n ? n : 1) * sizeof *xy);
+    size_t *fc = malloc(2 * (n ? n : 1) * sizeof *fc);
+    hs_status st = xy && fc ? HS_OK : hs_fail(err, HS_ERUN, "out of memory");
+    for (size_t p = 0; st == HS_OK && p < n; ++p) {
+        xy[p] = r->sub.spot[p].x;
+        xy[n + p] = r->sub.spot[p].y;
+        fc[p] = r->sub.spot[p].first;
+        fc[n + p] = r->sub.spot[p].n;
+    }
+    r->spots_resolved = r->spots.n;
+    if (st == HS_OK)
+        st = hs_hotspots_add_parcels(&r->spots, &r->view, r->metrics.threshold, n, xy, xy + n, fc,
+                                     fc + n, err);
+    r->spots_subgrid = r->spots.n - r->spots_resolved;
+    free(xy);
+    free(fc);
+    return st;
+}
 
 hs_status hs_reduce_run(const char *path, long snapshot, const hs_reduce_options *o,
                         hs_reduced_run *r, hs_error *err)
@@ -24,14 +134,18 @@ hs_status hs_reduce_run(const char *path, long snapshot, const hs_reduce_options
     const hs_run_snapshot *s = &r->snap;
     r->view = (hs_snapshot_view){s->nx,      s->ny,      s->dx,           s->periodic_x,
                                  s->temperature, s->void_fraction, s->density, s->shocked,
-                                 s->heat_plastic, s->heat_viscous};
+                                 s->heat_plastic, s->heat_viscous, 0};
     st = hs_snapshot_view_check(&r->view, err);
+    if (st == HS_OK && o->subgrid)
+        st = apply_subgrid(r, o, err);
     if (st == HS_OK)
         st = hs_histogram_build(&r->hist, &r->view, o->bin_width, err);
     if (st == HS_OK)
         st = hs_metrics_compute(&r->metrics, &r->view, &r->hist, o, err);
     if (st == HS_OK)
         st = hs_hotspots_find(&r->spots, &r->view, r->metrics.threshold, err);
+    if (st == HS_OK && r->subgrid)
+        st = subgrid_parts(r, err);
     if (st != HS_OK) {
         hs_reduced_run_free(r);
         return hs_wrap(err, "reduce %s", path);
@@ -41,6 +155,7 @@ hs_status hs_reduce_run(const char *path, long snapshot, const hs_reduce_options
 
 void hs_reduced_run_free(hs_reduced_run *r)
 {
+    hs_subgrid_applied_free(&r->sub);
     hs_hotspots_free(&r->spots);
     hs_histogram_free(&r->hist);
     hs_run_snapshot_free(&r->snap);
@@ -70,6 +185,22 @@ cJSON *hs_reduced_run_json(const hs_reduced_run *r, const hs_reduce_options *o)
     cJSON_AddNumberToObject(b, "energy_end_J_per_m", s->energy1);
     cJSON_AddNumberToObject(b, "energy_drift",
                             s->energy0 > 0 ? s->energy1 / s->energy0 - 1.0 : 0.0);
+    if (r->subgrid) {
+        const hs_subgrid_stats *x = &r->sub.stats;
+        cJSON *g = cJSON_AddObjectToObject(j, "subgrid");
+        cJSON_AddStringToObject(g, "table", o->subgrid_path ? o->subgrid_path : "");
+        cJSON_AddNumberToObject(g, "unresolved_pores", (double)x->unresolved);
+        cJSON_AddNumberToObject(g, "shocked_pores", (double)x->shocked);
+        cJSON_AddNumberToObject(g, "neighbourhoods", (double)x->groups);
+        cJSON_AddNumberToObject(g, "scaled_down", (double)x->scaled);
+        cJSON_AddNumberToObject(g, "outside_table", (double)x->clamped);
+        cJSON_AddNumberToObject(g, "no_ring", (double)x->empty);
+        cJSON_AddNumberToObject(g, "heat_solver_J_per_m", x->heat_solver);
+        cJSON_AddNumberToObject(g, "heat_table_J_per_m", x->heat_table);
+        cJSON_AddNumberToObject(g, "heat_placed_J_per_m", x->heat_placed);
+        cJSON_AddItemToObject(g, "resolved", hs_part_json(&r->part_resolved, r->spots_resolved));
+        cJSON_AddItemToObject(g, "subgrid", hs_part_json(&r->part_subgrid, r->spots_subgrid));
+    }
     return j;
 }
 

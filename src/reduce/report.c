@@ -23,9 +23,13 @@ hs_status hs_write_histogram_csv(const char *path, const hs_histogram *h, hs_err
     FILE *f = fopen(path, "w");
     if (!f)
         return hs_fail(err, HS_ERUN, "%s: cannot write: %s", path, strerror(errno));
-    fprintf(f, "T_lo_K,T_hi_K,area_m2,mass_kg\n");
-    for (size_t k = 0; k < h->n; ++k)
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", h->T_lo[k], h->T_hi[k], h->area[k], h->mass[k]);
+    fprintf(f, "T_lo_K,T_hi_K,area_m2,mass_kg%s\n", h->area_subgrid ? ",area_subgrid_m2" : "");
+    for (size_t k = 0; k < h->n; ++k) {
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g", h->T_lo[k], h->T_hi[k], h->area[k], h->mass[k]);
+        if (h->area_subgrid)
+            fprintf(f, ",%.17g", h->area_subgrid[k]);
+        fputc('\n', f);
+    }
     return close_checked(f, path, err);
 }
 
@@ -35,11 +39,11 @@ hs_status hs_write_hotspots_csv(const char *path, const hs_hotspots *h, hs_error
     if (!f)
         return hs_fail(err, HS_ERUN, "%s: cannot write: %s", path, strerror(errno));
     fprintf(f, "id,area_m2,cells,mean_T_K,peak_T_K,potency_K_m2,centroid_x_m,centroid_y_m,"
-               "diameter_m\n");
+               "diameter_m,subgrid\n");
     for (size_t k = 0; k < h->n; ++k) {
         const hs_hotspot *p = &h->spot[k];
-        fprintf(f, "%zu,%.17g,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", k, p->area, p->cells,
-                p->mean_T, p->peak_T, p->potency, p->x, p->y, p->diameter);
+        fprintf(f, "%zu,%.17g,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", k, p->area, p->cells,
+                p->mean_T, p->peak_T, p->potency, p->x, p->y, p->diameter, p->subgrid ? 1 : 0);
     }
     return close_checked(f, path, err);
 }
@@ -155,6 +159,22 @@ cJSON *hs_metrics_json(const hs_metrics *m, const hs_hotspots *spots, const hs_r
         return NULL;
     }
     return root;
+}
+
+cJSON *hs_part_json(const hs_metrics *m, size_t n_spots)
+{
+    cJSON *o = cJSON_CreateObject();
+    const bool ok = o && add_number(o, "hot_area_m2", m->hot_area) &&
+                    add_number(o, "potency_K_m2", m->potency) &&
+                    add_number(o, "excess_potency_K_m2", m->excess_potency) &&
+                    add_number(o, "shocked_area_m2", m->shocked_area) &&
+                    add_item(o, "bands", bands_json(m)) &&
+                    add_number(o, "hotspot_count", (double)n_spots);
+    if (!ok) {
+        cJSON_Delete(o);
+        return NULL;
+    }
+    return o;
 }
 
 hs_status hs_write_json(const char *path, const cJSON *json, hs_error *err)

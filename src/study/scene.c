@@ -72,7 +72,7 @@ static hs_status reduce_state(const hs_solver *s, hs_scene_run *out, hs_error *e
     }
     if (st == HS_OK) {
         const hs_snapshot_view v = {m->nx, m->ny, m->dx, s->par.bc_x == HS_BC_PERIODIC,
-                                    a[0],  a[1],  a[2],  a[3], a[4], a[5]};
+                                    a[0],  a[1],  a[2],  a[3], a[4], a[5], 0};
         hs_reduce_options o;
         hs_reduce_options_default(&o);
         hs_metrics met;

@@ -50,6 +50,12 @@ typedef struct {
     double *temperature, *void_fraction, *density, *shocked, *heat_plastic, *heat_viscous;
     double mass0, mass1, energy0, energy1; /* per unit depth */
     char *status;
+    /* for the sub-grid model (NULL / 0 where the file lacks them): the
+     * snapshot's pressure, the initial void fraction, the pores (x, y, r
+     * rows, initial positions) and the resolved configuration text */
+    double *pressure, *void0, *pores;
+    size_t n_pores;
+    char *config;
 } hs_run_snapshot;
 
 /* snapshot < 0: the one at the shock's arrival (else the last). A file that

@@ -1,0 +1,536 @@
+/* The sub-grid hot-spot model (include/hotspot/subgrid.h): the table
+ * looked up and the unresolved pores' neighbourhoods redistributed.
+ *
+ * Where a pore lies now: its initial height y0 in the three columns around
+ * it holds a mass of material below it (initial void fraction, rho0); the
+ * snapshot's columns are searched for the height with that mass below it
+ * (the slab flows along y; lateral flow is local). The centre is then
+ * moved to the hottest of the cell found and the cells above and below it:
+ * the pore's closure heat sits there. The neighbourhood is the pore's unit
+ * cell at the table's porosity phi, the square of side W = d sqrt(pi / 4 phi)
+ * around that centre in whole cells (half-width round(W / 2 dx), at least
+ * 1: the 3 x 3 cells the solver shares a closing mixed cell's heat over):
+ * the table's hot spot was measured over the same unit cell, so the
+ * solver's heat is taken from where the resolved pore put its own.
+ * Neighbourhoods that overlap merge into one group, which is redistributed
+ * as one. The local bulk is the median temperature, the local pressure the
+ * area-weighted mean pressure, of the counted cells bordering the group
+ * (8-connected, in no group).
+ *
+ * Redistribution of a group of counted cells with material area A, mass
+ * M and S = sum m T: each pore's hot spot is area_ratio x its area, in
+ * HS_SUBGRID_SLICES parcels at T_bulk + dT_q with mass (M / A) x area. If
+ * the parcels ask for more excess heat than the group's cells have above
+ * its local bulk, or more than HS_SUBGRID_AREA_MAX of its area, they are
+ * scaled down together (counted). The group's cells keep a share 1 - f of
+ * their material (f = parcel area / A), and each cell's excess above the
+ * bulk shrinks by one factor, T' = T - beta (T - T_bulk)^+, with beta such
+ * that sum m T over the group is exactly S: the solver's heat the hot spots
+ * take comes from where the solver smeared it, and cells at or under the
+ * bulk keep their temperature (the bulk's mode is not moved). Plastic and viscous
+ * heat per mass: the parcels take the group's mean, the cells keep theirs,
+ * so both totals are kept too. */
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
+#include <ini.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hotspot/subgrid.h"
+
+/* ---- provenance ------------------------------------------------------- */
+
+typedef struct {
+    char *out;
+    size_t size, used;
+} material_lines;
+
+static int material_line(void *user, const char *section, const char *name, const char *value)
+{
+    material_lines *m = user;
+    if (strcmp(section, "material") == 0 && m->used < m->size) {
+        const int w = snprintf(m->out + m->used, m->size - m->used, "%s = %s\n", name, value);
+        m->used += w > 0 ? (size_t)w : 0;
+    }
+    return 1;
+}
+
+void hs_subgrid_material_text(const char *config_text, char *out, size_t size)
+{
+    material_lines m = {out, size, 0};
+    out[0] = '\0';
+    ini_parse_string(config_text ? config_text : "", material_line, &m);
+    if (m.used >= size)
+        out[size - 1] = '\0';
+}
+
+static long model_index(const hs_subgrid_table *t, int model)
+{
+    for (size_t k = 0; k < t->n_models; ++k)
+        if (t->models[k] == model)
+            return (long)k;
+    return -1;
+}
+
+hs_status hs_subgrid_table_matches(const hs_subgrid_table *t, const char *table_path,
+                                   const char *config_text, int model, hs_error *err)
+{
+    char mine[sizeof t->material];
+    hs_subgrid_material_text(config_text, mine, sizeof mine);
+    if (strcmp(mine, t->material) != 0) {
+        /* name the first line that differs */
+        const char *a = mine, *b = t->material;
+        while (*a && *a == *b)
+            ++a, ++b;
+        while (a > mine && a[-1] != '\n')
+            --a;
+        char line[160];
+        snprintf(line, sizeof line, "%.*s", (int)strcspn(a, "\n"), a);
+        return hs_fail(err, HS_EINPUT,
+                       "%s: the table's material is not the run's (the run's [material] has "
+                       "'%s'); build one with hotspot study subgrid on the run's configuration",
+                       table_path, line[0] ? line : "fewer keys");
+    }
+    if (model_index(t, model) < 0)
+        return hs_fail(err, HS_EINPUT, "%s: the table has no entries for strength %s", table_path,
+                       model == HS_STRENGTH_SGL     ? "sgl"
+                       : model == HS_STRENGTH_HYDRO ? "hydro"
+                                                    : "none");
+    return HS_OK;
+}
+
+/* ---- lookup ----------------------------------------------------------- */
+
+/* At diameter index i: interpolated in p between velocities. */
+static void at_diameter(const hs_subgrid_table *t, size_t mi, size_t i, double p, double *ratio,
+                        double *dT, bool *clamped)
+{
+    size_t u0 = 0, u1 = 0;
+    double w = 0.0;
+    const size_t n = t->n_up;
+    if (p <= hs_subgrid_at(t, mi, i, 0)->pressure) {
+        *clamped |= p < hs_subgrid_at(t, mi, i, 0)->pressure;
+    } else if (p >= hs_subgrid_at(t, mi, i, n - 1)->pressure) {
+        u0 = u1 = n - 1;
+        *clamped |= p > hs_subgrid_at(t, mi, i, n - 1)->pressure;
+    } else {
+        while (u1 + 1 < n && hs_subgrid_at(t, mi, i, u1)->pressure <= p)
+            ++u1;
+        u0 = u1 - 1;
+        const double p0 = hs_subgrid_at(t, mi, i, u0)->pressure;
+        w = (p - p0) / (hs_subgrid_at(t, mi, i, u1)->pressure - p0);
+    }
+    const hs_subgrid_entry *a = hs_subgrid_at(t, mi, i, u0), *b = hs_subgrid_at(t, mi, i, u1);
+    *ratio = (1.0 - w) * a->area_ratio + w * b->area_ratio;
+    for (int q = 0; q < HS_SUBGRID_SLICES; ++q)
+        dT[q] = (1.0 - w) * a->dT[q] + w * b->dT[q];
+}
+
+hs_status hs_subgrid_lookup(const hs_subgrid_table *t, int model, double d, double p,
+                            double *area_ratio, double dT[HS_SUBGRID_SLICES], bool *clamped,
+                            hs_error *err)
+{
+    *clamped = false;
+    const long mi = model_index(t, model);
+    if (mi < 0 || !t->n_d || !t->n_up || !(d > 0.0) || !isfinite(p))
+        return hs_fail(err, HS_EINPUT, "subgrid lookup: no entry for model %d, d %g m, p %g Pa",
+                       model, d, p);
+    for (size_t i = 0; i < t->n_d; ++i)
+        for (size_t u = 1; u < t->n_up; ++u)
+            if (!(hs_subgrid_at(t, (size_t)mi, i, u)->pressure >
+                  hs_subgrid_at(t, (size_t)mi, i, u - 1)->pressure))
+                return hs_fail(err, HS_EINPUT,
+                               "subgrid table: pressure does not rise with velocity at d = %g "
+                               "nm; it cannot be indexed by pressure",
+                               1e9 * t->d[i]);
+    size_t i0 = 0, i1 = 0;
+    double w = 0.0;
+    if (d <= t->d[0]) {
+        *clamped |= d < t->d[0] * (1.0 - 1e-12);
+    } else if (d >= t->d[t->n_d - 1]) {
+        i0 = i1 = t->n_d - 1;
+        *clamped |= d > t->d[t->n_d - 1] * (1.0 + 1e-12);
+    } else {
+        while (i1 + 1 < t->n_d && t->d[i1] <= d)
+            ++i1;
+        i0 = i1 - 1;
+        w = log(d / t->d[i0]) / log(t->d[i1] / t->d[i0]);
+    }
+    double r0, r1, a[HS_SUBGRID_SLICES], b[HS_SUBGRID_SLICES];
+    at_diameter(t, (size_t)mi, i0, p, &r0, a, clamped);
+    at_diameter(t, (size_t)mi, i1, p, &r1, b, clamped);
+    *area_ratio = (1.0 - w) * r0 + w * r1;
+    for (int q = 0; q < HS_SUBGRID_SLICES; ++q)
+        dT[q] = (1.0 - w) * a[q] + w * b[q];
+    return HS_OK;
+}
+
+/* ---- redistribution --------------------------------------------------- */
+
+typedef struct {
+    double area, mass, T, hp, hv;
+    size_t spot; /* its pore's hs_subgrid_spot */
+} parcel;
+
+typedef struct {
+    parcel *p;
+    size_t n, cap;
+} parcel_list;
+
+static int push(parcel_list *l, parcel p)
+{
+    if (l->n == l->cap) {
+        const size_t cap = l->cap ? 2 * l->cap : 4096;
+        parcel *q = realloc(l->p, cap * sizeof *q);
+        if (!q)
+            return -1;
+        l->p = q;
+        l->cap = cap;
+    }
+    l->p[l->n++] = p;
+    return 0;
+}
+
+static long find(int32_t *parent, long a)
+{
+    while (parent[a] != a)
+        a = parent[a] = parent[parent[a]];
+    return a;
+}
+
+/* Height (m) in columns [i - 1, i + 1] with the mass below it that was
+ * below y0 at the start. */
+static double current_height(const hs_snapshot_view *s, const double *void0, double rho0, long i,
+                             double y0)
+{
+    const long nx = (long)s->nx, ny = (long)s->ny;
+    const double dx = s->dx;
+    long cols[3];
+    int nc = 0;
+    for (long c = i - 1; c <= i + 1; ++c) {
+        if (s->periodic_x)
+            cols[nc++] = (c + nx) % nx;
+        else if (c >= 0 && c < nx)
+            cols[nc++] = c;
+    }
+    double m0 = 0.0;
+    for (long j = 0; j < ny && (double)j * dx < y0; ++j) {
+        const double part = fmin(1.0, (y0 - (double)j * dx) / dx);
+        for (int c = 0; c < nc; ++c)
+            m0 += rho0 * (1.0 - void0[j * nx + cols[c]]) * part;
+    }
+    double m = 0.0;
+    for (long j = 0; j < ny; ++j) {
+        double row = 0.0;
+        for (int c = 0; c < nc; ++c)
+            row += s->density[j * nx + cols[c]];
+        if (m + row >= m0)
+            return ((double)j + (row > 0.0 ? (m0 - m) / row : 0.5)) * dx;
+        m += row;
+    }
+    return (double)ny * dx;
+}
+
+void hs_subgrid_applied_free(hs_subgrid_applied *a)
+{
+    free(a->buffer);
+    free(a->spot);
+    *a = (hs_subgrid_applied){0};
+}
+
+hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapshot_view *s,
+                           const double *pressure, const double *void0, double rho0,
+                           const hs_pore *pores, size_t n_pores, double resolve,
+                           hs_subgrid_applied *out, hs_error *err)
+{
+    *out = (hs_subgrid_applied){0};
+    hs_status st = hs_snapshot_view_check(s, err);
+    if (st)
+        return st;
+    if (model_index(t, model) < 0)
+        return hs_fail(err, HS_EINPUT, "subgrid: the table has no entries for this run's model");
+    if (!pressure || !void0 || !(rho0 > 0.0))
+        return hs_fail(err, HS_EINPUT,
+                       "subgrid: the run file lacks the pressure, the initial void fraction "
+                       "or rho0");
+    const long nx = (long)s->nx, ny = (long)s->ny;
+    const size_t ncell = s->nx * s->ny;
+    const double dx = s->dx, dx2 = dx * dx;
+    int32_t *owner = malloc((ncell ? ncell : 1) * sizeof *owner);
+    int32_t *parent = malloc((n_pores ? n_pores : 1) * sizeof *parent);
+    long *centre = malloc((n_pores ? n_pores : 1) * sizeof *centre);
+    int32_t *stamp = malloc((ncell ? ncell : 1) * sizeof *stamp);
+    out->spot = calloc(n_pores ? n_pores : 1, sizeof *out->spot);
+    double *ring = NULL;
+    parcel_list pl = {0};
+    if (!owner || !parent || !centre || !stamp || !out->spot) {
+        st = hs_fail(err, HS_ERUN, "subgrid: out of memory for %zu cells, %zu pores", ncell,
+                     n_pores);
+        goto done;
+    }
+    for (size_t k = 0; k < ncell; ++k)
+        owner[k] = stamp[k] = -1;
+
+    /* 1. the unresolved pores the shock has passed, where they lie, their
+     * neighbourhoods, merged */
+    for (size_t p = 0; p < n_pores; ++p) {
+        parent[p] = (int32_t)p;
+        centre[p] = -1;
+        const double d = 2.0 * pores[p].r;
+        if (d >= resolve * dx)
+            continue;
+        ++out->stats.unresolved;
+        long i = (long)floor(pores[p].x / dx);
+        i = i < 0 ? 0 : i >= nx ? nx - 1 : i;
+        const long j = (long)floor(current_height(s, void0, rho0, i, pores[p].y) / dx);
+        long best = -1;
+        for (long jj = j - 1; jj <= j + 1; ++jj) {
+            if (jj < 0 || jj >= ny)
+                continue;
+            const size_t k = (size_t)(jj * nx + i);
+            if (hs_cell_counts(s, k) && (best < 0 || s->temperature[k] > s->temperature[best]))
+                best = (long)k;
+        }
+        if (best < 0)
+            continue; /* not shocked (or no material there) */
+        ++out->stats.shocked;
+        centre[p] = best;
+        /* the pore's unit cell at the table's porosity (where the table
+         * measured its hot spot), at least the 3 x 3 cells the solver
+         * shares a closing cell's heat over */
+        const double unit = d * sqrt(M_PI / (4.0 * t->porosity));
+        const long w = lround(fmax(1.0, 0.5 * unit / dx)), ci = best % nx, cj = best / nx;
+        for (long jj = cj - w; jj <= cj + w; ++jj)
+            for (long ii = ci - w; ii <= ci + w; ++ii) {
+                long iw = ii;
+                if (s->periodic_x)
+                    iw = (ii % nx + nx) % nx;
+                if (jj < 0 || jj >= ny || iw < 0 || iw >= nx)
+                    continue;
+                const size_t k = (size_t)(jj * nx + iw);
+                if (owner[k] < 0)
+                    owner[k] = (int32_t)p;
+                else {
+                    const long a = find(parent, (long)p), b = find(parent, owner[k]);
+                    if (a != b)
+                        parent[a > b ? a : b] = (int32_t)(a < b ? a : b);
+                }
+            }
+    }
+
+    /* 2. each group: its cells (those owned by a member), its ring, its
+     * parcels. Cells are gathered per group by a counting sort on the root. */
+    size_t n_owned = 0;
+    for (size_t k = 0; k < ncell; ++k)
+        n_owned += owner[k] >= 0;
+    size_t *start = calloc(n_pores + 1, sizeof *start);
+    size_t *cells = malloc((n_owned ? n_owned : 1) * sizeof *cells);
+    ring = malloc(3 * (8 * n_owned + 1) * sizeof *ring);
+    double *T_new = malloc((ncell ? ncell : 1) * sizeof *T_new);
+    double *keep = malloc((ncell ? ncell : 1) * sizeof *keep);
+    if (!start || !cells || !ring || !T_new || !keep) {
+        free(start), free(cells), free(T_new), free(keep);
+        st = hs_fail(err, HS_ERUN, "subgrid: out of memory for %zu neighbourhood cells", n_owned);
+        goto done;
+    }
+    for (size_t k = 0; k < ncell; ++k) {
+        T_new[k] = s->temperature[k];
+        keep[k] = 1.0;
+        if (owner[k] >= 0)
+            ++start[find(parent, owner[k]) + 1];
+    }
+    for (size_t p = 0; p < n_pores; ++p)
+        start[p + 1] += start[p];
+    {
+        size_t *fill = malloc((n_pores ? n_pores : 1) * sizeof *fill);
+        if (!fill) {
+            free(start), free(cells), free(T_new), free(keep);
+            st = hs_fail(err, HS_ERUN, "subgrid: out of memory");
+            goto done;
+        }
+        memcpy(fill, start, n_pores * sizeof *fill);
+        for (size_t k = 0; k < ncell; ++k)
+            if (owner[k] >= 0)
+                cells[fill[find(parent, owner[k])]++] = k;
+        free(fill);
+    }
+    for (size_t g = 0; g < n_pores && st == HS_OK; ++g) {
+        if (start[g + 1] == start[g])
+            continue;
+        ++out->stats.groups;
+        double A = 0.0, M = 0.0, S = 0.0, HP = 0.0, HV = 0.0;
+        size_t nr = 0;
+        double *rT = ring, *rp = ring + 8 * n_owned + 1, *ra = rp + 8 * n_owned + 1;
+        for (size_t c = start[g]; c < start[g + 1]; ++c) {
+            const size_t k = cells[c];
+            if (hs_cell_counts(s, k)) {
+                const double a = (1.0 - s->void_fraction[k]) * dx2, m = s->density[k] * dx2;
+                A += a;
+                M += m;
+                S += m * s->temperature[k];
+                HP += s->heat_plastic ? m * s->heat_plastic[k] : 0.0;
+                HV += s->heat_viscous ? m * s->heat_viscous[k] : 0.0;
+            }
+            const long ci = (long)(k % s->nx), cj = (long)(k / s->nx);
+            for (long jj = cj - 1; jj <= cj + 1; ++jj)
+                for (long ii = ci - 1; ii <= ci + 1; ++ii) {
+                    const long iw = s->periodic_x ? (ii % nx + nx) % nx : ii;
+                    if (jj < 0 || jj >= ny || iw < 0 || iw >= nx)
+                        continue;
+                    const size_t q = (size_t)(jj * nx + iw);
+                    if (owner[q] >= 0 || stamp[q] == (int32_t)g || !hs_cell_counts(s, q))
+                        continue;
+                    stamp[q] = (int32_t)g;
+                    rT[nr] = s->temperature[q];
+                    rp[nr] = pressure[q];
+                    ra[nr++] = (1.0 - s->void_fraction[q]) * dx2;
+                }
+        }
+        if (nr == 0 || !(A > 0.0) || !(M > 0.0)) {
+            ++out->stats.empty;
+            continue;
+        }
+        double p_sum = 0.0, a_sum = 0.0;
+        for (size_t r = 0; r < nr; ++r)
+            p_sum += ra[r] * rp[r], a_sum += ra[r];
+        const double p_local = p_sum / a_sum;
+        gsl_sort(rT, 1, nr);
+        const double T_bulk = gsl_stats_median_from_sorted_data(rT, 1, nr);
+        const double rho = M / A, excess = S - M * T_bulk;
+        double P = 0.0; /* sum m (T - T_bulk)^+: the excess of the cells above the bulk */
+        for (size_t c = start[g]; c < start[g + 1]; ++c)
+            if (hs_cell_counts(s, cells[c]))
+                P += s->density[cells[c]] * dx2 * fmax(s->temperature[cells[c]] - T_bulk, 0.0);
+        /* the members' hot spots, unscaled */
+        const size_t first_parcel = pl.n, first_spot = out->n_spots;
+        double want = 0.0, area = 0.0;
+        for (size_t p = 0; p < n_pores && st == HS_OK; ++p) {
+            if (centre[p] < 0 || (size_t)find(parent, (long)p) != g)
+                continue;
+            double ratio, dT[HS_SUBGRID_SLICES];
+            bool clamped;
+            const double d = 2.0 * pores[p].r, a_pore = 0.25 * M_PI * d * d;
+            if ((st = hs_subgrid_lookup(t, model, d, p_local, &ratio, dT, &clamped, err)))
+                break;
+            out->stats.clamped += clamped;
+            hs_subgrid_spot *sp = &out->spot[out->n_spots++];
+            *sp = (hs_subgrid_spot){((double)(centre[p] % nx) + 0.5) * dx,
+                                    ((double)(centre[p] / nx) + 0.5) * dx,
+                                    d, p_local, T_bulk, 1.0, 0, 0};
+            const double a_q = fmax(ratio, 0.0) * a_pore / HS_SUBGRID_SLICES;
+            for (int q = 0; q < HS_SUBGRID_SLICES && a_q > 0.0; ++q) {
+                if (push(&pl, (parcel){a_q, rho * a_q, T_bulk + dT[q], HP / M, HV / M,
+                                       out->n_spots - 1})) {
+                    st = hs_fail(err, HS_ERUN, "subgrid: out of memory for parcels");
+                    break;
+                }
+                want += rho * a_q * dT[q];
+                area += a_q;
+            }
+        }
+        if (st != HS_OK)
+            break;
+        out->stats.heat_solver += excess;
+        out->stats.heat_table += want;
+        /* the cells' excess above the bulk can give up at most all of P:
+         * beta <= 1 below needs scale (want + f1 (P - excess)) <= P */
+        const double f1 = rho * area / M;
+        double scale = 1.0;
+        if (want + f1 * (P - excess) > P)
+            scale = P > 0.0 ? P / (want + f1 * (P - excess)) : 0.0;
+        if (scale * area > HS_SUBGRID_AREA_MAX * A)
+            scale = HS_SUBGRID_AREA_MAX * A / area;
+        /* a parcel under 1e-5 of a cell would fall below HS_MATERIAL_MIN
+         * when split: no hot spot at all then */
+        if (pl.n > first_parcel && scale * pl.p[first_parcel].area < 1e-5 * dx2)
+            scale = 0.0;
+        if (scale < 1.0)
+            ++out->stats.scaled;
+        double m_hot = 0.0, mT_hot = 0.0;
+        for (size_t q = first_parcel; q < pl.n; ++q) {
+            pl.p[q].area *= scale;
+            pl.p[q].mass *= scale;
+            m_hot += pl.p[q].mass;
+            mT_hot += pl.p[q].mass * pl.p[q].T;
+        }
+        for (size_t sp = first_spot; sp < out->n_spots; ++sp)
+            out->spot[sp].scale = scale;
+        if (scale == 0.0) {
+            pl.n = first_parcel; /* no parcels: the group stays as the solver left it */
+            continue;
+        }
+        out->stats.heat_placed += mT_hot - m_hot * T_bulk;
+        /* the cells keep 1 - f of their material; their excess above the
+         * bulk shrinks by beta so that sum m T stays S:
+         * (1 - f)(S - beta P) + mT_hot = S */
+        const double f = m_hot / M;
+        const double beta = P > 0.0 ? (mT_hot - f * S) / ((1.0 - f) * P) : 0.0;
+        for (size_t c = start[g]; c < start[g + 1]; ++c)
+            if (hs_cell_counts(s, cells[c])) {
+                const double T = s->temperature[cells[c]];
+                T_new[cells[c]] = T - beta * fmax(T - T_bulk, 0.0);
+                keep[cells[c]] = 1.0 - f;
+            }
+    }
+
+    /* 3. the arrays: the grid's cells (the groups' at their rest share and
+     * temperature), then the parcels, split into pieces of at most a cell */
+    size_t n_extra = 0;
+    for (size_t q = 0; q < pl.n; ++q)
+        n_extra += (size_t)ceil(pl.p[q].area / dx2);
+    const size_t n = ncell + n_extra;
+    if (st == HS_OK && !(out->buffer = malloc(6 * (n ? n : 1) * sizeof *out->buffer)))
+        st = hs_fail(err, HS_ERUN, "subgrid: out of memory for %zu parcels", n_extra);
+    if (st == HS_OK) {
+        double *T = out->buffer, *vf = T + n, *rho = vf + n, *sh = rho + n, *hp = sh + n,
+               *hv = hp + n;
+        for (size_t k = 0; k < ncell; ++k) {
+            T[k] = T_new[k];
+            vf[k] = keep[k] < 1.0 ? 1.0 - (1.0 - s->void_fraction[k]) * keep[k]
+                                  : s->void_fraction[k];
+            rho[k] = s->density[k] * keep[k];
+            sh[k] = s->shocked[k];
+            hp[k] = s->heat_plastic ? s->heat_plastic[k] : 0.0;
+            hv[k] = s->heat_viscous ? s->heat_viscous[k] : 0.0;
+        }
+        size_t e = ncell;
+        for (size_t q = 0; q < pl.n; ++q) {
+            const size_t pieces = (size_t)ceil(pl.p[q].area / dx2);
+            hs_subgrid_spot *sp = &out->spot[pl.p[q].spot];
+            if (sp->n == 0)
+                sp->first = e - ncell;
+            sp->n += pieces;
+            for (size_t c = 0; c < pieces; ++c, ++e) {
+                const double a = pl.p[q].area / (double)pieces;
+                T[e] = pl.p[q].T;
+                vf[e] = 1.0 - a / dx2;
+                rho[e] = pl.p[q].mass / (double)pieces / dx2;
+                sh[e] = 1.0;
+                hp[e] = pl.p[q].hp;
+                hv[e] = pl.p[q].hv;
+            }
+        }
+        out->view = *s;
+        out->view.temperature = T;
+        out->view.void_fraction = vf;
+        out->view.density = rho;
+        out->view.shocked = sh;
+        out->view.heat_plastic = s->heat_plastic ? hp : NULL;
+        out->view.heat_viscous = s->heat_viscous ? hv : NULL;
+        out->view.n_extra = n_extra;
+    }
+    free(start), free(cells), free(T_new), free(keep);
+done:
+    free(owner);
+    free(parent);
+    free(centre);
+    free(stamp);
+    free(ring);
+    free(pl.p);
+    if (st != HS_OK)
+        hs_subgrid_applied_free(out);
+    return st;
+}
