@@ -207,6 +207,33 @@ done
 for needle in "stage 1/4 microstructure" "stage 2/4 hydro" "stage 3/4 sgl" "potency ratio SGL/Hydro" "bulk T (K)" "wall time:"; do
   grep -qF "$needle" slab.out && ok || bad "slab summary has '$needle'"
 done
+# the sub-grid model is on by default (the shipped table fits the HNS slab)
+for needle in "sub-grid table  $src/distributions/subgrid/hns-slab.h5 (shipped" "sub-grid pores (shocked)" "hot area resolved/sub-grid"; do
+  grep -qF "$needle" slab.out && ok || bad "slab summary has '$needle'"
+done
+python3 -c "
+import json, csv
+m = json.load(open('small_slab/SGL/metrics.json'))
+g = m['subgrid']
+assert g['shocked_pores'] > 0 and g['unresolved_pores'] >= g['shocked_pores'], g
+assert g['heat_placed_J_per_m'] <= g['heat_table_J_per_m'] * (1 + 1e-12), g
+rows = list(csv.DictReader(open('small_slab/SGL/hotspots.csv')))
+assert any(r['subgrid'] == '1' for r in rows) and any(r['subgrid'] == '0' for r in rows)
+h = list(csv.DictReader(open('small_slab/SGL/histogram.csv')))
+assert abs(sum(float(r['area_subgrid_m2']) for r in h) - g['subgrid']['shocked_area_m2']) <= 1e-9 * g['subgrid']['shocked_area_m2']
+" && ok || bad "slab: sub-grid parts in metrics.json, flagged rows in hotspots.csv, shares in histogram.csv"
+"$exe" reduce small_slab/sgl.h5 -o red_off > red_off.out && ok || bad "reduce without the table ran"
+python3 -c "
+import json; assert 'subgrid' not in json.load(open('red_off/metrics.json'))" && ok || bad "reduce without --subgrid: no subgrid key"
+"$exe" study subgrid -o other.h5 --diameters 1 --d-min 40nm --d-max 40nm --up 600 --models hydro --cells 8 material.rho0=1800kg/m3 > sub.out && ok || bad "study subgrid ran: $(cat sub.out)"
+grep -q "^hydro   40.00       600" sub.out && ok || bad "study subgrid printed its entry"
+expect 2 "other.h5: the table's material is not the run's" -- "$exe" reduce small_slab/hydro.h5 --subgrid other.h5 -o out/sg1
+"$exe" study subgrid -o hydro_only.h5 --diameters 1 --d-min 40nm --d-max 40nm --up 600 --models hydro --cells 8 > /dev/null && ok || bad "study subgrid (hydro only) ran"
+expect 2 "hydro_only.h5: the table has no entries for strength sgl" -- "$exe" reduce small_slab/sgl.h5 --subgrid hydro_only.h5 -o out/sg2
+expect 2 "junk.h5: not an HDF5 file" -- "$exe" reduce small_slab/hydro.h5 --subgrid junk.h5 -o out/sg3
+expect 2 "porosity" -- "$exe" slab -o out/s3 --subgrid "$src/distributions/subgrid/hns-slab.h5" slab.width=1.2um slab.height=1.6um pores.porosity=0.04
+expect 2 "--cells 2: accepted 4..200" -- "$exe" study subgrid -o out/t.h5 --cells 2
+expect 2 "--models hydro,none" -- "$exe" study subgrid -o out/t.h5 --models hydro,none
 expect 2 "[run] end: slab runs until the shock reaches the free surface" -- "$exe" slab -o out/s1 run.end=1ns
 expect 2 "--micro small_slab/micro.h5: its mesh" -- "$exe" slab -o out/s2 --micro small_slab/micro.h5 slab.width=1.2um slab.height=1.6um mesh.cell=10nm
 [ -z "$(ls out)" ] && ok || bad "refused slabs wrote nothing: $(ls out)"

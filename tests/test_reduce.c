@@ -324,7 +324,7 @@ static void test_synthetic(bool periodic)
         char header[256] = "";
         CHECK(count_lines("reduce_hotspots.csv", header, sizeof header) == 4, "hotspots lines");
         CHECK(strcmp(header, "id,area_m2,cells,mean_T_K,peak_T_K,potency_K_m2,centroid_x_m,"
-                             "centroid_y_m,diameter_m") == 0,
+                             "centroid_y_m,diameter_m,subgrid") == 0,
               "header '%s'", header);
     }
     hs_hotspots_free(&spots);

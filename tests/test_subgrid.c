@@ -6,7 +6,7 @@
  * at its nodes and interpolates linearly in ln d and in p between them,
  * flagging what lies outside; a table of another material or without the
  * run's model is refused by name; a table built twice writes the same
- * bytes. */
+ * bytes, and the shipped table's entries are what the code makes. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -107,6 +107,13 @@ static void test_provenance(void)
     CHECK(hs_subgrid_table_matches(&t, "t.h5", echo, HS_STRENGTH_SGL, &err) == HS_EINPUT &&
               strstr(err.msg, "sgl"),
           "a model the table lacks: %s", err.msg);
+    CHECK_OK(hs_config_override(&cfg, "pores.porosity=0.04", &err), err);
+    char *porous = hs_config_echo(&cfg);
+    CHECK(hs_subgrid_table_matches(&t, "t.h5", porous, HS_STRENGTH_HYDRO, &err) == HS_EINPUT &&
+              strstr(err.msg, "porosity"),
+          "another porosity: %s", err.msg);
+    free(porous);
+    CHECK_OK(hs_config_override(&cfg, "pores.porosity=0.05", &err), err);
     CHECK_OK(hs_config_override(&cfg, "material.rho0=1800 kg/m3", &err), err);
     char *other = hs_config_echo(&cfg);
     err = (hs_error){HS_OK, ""};
@@ -297,6 +304,40 @@ static void test_table_bitwise(void)
     free(echo);
 }
 
+/* The shipped table (HS_SUBGRID_SHIPPED) is what `hotspot study subgrid`
+ * makes now: two of its entries rebuilt from examples/hns-slab.ini are the
+ * same bits (a solver change that moves them needs the table rebuilt with
+ * the command in distributions/subgrid/README.md). */
+static void test_shipped(void)
+{
+    hs_error err = {HS_OK, ""};
+    char path[HS_PATH_MAX];
+    snprintf(path, sizeof path, "%s/%s", HOTSPOT_DATADIR, HS_SUBGRID_SHIPPED);
+    hs_subgrid_table t;
+    hs_status st = hs_subgrid_table_read(path, &t, &err);
+    CHECK_OK(st, err);
+    if (st != HS_OK)
+        return;
+    hs_config cfg;
+    CHECK_OK(hs_config_init(&cfg, &err), err);
+    CHECK_OK(hs_config_load(&cfg, HOTSPOT_DATADIR "/examples/hns-slab.ini", &err), err);
+    CHECK_OK(hs_config_validate(&cfg, &err), err);
+    for (size_t m = 0; m < t.n_models; ++m) {
+        const hs_subgrid_entry *want = hs_subgrid_at(&t, m, 0, t.n_up / 2);
+        hs_subgrid_entry got;
+        CHECK_OK(hs_subgrid_entry_run(&cfg, want->model, want->d, want->up, t.cells, &got, &err),
+                 err);
+        CHECK(memcmp(got.dT, want->dT, sizeof got.dT) == 0 && got.area_ratio == want->area_ratio &&
+                  got.pressure == want->pressure && got.bulk_T == want->bulk_T &&
+                  got.t_read == want->t_read && got.steps == want->steps,
+              "shipped entry (model %d, d %g nm, up %g m/s) is not what the code makes: ratio "
+              "%.17g vs %.17g, p %.17g vs %.17g, steps %ld vs %ld",
+              want->model, 1e9 * want->d, want->up, got.area_ratio, want->area_ratio, got.pressure,
+              want->pressure, got.steps, want->steps);
+    }
+    hs_subgrid_table_free(&t);
+}
+
 int main(void)
 {
     test_lookup();
@@ -304,5 +345,6 @@ int main(void)
     test_redistribution(1.0, false);
     test_redistribution(40.0, true);
     test_table_bitwise();
+    test_shipped();
     return check_report("subgrid");
 }

@@ -28,6 +28,9 @@
 #include "hotspot/microstructure.h"
 #include "hotspot/reduce.h"
 
+/* The shipped table for the HNS slab, relative to the data folder. */
+#define HS_SUBGRID_SHIPPED "distributions/subgrid/hns-slab.h5"
+
 enum { HS_SUBGRID_SLICES = 64, HS_SUBGRID_MAX_D = 16, HS_SUBGRID_MAX_UP = 8 };
 #define HS_SUBGRID_CELLS_DEFAULT 20.0 /* cells across a table pore */
 #define HS_SUBGRID_DT_MIN 20.0        /* K above the local bulk: part of the hot spot */
@@ -80,8 +83,8 @@ hs_subgrid_entry *hs_subgrid_at(const hs_subgrid_table *t, size_t model, size_t 
  * lines only, into out. */
 void hs_subgrid_material_text(const char *config_text, char *out, size_t size);
 
-/* Refuse a table whose material or models differ from a run's (its
- * resolved configuration text): HS_EINPUT with what differs. */
+/* Refuse a table whose material, porosity or models differ from a run's
+ * (its resolved configuration text): HS_EINPUT with what differs. */
 hs_status hs_subgrid_table_matches(const hs_subgrid_table *t, const char *table_path,
                                    const char *config_text, int model, hs_error *err);
 

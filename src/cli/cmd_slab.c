@@ -1,4 +1,5 @@
-/* hotspot slab [CONFIG.ini] [-o DIR] [--micro micro.h5] [section.key=value ...]:
+/* hotspot slab [CONFIG.ini] [-o DIR] [--micro micro.h5] [--subgrid TABLE.h5|off]
+ * [section.key=value ...]:
  * the main job (issue 5). Pack the slab (or reuse a microstructure), run
  * strength `hydro` and `sgl` on the same microstructure until the shock
  * reaches the free surface, reduce both at that snapshot, compare them and
@@ -21,17 +22,105 @@
 #include "cli.h"
 #include "hotspot/clock.h"
 #include "hotspot/io/micro_io.h"
+#include "hotspot/io/outputs.h"
 #include "hotspot/run.h"
+#include "hotspot/subgrid.h"
 
 static void usage(FILE *out)
 {
     fprintf(out,
-            "usage: hotspot slab [CONFIG.ini] [-o DIR] [--micro micro.h5] [section.key=value ...]\n"
+            "usage: hotspot slab [CONFIG.ini] [-o DIR] [--micro micro.h5] [--subgrid TABLE.h5|off]\n"
+            "                    [section.key=value ...]\n"
             "  The main job: pack the slab (or reuse --micro), run strength hydro and sgl on\n"
             "  the same microstructure until the shock reaches the free surface, reduce both\n"
             "  and compare them. Default CONFIG: examples/hns-slab.ini; DIR: slab-out.\n"
             "  Writes DIR/micro.*, DIR/hydro.h5, DIR/sgl.h5 (+ .xdmf), DIR/Hydro/ and DIR/SGL/\n"
-            "  (histogram.csv, metrics.json, hotspots.csv), DIR/compare.json and figures.\n");
+            "  (histogram.csv, metrics.json, hotspots.csv), DIR/compare.json and figures.\n"
+            "  Unresolved pores get sub-grid hot spots from the shipped HNS table\n"
+            "  (" HS_SUBGRID_SHIPPED ") when it fits the configuration, else from\n"
+            "  DIR/subgrid.h5, built (about a minute) when missing; --subgrid off: none.\n");
+}
+
+/* Does table t serve cfg's runs: its material, porosity and both models,
+ * and diameters from the distribution's smallest to the largest unresolved? */
+static bool table_serves(const hs_subgrid_table *t, const char *path, const hs_config *cfg,
+                         const char *echo)
+{
+    hs_error why = {HS_OK, ""};
+    if (hs_subgrid_table_matches(t, path, echo, HS_STRENGTH_HYDRO, &why) != HS_OK ||
+        hs_subgrid_table_matches(t, path, echo, HS_STRENGTH_SGL, &why) != HS_OK)
+        return false;
+    double d[2]; /* the range's ends */
+    if (hs_cli_subgrid_grid(cfg, 2, NAN, NAN, d, &why) != HS_OK)
+        return false;
+    return t->d[0] <= d[0] * (1.0 + 1e-9) && t->d[t->n_d - 1] >= d[1] * (1.0 - 1e-9);
+}
+
+/* The sub-grid table for cfg: the one named, else the shipped HNS table,
+ * else DIR/subgrid.h5 from an earlier run, else one built now (and kept
+ * there). *source says which. */
+static hs_status slab_table(const hs_config *cfg, const char *named, const char *dir,
+                            bool progress, hs_subgrid_table *t, char *path, size_t size,
+                            const char **source, hs_error *err)
+{
+    char *echo = hs_config_echo(cfg);
+    if (!echo)
+        return hs_fail(err, HS_ERUN, "out of memory");
+    hs_status st = HS_OK;
+    if (named) {
+        snprintf(path, size, "%s", named);
+        *source = "given";
+        st = hs_subgrid_table_read(named, t, err);
+        if (st == HS_OK && (st = hs_subgrid_table_matches(t, named, echo, HS_STRENGTH_HYDRO, err)) ==
+                               HS_OK)
+            st = hs_subgrid_table_matches(t, named, echo, HS_STRENGTH_SGL, err);
+        free(echo);
+        return st;
+    }
+    const char *candidates[2][2] = {{HS_SUBGRID_SHIPPED, "shipped"}, {NULL, "cached"}};
+    char cached[HS_PATH_MAX];
+    snprintf(cached, sizeof cached, "%s/subgrid.h5", dir);
+    candidates[1][0] = cached;
+    char shipped[HS_PATH_MAX];
+    snprintf(shipped, sizeof shipped, "%s/%s", hs_data_dir(), HS_SUBGRID_SHIPPED);
+    candidates[0][0] = shipped;
+    for (int c = 0; c < 2; ++c) {
+        hs_error why = {HS_OK, ""};
+        if (hs_subgrid_table_read(candidates[c][0], t, &why) != HS_OK)
+            continue;
+        if (table_serves(t, candidates[c][0], cfg, echo)) {
+            snprintf(path, size, "%s", candidates[c][0]);
+            *source = candidates[c][1];
+            free(echo);
+            return HS_OK;
+        }
+        hs_subgrid_table_free(t);
+    }
+    /* build one: the study's default grid for this configuration */
+    double d[HS_SUBGRID_MAX_D];
+    const double up[3] = {400.0, 600.0, 800.0};
+    const int models[2] = {HS_STRENGTH_HYDRO, HS_STRENGTH_SGL};
+    st = hs_cli_subgrid_grid(cfg, 6, NAN, NAN, d, err);
+    if (st == HS_OK && mkdir(dir, 0777) != 0 && errno != EEXIST)
+        st = hs_fail(err, HS_ERUN, "%s: cannot create folder: %s", dir, strerror(errno));
+    if (st == HS_OK)
+        st = hs_subgrid_table_build(cfg, d, 6, up, 3, models, 2, HS_SUBGRID_CELLS_DEFAULT,
+                                    progress, t, err);
+    if (st == HS_OK) {
+        hs_outputs o;
+        hs_outputs_init(&o);
+        st = hs_subgrid_table_write(hs_outputs_add(&o, cached), t, echo, err);
+        if (st == HS_OK)
+            st = hs_outputs_commit(&o, err);
+        else
+            hs_outputs_abort(&o);
+        if (st != HS_OK)
+            hs_subgrid_table_free(t);
+    }
+    snprintf(path, size, "%s", cached);
+    *source = "built";
+    free(echo);
+    return st;
 }
 
 static double band_area(const hs_reduced_run *r, size_t k)
@@ -42,7 +131,8 @@ static double band_area(const hs_reduced_run *r, size_t k)
 int hs_cmd_slab(int argc, char **argv)
 {
     hs_error err = {HS_OK, ""};
-    const char *micro_path = NULL;
+    const char *micro_path = NULL, *subgrid = NULL;
+    bool subgrid_off = false;
     char **rest = calloc((size_t)argc + 1, sizeof *rest);
     int n_rest = 0;
     if (!rest)
@@ -50,6 +140,10 @@ int hs_cmd_slab(int argc, char **argv)
     for (int k = 0; k < argc; ++k) {
         if (strcmp(argv[k], "--micro") == 0 && k + 1 < argc)
             micro_path = argv[++k];
+        else if (strcmp(argv[k], "--subgrid") == 0 && k + 1 < argc) {
+            subgrid = argv[++k];
+            subgrid_off = strcmp(subgrid, "off") == 0;
+        }
         else
             rest[n_rest++] = argv[k];
     }
@@ -73,10 +167,24 @@ int hs_cmd_slab(int argc, char **argv)
 #endif
     const bool progress = isatty(STDERR_FILENO);
     const double t0 = hs_now();
+    hs_status st;
+
+    /* 0. the sub-grid table (before anything is written: a bad one is bad input) */
+    hs_subgrid_table table = {0};
+    char table_path[HS_PATH_MAX] = "";
+    const char *table_source = "off";
+    double t_table = 0.0;
+    if (!subgrid_off) {
+        const double t1 = hs_now();
+        st = slab_table(&cfg, subgrid, dir, progress, &table, table_path, sizeof table_path,
+                        &table_source, &err);
+        if (st != HS_OK)
+            return hs_cli_fail("slab", &err);
+        t_table = hs_now() - t1;
+    }
 
     /* 1. the microstructure */
     hs_micro m;
-    hs_status st;
     if (micro_path)
         st = hs_micro_read_h5(micro_path, &m, &err);
     else
@@ -108,6 +216,14 @@ int hs_cmd_slab(int argc, char **argv)
     printf("stage 1/4 microstructure: %s (%.2f s)\n", micro_path ? micro_path : "micro.h5",
            t_micro);
     hs_cli_print_micro(&m, &cfg);
+    fflush(stdout);
+
+    if (!subgrid_off)
+        printf("  sub-grid table  %s (%s, %zu diameters %.4g..%.4g nm x %zu velocities, %.1f s)\n",
+               table_path, table_source, table.n_d, 1e9 * table.d[0], 1e9 * table.d[table.n_d - 1],
+               table.n_up, t_table);
+    else
+        printf("  sub-grid table  off\n");
     fflush(stdout);
 
     /* 2. Hydro and SGL on the same microstructure */
@@ -148,11 +264,17 @@ int hs_cmd_slab(int argc, char **argv)
     const double t_reduce = hs_now();
     hs_reduce_options ro;
     hs_reduce_options_default(&ro);
+    if (!subgrid_off) {
+        ro.subgrid = &table;
+        ro.subgrid_path = table_path;
+    }
     hs_comparison c;
     hs_reduced_run ra, rb;
     st = hs_cli_compare(files[0], labels[0], files[1], labels[1], -1, &ro, dir, &c, &ra, &rb, &err);
-    if (st != HS_OK)
+    if (st != HS_OK) {
+        hs_subgrid_table_free(&table);
         return hs_cli_fail("slab", &err);
+    }
     printf("stage 4/4 reduce and compare: %s/Hydro, %s/SGL, %s/compare.json, figures (%.2f s)\n",
            dir, dir, dir, hs_now() - t_reduce);
     printf("\nsummary (shocked HNS at the shock's arrival at the free surface; bins %.1f K, hot "
@@ -195,6 +317,27 @@ int hs_cmd_slab(int argc, char **argv)
     printf("  %-28s %14.3f %14.3f\n", "plastic share of hot heat", ra.metrics.plastic_fraction,
            rb.metrics.plastic_fraction);
     printf("  %-28s %14zu %14zu\n", "hot spots", ra.spots.n, rb.spots.n);
+    if (ra.subgrid && rb.subgrid) {
+        const hs_reduced_run *r[2] = {&ra, &rb};
+        char v[6][2][48];
+        for (int k = 0; k < 2; ++k) {
+            const hs_subgrid_stats *x = &r[k]->sub.stats;
+            snprintf(v[0][k], sizeof v[0][k], "%.4g / %.4g", 1e12 * r[k]->part_resolved.hot_area,
+                     1e12 * r[k]->part_subgrid.hot_area);
+            snprintf(v[1][k], sizeof v[1][k], "%.5g / %.5g", 1e12 * r[k]->part_resolved.potency,
+                     1e12 * r[k]->part_subgrid.potency);
+            snprintf(v[2][k], sizeof v[2][k], "%zu / %zu", r[k]->spots_resolved,
+                     r[k]->spots_subgrid);
+            snprintf(v[3][k], sizeof v[3][k], "%zu of %zu", x->shocked, x->unresolved);
+            snprintf(v[4][k], sizeof v[4][k], "%zu of %zu", x->scaled, x->groups);
+            snprintf(v[5][k], sizeof v[5][k], "%zu", x->clamped);
+        }
+        static const char *const name[6] = {
+            "hot area resolved/sub-grid", "potency resolved/sub-grid", "hot spots resolved/sub-grid",
+            "sub-grid pores (shocked)", "neighbourhoods scaled down", "pores outside the table"};
+        for (int q = 0; q < 6; ++q)
+            printf("  %-28s %14s %14s\n", name[q], v[q][0], v[q][1]);
+    }
     printf("  potency ratio SGL/Hydro %.4f, excess %.4f, 1-Wasserstein distance %.2f K\n",
            c.potency_ratio, c.excess_potency_ratio, c.wasserstein);
     printf("  wall time: microstructure %.1f s, hydro %.1f s, sgl %.1f s, reduce+compare %.1f s, "
@@ -202,5 +345,6 @@ int hs_cmd_slab(int argc, char **argv)
            t_micro, runs[0].wall_s, runs[1].wall_s, hs_now() - t_reduce, hs_now() - t0);
     hs_reduced_run_free(&ra);
     hs_reduced_run_free(&rb);
+    hs_subgrid_table_free(&table);
     return 0;
 }

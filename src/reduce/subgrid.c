@@ -58,6 +58,14 @@ static int material_line(void *user, const char *section, const char *name, cons
     return 1;
 }
 
+static int porosity_line(void *user, const char *section, const char *name, const char *value)
+{
+    material_lines *m = user;
+    if (strcmp(section, "pores") == 0 && strcmp(name, "porosity") == 0)
+        snprintf(m->out, m->size, "%s", value);
+    return 1;
+}
+
 void hs_subgrid_material_text(const char *config_text, char *out, size_t size)
 {
     material_lines m = {out, size, 0};
@@ -94,6 +102,16 @@ hs_status hs_subgrid_table_matches(const hs_subgrid_table *t, const char *table_
                        "'%s'); build one with hotspot study subgrid on the run's configuration",
                        table_path, line[0] ? line : "fewer keys");
     }
+    char porosity[64] = "";
+    material_lines l = {porosity, sizeof porosity, 0};
+    ini_parse_string(config_text ? config_text : "", porosity_line, &l);
+    const double phi = strtod(porosity, NULL);
+    if (!(fabs(phi / t->porosity - 1.0) <= 1e-6))
+        return hs_fail(err, HS_EINPUT,
+                       "%s: the table's porosity %.6g is not the run's ([pores] porosity = %.6g): "
+                       "its pores' unit cells differ; build one with hotspot study subgrid on the "
+                       "run's configuration",
+                       table_path, t->porosity, phi);
     if (model_index(t, model) < 0)
         return hs_fail(err, HS_EINPUT, "%s: the table has no entries for strength %s", table_path,
                        model == HS_STRENGTH_SGL     ? "sgl"
