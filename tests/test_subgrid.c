@@ -1,7 +1,8 @@
 /* Sub-grid hot spots (include/hotspot/subgrid.h): the redistribution keeps
  * each neighbourhood's sum m T, mass, material area and heat tallies
- * exactly, leaves cells at or under the local bulk alone, merges
- * overlapping neighbourhoods and scales down (and counts) a hot spot that
+ * exactly (also where two pores' unit cells overlap and share the cells
+ * between them), leaves cells at or under the local bulk alone, and scales
+ * down (and counts) a hot spot that
  * asks for more heat than there is; the table's lookup returns its entries
  * at its nodes and interpolates linearly in ln d and in p between them,
  * flagging what lies outside; a table of another material or without the
@@ -127,7 +128,7 @@ static void test_provenance(void)
 
 /* A 32 x 32 slab of 40 nm cells at 420 K (+-1 K of structure) with the
  * smeared heat of three unresolved pores: two close (their unit cells
- * overlap: one group), one apart. */
+ * overlap), one apart. */
 typedef struct {
     size_t nx, ny;
     double dx, *T, *vf, *rho, *sh, *hp, *hv, *p, *void0;
@@ -209,8 +210,8 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
     CHECK_REL(after.a, before.a, 1e-13);
     CHECK_REL(after.mhp, before.mhp, 1e-13);
     CHECK_REL(after.mhv, before.mhv, 1e-13);
-    CHECK(a.stats.unresolved == 3 && a.stats.shocked == 3 && a.stats.groups == 2,
-          "unresolved %zu, shocked %zu, groups %zu (expected 3, 3, 2)", a.stats.unresolved,
+    CHECK(a.stats.unresolved == 3 && a.stats.shocked == 3 && a.stats.groups == 3,
+          "unresolved %zu, shocked %zu, neighbourhoods %zu (expected 3, 3, 3)", a.stats.unresolved,
           a.stats.shocked, a.stats.groups);
     CHECK(a.view.n_extra > 0 && a.n_spots == 3, "%zu parcels, %zu spots", a.view.n_extra,
           a.n_spots);

@@ -13,6 +13,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <math.h>
 #include <stdint.h>
 
 #include <cjson/cJSON.h>
@@ -109,6 +110,12 @@ typedef struct {
 /* The threshold's sensitivity is reported at threshold -/+ this (K). */
 #define HS_THRESHOLD_DELTA 10.0
 
+/* Bands above the bulk (K over it): 50-200, 200-600, 600 and over, so a
+ * comparison does not rest on where the bulk lies (HNS's c0, s and cv are
+ * estimates). */
+enum { HS_EXCESS_BANDS = 3 };
+static const double HS_EXCESS_BAND_K[HS_EXCESS_BANDS + 1] = {50.0, 200.0, 600.0, INFINITY};
+
 /* Sums over hot cells (counted, T >= threshold) unless said otherwise. */
 typedef struct {
     double bulk_T;         /* K: mode of the area-weighted distribution (hs_bulk_temperature) */
@@ -121,6 +128,9 @@ typedef struct {
     double excess_potency;                /* sum a (T - bulk_T), K m^2 */
     size_t n_bands;
     hs_band band[HS_MAX_BANDS];                /* over all counted cells */
+    /* the bands with the bulk taken out: [bulk + HS_EXCESS_BAND_K[b], bulk +
+     * HS_EXCESS_BAND_K[b + 1]) K, the last open */
+    hs_band excess_band[HS_EXCESS_BANDS];
     double heat_plastic, heat_viscous;         /* sum m q, J per m of depth */
     double plastic_fraction, viscous_fraction; /* of their sum; NaN if it is 0 */
     double shocked_area, shocked_mass, mean_T; /* all counted cells; mean area weighted */

@@ -314,6 +314,17 @@ int hs_cmd_slab(int argc, char **argv)
         printf("  %-28s %14.5g %14.5g   (SGL - Hydro %+.4g)\n", name, 1e12 * band_area(&ra, k),
                1e12 * band_area(&rb, k), 1e12 * c.band_area_difference[k]);
     }
+    for (size_t k = 0; k < HS_EXCESS_BANDS; ++k) {
+        char name[64];
+        if (isinf(HS_EXCESS_BAND_K[k + 1]))
+            snprintf(name, sizeof name, "area >= bulk+%.0f K (um^2)", HS_EXCESS_BAND_K[k]);
+        else
+            snprintf(name, sizeof name, "area bulk+%.0f-%.0f K (um^2)", HS_EXCESS_BAND_K[k],
+                     HS_EXCESS_BAND_K[k + 1]);
+        const double a = ra.metrics.excess_band[k].area, b = rb.metrics.excess_band[k].area;
+        printf("  %-28s %14.5g %14.5g   (SGL - Hydro %+.4g)\n", name, 1e12 * a, 1e12 * b,
+               1e12 * (b - a));
+    }
     printf("  %-28s %14.3f %14.3f\n", "plastic share of hot heat", ra.metrics.plastic_fraction,
            rb.metrics.plastic_fraction);
     printf("  %-28s %14zu %14zu\n", "hot spots", ra.spots.n, rb.spots.n);

@@ -250,6 +250,9 @@ hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_
                                   err)))
         return st;
     m->threshold = m->bulk_T + o->threshold_offset;
+    for (size_t b = 0; b < HS_EXCESS_BANDS; ++b)
+        m->excess_band[b] = (hs_band){m->bulk_T + HS_EXCESS_BAND_K[b],
+                                      m->bulk_T + HS_EXCESS_BAND_K[b + 1], 0.0, 0.0};
     m->at_minus.threshold = m->threshold - HS_THRESHOLD_DELTA;
     m->at_plus.threshold = m->threshold + HS_THRESHOLD_DELTA;
 
@@ -269,6 +272,8 @@ void hs_metrics_part(hs_metrics *part, const hs_metrics *whole, const hs_snapsho
     part->mean_T = NAN;
     for (size_t b = 0; b < part->n_bands; ++b)
         part->band[b].area = part->band[b].potency = 0.0;
+    for (size_t b = 0; b < HS_EXCESS_BANDS; ++b)
+        part->excess_band[b].area = part->excess_band[b].potency = 0.0;
     sums(part, s, k0, k1 < hs_view_cells(s) ? k1 : hs_view_cells(s));
 }
 
@@ -289,6 +294,11 @@ static void sums(hs_metrics *m, const hs_snapshot_view *s, size_t k0, size_t k1)
             if (m->band[b].lo <= T && T < m->band[b].hi) {
                 m->band[b].area += a;
                 m->band[b].potency += a * T;
+            }
+        for (size_t b = 0; b < HS_EXCESS_BANDS; ++b)
+            if (m->excess_band[b].lo <= T && T < m->excess_band[b].hi) {
+                m->excess_band[b].area += a;
+                m->excess_band[b].potency += a * T;
             }
         if (T >= m->at_minus.threshold) {
             m->at_minus.hot_area += a;

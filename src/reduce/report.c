@@ -64,15 +64,18 @@ static bool add_item(cJSON *o, const char *key, cJSON *item)
     return false;
 }
 
-static cJSON *bands_json(const hs_metrics *m)
+static cJSON *bands_of(const hs_band *bands_in, size_t n, bool excess)
 {
     cJSON *bands = cJSON_CreateArray();
-    for (size_t b = 0; bands && b < m->n_bands; ++b) {
+    for (size_t b = 0; bands && b < n; ++b) {
         cJSON *band = cJSON_CreateObject();
-        const bool ok = band && add_number(band, "lo_K", m->band[b].lo) &&
-                        add_number(band, "hi_K", m->band[b].hi) &&
-                        add_number(band, "area_m2", m->band[b].area) &&
-                        add_number(band, "potency_K_m2", m->band[b].potency);
+        bool ok = band && add_number(band, "lo_K", bands_in[b].lo) &&
+                  add_number(band, "hi_K", bands_in[b].hi) &&
+                  add_number(band, "area_m2", bands_in[b].area) &&
+                  add_number(band, "potency_K_m2", bands_in[b].potency);
+        if (ok && excess)
+            ok = add_number(band, "over_bulk_lo_K", HS_EXCESS_BAND_K[b]) &&
+                 add_number(band, "over_bulk_hi_K", HS_EXCESS_BAND_K[b + 1]);
         if (!ok || !cJSON_AddItemToArray(bands, band)) {
             cJSON_Delete(band);
             cJSON_Delete(bands);
@@ -80,6 +83,16 @@ static cJSON *bands_json(const hs_metrics *m)
         }
     }
     return bands;
+}
+
+static cJSON *bands_json(const hs_metrics *m)
+{
+    return bands_of(m->band, m->n_bands, false);
+}
+
+static cJSON *excess_bands_json(const hs_metrics *m)
+{
+    return bands_of(m->excess_band, HS_EXCESS_BANDS, true);
 }
 
 static cJSON *hotspots_json(const hs_hotspots *h)
@@ -144,6 +157,7 @@ cJSON *hs_metrics_json(const hs_metrics *m, const hs_hotspots *spots, const hs_r
          add_number(root, "shocked_mass_kg", m->shocked_mass) &&
          add_number(root, "mean_temperature_K", m->mean_T) &&
          add_item(root, "bands", bands_json(m)) &&
+         add_item(root, "excess_bands", excess_bands_json(m)) &&
          add_number(heat, "plastic_J_per_m", m->heat_plastic) &&
          add_number(heat, "viscous_J_per_m", m->heat_viscous) &&
          add_number(heat, "plastic_fraction", m->plastic_fraction) &&
@@ -169,6 +183,7 @@ cJSON *hs_part_json(const hs_metrics *m, size_t n_spots)
                     add_number(o, "excess_potency_K_m2", m->excess_potency) &&
                     add_number(o, "shocked_area_m2", m->shocked_area) &&
                     add_item(o, "bands", bands_json(m)) &&
+                    add_item(o, "excess_bands", excess_bands_json(m)) &&
                     add_number(o, "hotspot_count", (double)n_spots);
     if (!ok) {
         cJSON_Delete(o);

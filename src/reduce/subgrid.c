@@ -11,11 +11,13 @@
  * around that centre in whole cells (half-width round(W / 2 dx), at least
  * 1: the 3 x 3 cells the solver shares a closing mixed cell's heat over):
  * the table's hot spot was measured over the same unit cell, so the
- * solver's heat is taken from where the resolved pore put its own.
- * Neighbourhoods that overlap merge into one group, which is redistributed
- * as one. The local bulk is the median temperature, the local pressure the
- * area-weighted mean pressure, of the counted cells bordering the group
- * (8-connected, in no group).
+ * solver's heat is taken from where the resolved pore put its own. Where
+ * unit cells overlap, a cell goes to the pore it is nearest to in units of
+ * each one's half-width (a Voronoi partition weighted by size), so close
+ * pores share the cells between them and every neighbourhood stays one
+ * pore's. The local bulk is the median temperature, the local pressure the
+ * area-weighted mean pressure, of the counted cells bordering the
+ * neighbourhood (8-connected, outside it).
  *
  * Redistribution of a group of counted cells with material area A, mass
  * M and S = sum m T: each pore's hot spot is area_ratio x its area, in
@@ -281,10 +283,11 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
     int32_t *parent = malloc((n_pores ? n_pores : 1) * sizeof *parent);
     long *centre = malloc((n_pores ? n_pores : 1) * sizeof *centre);
     int32_t *stamp = malloc((ncell ? ncell : 1) * sizeof *stamp);
+    double *nearness = malloc((ncell ? ncell : 1) * sizeof *nearness);
     out->spot = calloc(n_pores ? n_pores : 1, sizeof *out->spot);
     double *ring = NULL;
     parcel_list pl = {0};
-    if (!owner || !parent || !centre || !stamp || !out->spot) {
+    if (!owner || !parent || !centre || !stamp || !nearness || !out->spot) {
         st = hs_fail(err, HS_ERUN, "subgrid: out of memory for %zu cells, %zu pores", ncell,
                      n_pores);
         goto done;
@@ -293,7 +296,7 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
         owner[k] = stamp[k] = -1;
 
     /* 1. the unresolved pores the shock has passed, where they lie, their
-     * neighbourhoods, merged */
+     * neighbourhoods (each cell in one at most) */
     for (size_t p = 0; p < n_pores; ++p) {
         parent[p] = (int32_t)p;
         centre[p] = -1;
@@ -329,12 +332,13 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
                 if (jj < 0 || jj >= ny || iw < 0 || iw >= nx)
                     continue;
                 const size_t k = (size_t)(jj * nx + iw);
-                if (owner[k] < 0)
+                /* a cell in several unit cells goes to the pore it is
+                 * nearest to, in units of each one's half-width */
+                const double di = (double)(ii - ci), dj = (double)(jj - cj);
+                const double score = (di * di + dj * dj) / ((double)w * (double)w);
+                if (owner[k] < 0 || score < nearness[k]) {
                     owner[k] = (int32_t)p;
-                else {
-                    const long a = find(parent, (long)p), b = find(parent, owner[k]);
-                    if (a != b)
-                        parent[a > b ? a : b] = (int32_t)(a < b ? a : b);
+                    nearness[k] = score;
                 }
             }
     }
@@ -399,7 +403,8 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
                     if (jj < 0 || jj >= ny || iw < 0 || iw >= nx)
                         continue;
                     const size_t q = (size_t)(jj * nx + iw);
-                    if (owner[q] >= 0 || stamp[q] == (int32_t)g || !hs_cell_counts(s, q))
+                    if (owner[q] == (int32_t)g || stamp[q] == (int32_t)g ||
+                        !hs_cell_counts(s, q))
                         continue;
                     stamp[q] = (int32_t)g;
                     rT[nr] = s->temperature[q];
@@ -546,6 +551,7 @@ done:
     free(parent);
     free(centre);
     free(stamp);
+    free(nearness);
     free(ring);
     free(pl.p);
     if (st != HS_OK)

@@ -192,9 +192,6 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
         const double front = hs_shock_front(&s), top = hs_free_surface(&s);
         if (isnan(e->t_arrival) && front >= yc - 0.5 * d - up * s.t)
             e->t_arrival = s.t;
-        if (getenv("HS_DEBUG") && s.step % 20 == 0)
-            fprintf(stderr, "step %ld t %g front %g arr %g void %g all %g\n", s.step, s.t, front, e->t_arrival,
-                    void_rows(&s, j0, j1) / a0, void_rows(&s, 0, (long)m.ny - 4) / a0);
         if (!isnan(e->t_arrival) && isnan(e->t_close) && void_rows(&s, j0, j1) < 0.01 * a0) {
             e->t_close = s.t;
             e->closed = true;
