@@ -35,6 +35,7 @@ enum { HS_SUBGRID_SLICES = 64, HS_SUBGRID_MAX_D = 16, HS_SUBGRID_MAX_UP = 8 };
 #define HS_SUBGRID_CELLS_DEFAULT 20.0 /* cells across a table pore */
 #define HS_SUBGRID_DT_MIN 20.0        /* K above the local bulk: part of the hot spot */
 #define HS_SUBGRID_AREA_MAX 0.9       /* most of a neighbourhood's material a hot spot takes */
+#define HS_SUBGRID_READ_AFTER 3.0     /* collapse durations after closing: the hot spot is read */
 
 /* One resolved collapse. */
 typedef struct {
@@ -53,9 +54,8 @@ typedef struct {
 /* The resolved collapse of a pore of diameter d with strength model at
  * piston velocity up, cells across it, in the material of cfg; the box is
  * x-periodic, as wide as cfg's porosity needs for one pore. The hot spot is
- * read at t_close + (t_close - t_arrival) (twice the collapse's duration
- * after the shock's arrival), or at 10 D/Us after the arrival if the pore
- * does not close. */
+ * read at t_close + HS_SUBGRID_READ_AFTER (t_close - t_arrival), or at
+ * 10 D/Us after the arrival if the pore does not close. */
 hs_status hs_subgrid_entry_run(const hs_config *cfg, int model, double d, double up, double cells,
                                hs_subgrid_entry *e, hs_error *err);
 

@@ -5,15 +5,18 @@
  * width above the piston wall (so the piston's start-up heating stays out
  * of the pore's unit cell), in an x-periodic column as wide as the slab's
  * porosity phi needs for one pore (W = d sqrt(pi / (4 phi))), tall enough
- * for the shock to run 40 d past the pore before it reaches the free
+ * for the shock to run 60 d past the pore before it reaches the free
  * surface. After the shock the material is at rest, its rows compressed by
  * 1 - up/Us (the Hugoniot of the lead-in's solid material): the pore's unit
  * cell is the band of rows that was W tall around it.
  *
- * The hot spot is read at t_close + (t_close - t_arrival): the jet's
- * impact and the strength model's work near the pore have settled by then
- * (its waves have run about a diameter away), and in the slab, where there is
- * no heat conduction, what a pore leaves changes little after that. In
+ * The hot spot is read HS_SUBGRID_READ_AFTER collapse durations after the
+ * pore closed, t_close + 3 (t_close - t_arrival): a pore in the slab is
+ * read long after it closed (up to the whole transit, 7 ns against tens
+ * of ps), and a hydro hot spot's heat settles by then (d = 70 nm at
+ * 0.6 km/s: 328, 435, 421, 434 K per unit pore area read 1, 3, 6 and 10
+ * durations after; sgl keeps rising, 534, 583, 623, 693, from plastic work
+ * that goes on). In
  * the unit cell the local bulk is the median temperature of the material
  * farther than d from the pore's centre (the slab's model takes the median
  * of the cells around a neighbourhood alike); the hot spot is every counted
@@ -154,7 +157,7 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
     const double dx = d / cells;
     const long nx = lround(d * sqrt(M_PI / (4.0 * phi)) / dx);
     const double W = (double)nx * dx, yc = W + 0.5 * d;
-    const long ny = lround(ceil((yc + 40.0 * d) / dx));
+    const long ny = lround(ceil((yc + 60.0 * d) / dx));
     hs_config cfg = *cfg_in;
     cfg.slab.width = W;
     cfg.slab.height = (double)ny * dx;
@@ -195,7 +198,7 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
         if (!isnan(e->t_arrival) && isnan(e->t_close) && void_rows(&s, j0, j1) < 0.01 * a0) {
             e->t_close = s.t;
             e->closed = true;
-            e->t_read = s.t + (s.t - e->t_arrival);
+            e->t_read = s.t + HS_SUBGRID_READ_AFTER * (s.t - e->t_arrival);
         }
         if (!isnan(e->t_arrival) && isnan(e->t_close) && s.t - e->t_arrival >= 10.0 * tau)
             e->t_read = s.t;
