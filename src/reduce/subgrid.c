@@ -200,16 +200,12 @@ typedef struct {
     size_t n, cap;
 } parcel_list;
 
+/* The list is sized before the first push (HS_SUBGRID_SLICES per pore the
+ * model applies to): a push past it is a bug, refused. */
 static int push(parcel_list *l, parcel p)
 {
-    if (l->n == l->cap) {
-        const size_t cap = l->cap ? 2 * l->cap : 4096;
-        parcel *q = realloc(l->p, cap * sizeof *q);
-        if (!q)
-            return -1;
-        l->p = q;
-        l->cap = cap;
-    }
+    if (l->n == l->cap)
+        return -1;
     l->p[l->n++] = p;
     return 0;
 }
@@ -343,6 +339,14 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
             }
     }
 
+    /* the parcels: at most HS_SUBGRID_SLICES per shocked pore */
+    pl.cap = HS_SUBGRID_SLICES * out->stats.shocked;
+    if (pl.cap && !(pl.p = malloc(pl.cap * sizeof *pl.p))) {
+        st = hs_fail(err, HS_ERUN, "subgrid: out of memory for %zu parcels (%zu MB)", pl.cap,
+                     pl.cap * sizeof *pl.p >> 20);
+        goto done;
+    }
+
     /* 2. each group: its cells (those owned by a member), its ring, its
      * parcels. Cells are gathered per group by a counting sort on the root. */
     size_t n_owned = 0;
@@ -447,7 +451,7 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
             for (int q = 0; q < HS_SUBGRID_SLICES && a_q > 0.0; ++q) {
                 if (push(&pl, (parcel){a_q, rho * a_q, T_bulk + dT[q], HP / M, HV / M,
                                        out->n_spots - 1})) {
-                    st = hs_fail(err, HS_ERUN, "subgrid: out of memory for parcels");
+                    st = hs_fail(err, HS_ERUN, "subgrid: more parcels than sized (%zu)", pl.cap);
                     break;
                 }
                 want += rho * a_q * dT[q];
