@@ -232,6 +232,12 @@ expect 2 "other.h5: the table's material is not the run's" -- "$exe" reduce smal
 expect 2 "hydro_only.h5: the table has no entries for strength sgl" -- "$exe" reduce small_slab/sgl.h5 --subgrid hydro_only.h5 -o out/sg2
 expect 2 "junk.h5: not an HDF5 file" -- "$exe" reduce small_slab/hydro.h5 --subgrid junk.h5 -o out/sg3
 expect 2 "porosity" -- "$exe" slab -o out/s3 --subgrid "$src/distributions/subgrid/hns-slab.h5" slab.width=1.2um slab.height=1.6um pores.porosity=0.04
+# another porosity: the shipped table does not fit, the slab builds one into DIR and reuses it
+"$exe" slab -o porous4 slab.width=0.8um slab.height=1.2um pores.porosity=0.04 > p4.out && ok || bad "slab with its own table ran: $(tail -3 p4.out)"
+grep -qF "sub-grid table  porous4/subgrid.h5 (built" p4.out && [ -s porous4/subgrid.h5 ] && ok || bad "slab built its table: $(grep sub-grid p4.out)"
+"$exe" slab -o porous4 slab.width=0.8um slab.height=1.2um pores.porosity=0.04 > p4b.out && ok || bad "slab rerun ran"
+grep -qF "sub-grid table  porous4/subgrid.h5 (cached" p4b.out && ok || bad "slab reused its table: $(grep sub-grid p4b.out)"
+cmp -s <(sed -n '/^summary/,/potency ratio/p' p4.out) <(sed -n '/^summary/,/potency ratio/p' p4b.out) && ok || bad "the rerun with the cached table gives the same summary"
 expect 2 "--cells 2: accepted 4..200" -- "$exe" study subgrid -o out/t.h5 --cells 2
 expect 2 "--models hydro,none" -- "$exe" study subgrid -o out/t.h5 --models hydro,none
 expect 2 "[run] end: slab runs until the shock reaches the free surface" -- "$exe" slab -o out/s1 run.end=1ns

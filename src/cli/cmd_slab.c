@@ -211,7 +211,7 @@ int hs_cmd_slab(int argc, char **argv)
         hs_micro_free(&m);
         return hs_cli_fail("slab", &err);
     }
-    const double t_micro = hs_now() - t0;
+    const double t_micro = hs_now() - t0 - t_table;
     printf("hotspot slab: %s\n", config);
     printf("stage 1/4 microstructure: %s (%.2f s)\n", micro_path ? micro_path : "micro.h5",
            t_micro);
@@ -351,9 +351,9 @@ int hs_cmd_slab(int argc, char **argv)
     }
     printf("  potency ratio SGL/Hydro %.4f, excess %.4f, 1-Wasserstein distance %.2f K\n",
            c.potency_ratio, c.excess_potency_ratio, c.wasserstein);
-    printf("  wall time: microstructure %.1f s, hydro %.1f s, sgl %.1f s, reduce+compare %.1f s, "
-           "total %.1f s\n",
-           t_micro, runs[0].wall_s, runs[1].wall_s, hs_now() - t_reduce, hs_now() - t0);
+    printf("  wall time: sub-grid table %.1f s, microstructure %.1f s, hydro %.1f s, sgl %.1f s, "
+           "reduce+compare %.1f s, total %.1f s\n",
+           t_table, t_micro, runs[0].wall_s, runs[1].wall_s, hs_now() - t_reduce, hs_now() - t0);
     hs_reduced_run_free(&ra);
     hs_reduced_run_free(&rb);
     hs_subgrid_table_free(&table);
