@@ -210,13 +210,6 @@ static int push(parcel_list *l, parcel p)
     return 0;
 }
 
-static long find(int32_t *parent, long a)
-{
-    while (parent[a] != a)
-        a = parent[a] = parent[parent[a]];
-    return a;
-}
-
 /* Height (m) in columns [i - 1, i + 1] with the mass below it that was
  * below y0 at the start. */
 static double current_height(const hs_snapshot_view *s, const double *void0, double rho0, long i,
@@ -276,14 +269,13 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
     const size_t ncell = s->nx * s->ny;
     const double dx = s->dx, dx2 = dx * dx;
     int32_t *owner = malloc((ncell ? ncell : 1) * sizeof *owner);
-    int32_t *parent = malloc((n_pores ? n_pores : 1) * sizeof *parent);
     long *centre = malloc((n_pores ? n_pores : 1) * sizeof *centre);
     int32_t *stamp = malloc((ncell ? ncell : 1) * sizeof *stamp);
     double *nearness = malloc((ncell ? ncell : 1) * sizeof *nearness);
     out->spot = calloc(n_pores ? n_pores : 1, sizeof *out->spot);
     double *ring = NULL;
     parcel_list pl = {0};
-    if (!owner || !parent || !centre || !stamp || !nearness || !out->spot) {
+    if (!owner || !centre || !stamp || !nearness || !out->spot) {
         st = hs_fail(err, HS_ERUN, "subgrid: out of memory for %zu cells, %zu pores", ncell,
                      n_pores);
         goto done;
@@ -294,7 +286,6 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
     /* 1. the unresolved pores the shock has passed, where they lie, their
      * neighbourhoods (each cell in one at most) */
     for (size_t p = 0; p < n_pores; ++p) {
-        parent[p] = (int32_t)p;
         centre[p] = -1;
         const double d = 2.0 * pores[p].r;
         if (d >= resolve * dx)
@@ -347,8 +338,8 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
         goto done;
     }
 
-    /* 2. each group: its cells (those owned by a member), its ring, its
-     * parcels. Cells are gathered per group by a counting sort on the root. */
+    /* 2. each neighbourhood g (pore g's cells): its ring, its members'
+     * parcels. Cells are gathered per owner by a counting sort. */
     size_t n_owned = 0;
     for (size_t k = 0; k < ncell; ++k)
         n_owned += owner[k] >= 0;
@@ -366,7 +357,7 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
         T_new[k] = s->temperature[k];
         keep[k] = 1.0;
         if (owner[k] >= 0)
-            ++start[find(parent, owner[k]) + 1];
+            ++start[owner[k] + 1];
     }
     for (size_t p = 0; p < n_pores; ++p)
         start[p + 1] += start[p];
@@ -380,7 +371,7 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
         memcpy(fill, start, n_pores * sizeof *fill);
         for (size_t k = 0; k < ncell; ++k)
             if (owner[k] >= 0)
-                cells[fill[find(parent, owner[k])]++] = k;
+                cells[fill[owner[k]]++] = k;
         free(fill);
     }
     for (size_t g = 0; g < n_pores && st == HS_OK; ++g) {
@@ -435,7 +426,9 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
         const size_t first_parcel = pl.n, first_spot = out->n_spots;
         double want = 0.0, area = 0.0;
         for (size_t p = 0; p < n_pores && st == HS_OK; ++p) {
-            if (centre[p] < 0 || (size_t)find(parent, (long)p) != g)
+            /* the members: the pores whose centre cell is g's (g itself,
+             * and a pore that found the same centre after g) */
+            if (centre[p] < 0 || owner[centre[p]] != (int32_t)g)
                 continue;
             double ratio, dT[HS_SUBGRID_SLICES];
             bool clamped;
@@ -552,7 +545,6 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
     free(start), free(cells), free(T_new), free(keep);
 done:
     free(owner);
-    free(parent);
     free(centre);
     free(stamp);
     free(nearness);
