@@ -38,7 +38,7 @@ static void usage(FILE *out)
             "  (histogram.csv, metrics.json, hotspots.csv), DIR/compare.json and figures.\n"
             "  Unresolved pores get sub-grid hot spots from the shipped HNS table\n"
             "  (" HS_SUBGRID_SHIPPED ") when it fits the configuration, else from\n"
-            "  DIR/subgrid.h5, built (about a minute) when missing; --subgrid off: none.\n");
+            "  DIR/subgrid.h5, built (1-2 minutes) when missing; --subgrid off: none.\n");
 }
 
 /* Does table t serve cfg's runs: its material, porosity and both models,
