@@ -49,7 +49,8 @@ static void make_table(hs_subgrid_table *t, double heat_factor)
             e->pressure = u ? 4e9 : 3e9;
             e->area_ratio = 1.0 + (double)i + (double)u;
             for (int q = 0; q < HS_SUBGRID_SLICES; ++q)
-                e->dT[q] = heat_factor * (q + 1) * (10.0 + 30.0 * (double)i + 50.0 * (double)u) / 8.0;
+                e->dT[q] =
+                    heat_factor * (q + 1) * (10.0 + 30.0 * (double)i + 50.0 * (double)u) / 8.0;
         }
 }
 
@@ -67,13 +68,13 @@ static void test_lookup(void)
                                        &clamped, &err),
                      err);
             const hs_subgrid_entry *e = hs_subgrid_at(&t, 0, i, u);
-            CHECK(r == e->area_ratio && !clamped, "node (%zu, %zu): ratio %g, clamped %d", i, u,
-                  r, clamped);
+            CHECK(r == e->area_ratio && !clamped, "node (%zu, %zu): ratio %g, clamped %d", i, u, r,
+                  clamped);
             CHECK(memcmp(dT, e->dT, sizeof dT) == 0, "node (%zu, %zu): slices differ", i, u);
         }
     /* halfway in ln d (sqrt(10 x 100) nm) and in p (3.5 GPa): the mean of all four */
-    CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, sqrt(10e-9 * 100e-9), 3.5e9, &r, dT,
-                               &clamped, &err),
+    CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, sqrt(10e-9 * 100e-9), 3.5e9, &r, dT, &clamped,
+                               &err),
              err);
     CHECK_NEAR(r, 2.0, 1e-12);
     CHECK_NEAR(dT[7], (10.0 + 15.0 + 25.0), 1e-9);
@@ -83,11 +84,10 @@ static void test_lookup(void)
     CHECK_NEAR(r, 1.25, 1e-12);
     /* outside: the nearest edge, flagged */
     CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, 5e-9, 5e9, &r, dT, &clamped, &err), err);
-    CHECK(clamped && r == hs_subgrid_at(&t, 0, 0, 1)->area_ratio,
-          "outside: ratio %g, clamped %d", r, clamped);
+    CHECK(clamped && r == hs_subgrid_at(&t, 0, 0, 1)->area_ratio, "outside: ratio %g, clamped %d",
+          r, clamped);
     /* a model the table lacks */
-    CHECK(hs_subgrid_lookup(&t, HS_STRENGTH_SGL, 10e-9, 3e9, &r, dT, &clamped, &err) ==
-              HS_EINPUT,
+    CHECK(hs_subgrid_lookup(&t, HS_STRENGTH_SGL, 10e-9, 3e9, &r, dT, &clamped, &err) == HS_EINPUT,
           "sgl looked up in a hydro table");
     hs_subgrid_table_free(&t);
 }
@@ -102,8 +102,8 @@ static void test_provenance(void)
     hs_subgrid_table t;
     make_table(&t, 1.0);
     hs_subgrid_material_text(echo, t.material, sizeof t.material);
-    CHECK(strstr(t.material, "rho0 = ") && !strstr(t.material, "[slab]"),
-          "material text: %s", t.material);
+    CHECK(strstr(t.material, "rho0 = ") && !strstr(t.material, "[slab]"), "material text: %s",
+          t.material);
     CHECK_OK(hs_subgrid_table_matches(&t, "t.h5", echo, HS_STRENGTH_HYDRO, &err), err);
     CHECK(hs_subgrid_table_matches(&t, "t.h5", echo, HS_STRENGTH_SGL, &err) == HS_EINPUT &&
               strstr(err.msg, "sgl"),
@@ -191,8 +191,8 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
 {
     const double rho0 = 1744.0;
     scene sc = make_scene(rho0);
-    const hs_snapshot_view v = {sc.nx, sc.ny, sc.dx, true, sc.T, sc.vf, sc.rho, sc.sh,
-                                sc.hp, sc.hv, 0};
+    const hs_snapshot_view v = {sc.nx,  sc.ny, sc.dx, true,  sc.T, sc.vf,
+                                sc.rho, sc.sh, sc.hp, sc.hv, 0};
     /* cell centres of (8, 8), (10, 9), (24, 22); 30 nm and 20 nm pores */
     const hs_pore pores[3] = {{.x = 8.5 * sc.dx, .y = 8.5 * sc.dx, .r = 15e-9},
                               {.x = 10.5 * sc.dx, .y = 9.5 * sc.dx, .r = 10e-9},
@@ -201,9 +201,9 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
     make_table(&t, heat_factor);
     hs_error err = {HS_OK, ""};
     hs_subgrid_applied a;
-    CHECK_OK(hs_subgrid_apply(&t, HS_STRENGTH_HYDRO, &v, sc.p, sc.void0, rho0, pores, 3, 4.0, &a,
-                              &err),
-             err);
+    CHECK_OK(
+        hs_subgrid_apply(&t, HS_STRENGTH_HYDRO, &v, sc.p, sc.void0, rho0, pores, 3, 4.0, &a, &err),
+        err);
     const totals before = sum_view(&v), after = sum_view(&a.view);
     CHECK_REL(after.mT, before.mT, 1e-13);
     CHECK_REL(after.m, before.m, 1e-13);
@@ -217,8 +217,8 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
           a.n_spots);
     CHECK((a.stats.scaled > 0) == expect_scaled, "scaled %zu, expected %s", a.stats.scaled,
           expect_scaled ? "some" : "none");
-    CHECK(a.stats.heat_placed <= a.stats.heat_table * (1.0 + 1e-12),
-          "placed %g more than asked %g", a.stats.heat_placed, a.stats.heat_table);
+    CHECK(a.stats.heat_placed <= a.stats.heat_table * (1.0 + 1e-12), "placed %g more than asked %g",
+          a.stats.heat_placed, a.stats.heat_table);
     /* every parcel is at most one cell of material, at its pore's bulk + dT */
     size_t bad = 0;
     for (size_t k = sc.nx * sc.ny; k < hs_view_cells(&a.view); ++k)
@@ -256,8 +256,8 @@ static void test_table_bitwise(void)
     const char *path[2] = {"subgrid_a.h5", "subgrid_b.h5"};
     hs_subgrid_table t[2];
     for (int k = 0; k < 2; ++k) {
-        hs_status st = hs_subgrid_table_build(&cfg, &d, 1, &up, 1, &model, 1, 8.0, false, &t[k],
-                                              &err);
+        hs_status st =
+            hs_subgrid_table_build(&cfg, &d, 1, &up, 1, &model, 1, 8.0, false, &t[k], &err);
         CHECK_OK(st, err);
         if (st != HS_OK) {
             free(echo);

@@ -12,7 +12,8 @@
  *
  * The model (src/reduce/subgrid.c): for each unresolved pore the shock has
  * passed, the material of its neighbourhood (the cells around where it
- * now lies; overlapping neighbourhoods merge) is split into the table's
+ * now lies; where unit cells overlap a cell goes to the nearer pore) is
+ * split into the table's
  * hot spot, at the neighbourhood's local bulk temperature plus the
  * slices' excess, and the rest, at the one temperature that keeps the
  * neighbourhood's sum of m T (its thermal energy, cv constant) exactly what
@@ -39,12 +40,12 @@ enum { HS_SUBGRID_SLICES = 64, HS_SUBGRID_MAX_D = 16, HS_SUBGRID_MAX_UP = 8 };
 
 /* One resolved collapse. */
 typedef struct {
-    int model;                   /* hs_strength_name */
-    double d, up;                /* m, m/s */
-    double pressure;             /* Pa: mean of the pore's unit cell outside the hot spot */
-    double bulk_T;               /* K: the unit cell's bulk (hs_bulk_temperature) */
-    double area_ratio;           /* hot-spot area / pore area */
-    double dT[HS_SUBGRID_SLICES]; /* K above the bulk: mean of equal-area slices, ascending */
+    int model;                         /* hs_strength_name */
+    double d, up;                      /* m, m/s */
+    double pressure;                   /* Pa: mean of the pore's unit cell outside the hot spot */
+    double bulk_T;                     /* K: the unit cell's bulk (hs_bulk_temperature) */
+    double area_ratio;                 /* hot-spot area / pore area */
+    double dT[HS_SUBGRID_SLICES];      /* K above the bulk: mean of equal-area slices, ascending */
     double t_arrival, t_close, t_read; /* s: shock at the pore, void < 1%, hot spot read */
     bool closed;
     long steps;
@@ -73,9 +74,8 @@ typedef struct hs_subgrid_table {
 /* Every entry of a table: models x diameters (m, ascending) x velocities
  * (m/s, ascending), progress on stderr when asked. */
 hs_status hs_subgrid_table_build(const hs_config *cfg, const double *d, size_t n_d,
-                                 const double *up, size_t n_up, const int *models,
-                                 size_t n_models, double cells, bool progress,
-                                 hs_subgrid_table *t, hs_error *err);
+                                 const double *up, size_t n_up, const int *models, size_t n_models,
+                                 double cells, bool progress, hs_subgrid_table *t, hs_error *err);
 void hs_subgrid_table_free(hs_subgrid_table *t);
 hs_subgrid_entry *hs_subgrid_at(const hs_subgrid_table *t, size_t model, size_t d, size_t up);
 
@@ -101,10 +101,10 @@ hs_status hs_subgrid_lookup(const hs_subgrid_table *t, int model, double d, doub
 typedef struct {
     size_t unresolved; /* pores under the resolved size */
     size_t shocked;    /* of those, passed by the shock: the model applied */
-    size_t groups;     /* neighbourhoods after merging */
-    size_t scaled;     /* groups whose hot spots asked for more heat or area than there was */
-    size_t clamped;    /* pores looked up outside the table */
-    size_t empty;      /* groups with no material ring (left alone) */
+    size_t groups;     /* neighbourhoods (one per pore that owns cells) */
+    size_t scaled;  /* neighbourhoods whose hot spots asked for more heat or area than there was */
+    size_t clamped; /* pores looked up outside the table */
+    size_t empty;   /* neighbourhoods with no material around them (left alone) */
     double heat_solver; /* J/m: cv sum m (T - T_bulk,local) over the neighbourhoods */
     double heat_table;  /* J/m: what the table's hot spots asked for */
     double heat_placed; /* J/m: what they got */
@@ -112,11 +112,11 @@ typedef struct {
 
 /* A sub-grid hot spot (one per pore the model applied to). */
 typedef struct {
-    double x, y, d;   /* m: where the pore now lies, its diameter */
-    double pressure;  /* Pa, local */
-    double bulk_T;    /* K, local */
-    double scale;     /* 1, or the factor the hot spot was scaled by */
-    size_t first, n;  /* its parcels: view cells [nx ny + first, + n) */
+    double x, y, d;  /* m: where the pore now lies, its diameter */
+    double pressure; /* Pa, local */
+    double bulk_T;   /* K, local */
+    double scale;    /* 1, or the factor the hot spot was scaled by */
+    size_t first, n; /* its parcels: view cells [nx ny + first, + n) */
 } hs_subgrid_spot;
 
 /* The snapshot with the model applied: arrays of nx ny + n_extra cells

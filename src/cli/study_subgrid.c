@@ -32,8 +32,8 @@ static void usage(FILE *out)
             "  TABLE subgrid.h5.\n");
 }
 
-hs_status hs_cli_subgrid_grid(const hs_config *cfg, size_t n_d, double d_lo, double d_hi,
-                              double *d, hs_error *err)
+hs_status hs_cli_subgrid_grid(const hs_config *cfg, size_t n_d, double d_lo, double d_hi, double *d,
+                              hs_error *err)
 {
     if (isnan(d_lo)) {
         d_lo = cfg->pores.d_min;
@@ -114,14 +114,15 @@ int hs_study_subgrid_cmd(int argc, char **argv)
         else if (strcmp(a, "--diameters") == 0 && v) {
             n_d = (size_t)strtoul(argv[++k], &end, 10);
             if (*end || n_d < 1 || n_d > HS_SUBGRID_MAX_D)
-                st = hs_fail(&err, HS_EINPUT, "--diameters %s: accepted 1..%d", v,
-                             HS_SUBGRID_MAX_D);
+                st =
+                    hs_fail(&err, HS_EINPUT, "--diameters %s: accepted 1..%d", v, HS_SUBGRID_MAX_D);
         } else if (strcmp(a, "--cells") == 0 && v) {
             cells = strtod(argv[++k], &end);
             if (*end || !(cells >= 4.0 && cells <= 200.0))
                 st = hs_fail(&err, HS_EINPUT, "--cells %s: accepted 4..200 cells across", v);
         } else if ((strcmp(a, "--d-min") == 0 || strcmp(a, "--d-max") == 0) && v) {
-            st = hs_parse_quantity(argv[++k], HS_DIM_LENGTH, strcmp(a, "--d-min") == 0 ? &d_lo : &d_hi, &err);
+            st = hs_parse_quantity(argv[++k], HS_DIM_LENGTH,
+                                   strcmp(a, "--d-min") == 0 ? &d_lo : &d_hi, &err);
             if (st != HS_OK)
                 hs_wrap(&err, "%s", a);
         } else
@@ -133,9 +134,9 @@ int hs_study_subgrid_cmd(int argc, char **argv)
     }
     const char *config, *path;
     hs_config cfg;
-    const int code = hs_cli_scene(n_rest, rest, "study subgrid", usage,
-                                  HOTSPOT_DATADIR "/examples/hns-slab.ini", "subgrid.h5", &cfg,
-                                  &config, &path);
+    const int code =
+        hs_cli_scene(n_rest, rest, "study subgrid", usage, HOTSPOT_DATADIR "/examples/hns-slab.ini",
+                     "subgrid.h5", &cfg, &config, &path);
     free(rest);
     if (code >= 0)
         return code;
@@ -164,8 +165,7 @@ int hs_study_subgrid_cmd(int argc, char **argv)
                 printf("%-5s %7.2f %9.0f %14.4f %11.2f %13.4f %12.2f %11.1f %7s %6ld %9.2f\n",
                        e->model == HS_STRENGTH_SGL ? "sgl" : "hydro", 1e9 * e->d, e->up,
                        1e-9 * e->pressure, e->bulk_T, e->area_ratio, mean,
-                       e->dT[HS_SUBGRID_SLICES - 1], e->closed ? "yes" : "no", e->steps,
-                       e->wall_s);
+                       e->dT[HS_SUBGRID_SLICES - 1], e->closed ? "yes" : "no", e->steps, e->wall_s);
             }
     char *echo = hs_config_echo(&cfg);
     hs_outputs o;

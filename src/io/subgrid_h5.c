@@ -49,8 +49,8 @@ hs_status hs_subgrid_table_write(const char *path, const hs_subgrid_table *t,
         return hs_fail(err, HS_ERUN, "%s: cannot create HDF5 file", path);
     const size_t rows = t->n_d * t->n_up;
     double *m = malloc((rows ? rows : 1) * COLS * sizeof *m);
-    hs_status st = m ? hs_h5_root_attrs(file, config_text, err)
-                     : hs_fail(err, HS_ERUN, "out of memory");
+    hs_status st =
+        m ? hs_h5_root_attrs(file, config_text, err) : hs_fail(err, HS_ERUN, "out of memory");
     char models[32] = "";
     for (size_t k = 0; k < t->n_models; ++k)
         snprintf(models + strlen(models), sizeof models - strlen(models), "%s%s", k ? "," : "",
@@ -79,9 +79,16 @@ hs_status hs_subgrid_table_write(const char *path, const hs_subgrid_table *t,
         for (size_t r = 0; r < rows; ++r) {
             const hs_subgrid_entry *e = &t->e[k * rows + r];
             double *row = m + r * COLS;
-            const double fixed[FIXED] = {e->d,         e->up,        e->pressure, e->bulk_T,
-                                         e->area_ratio, e->t_arrival, e->t_close, e->t_read,
-                                         e->closed ? 1.0 : 0.0, (double)e->steps};
+            const double fixed[FIXED] = {e->d,
+                                         e->up,
+                                         e->pressure,
+                                         e->bulk_T,
+                                         e->area_ratio,
+                                         e->t_arrival,
+                                         e->t_close,
+                                         e->t_read,
+                                         e->closed ? 1.0 : 0.0,
+                                         (double)e->steps};
             memcpy(row, fixed, sizeof fixed);
             memcpy(row + FIXED, e->dT, sizeof e->dT);
         }
@@ -98,8 +105,8 @@ static hs_status bad(hs_error *err, const char *path, const char *what)
     return hs_fail(err, HS_EINPUT, "%s: %s", path, what);
 }
 
-static hs_status read_array(hid_t file, const char *path, const char *name, double *out,
-                            size_t max, size_t *n, hs_error *err)
+static hs_status read_array(hid_t file, const char *path, const char *name, double *out, size_t max,
+                            size_t *n, hs_error *err)
 {
     if (H5Aexists(file, name) <= 0)
         return hs_fail(err, HS_EINPUT, "%s: no attribute %s: not a sub-grid table", path, name);
@@ -152,7 +159,8 @@ hs_status hs_subgrid_table_read(const char *path, hs_subgrid_table *t, hs_error 
         snprintf(t->material, sizeof t->material, "%s", material);
         snprintf(t->version, sizeof t->version, "%s", version);
         for (char *tok = strtok(models, ","); tok && t->n_models < 2; tok = strtok(NULL, ","))
-            t->models[t->n_models++] = strcmp(tok, "sgl") == 0 ? HS_STRENGTH_SGL : HS_STRENGTH_HYDRO;
+            t->models[t->n_models++] =
+                strcmp(tok, "sgl") == 0 ? HS_STRENGTH_SGL : HS_STRENGTH_HYDRO;
         if (!t->n_models)
             st = bad(err, path, "no models");
     }
@@ -169,10 +177,17 @@ hs_status hs_subgrid_table_read(const char *path, hs_subgrid_table *t, hs_error 
         for (size_t q = 0; st == HS_OK && q < rows; ++q) {
             const double *row = m + q * COLS;
             hs_subgrid_entry *e = &t->e[k * rows + q];
-            *e = (hs_subgrid_entry){.model = t->models[k], .d = row[0], .up = row[1],
-                                    .pressure = row[2], .bulk_T = row[3], .area_ratio = row[4],
-                                    .t_arrival = row[5], .t_close = row[6], .t_read = row[7],
-                                    .closed = row[8] != 0.0, .steps = (long)row[9]};
+            *e = (hs_subgrid_entry){.model = t->models[k],
+                                    .d = row[0],
+                                    .up = row[1],
+                                    .pressure = row[2],
+                                    .bulk_T = row[3],
+                                    .area_ratio = row[4],
+                                    .t_arrival = row[5],
+                                    .t_close = row[6],
+                                    .t_read = row[7],
+                                    .closed = row[8] != 0.0,
+                                    .steps = (long)row[9]};
             memcpy(e->dT, row + FIXED, sizeof e->dT);
             if (!isfinite(e->pressure) || !isfinite(e->area_ratio))
                 st = hs_fail(err, HS_EINPUT, "%s: /%s row %zu has no hot spot (pressure %g Pa)",

@@ -19,18 +19,18 @@
  * area-weighted mean pressure, of the counted cells bordering the
  * neighbourhood (8-connected, outside it).
  *
- * Redistribution of a group of counted cells with material area A, mass
+ * Redistribution of a neighbourhood's counted cells with material area A, mass
  * M and S = sum m T: each pore's hot spot is area_ratio x its area, in
  * HS_SUBGRID_SLICES parcels at T_bulk + dT_q with mass (M / A) x area. If
- * the parcels ask for more excess heat than the group's cells have above
+ * the parcels ask for more excess heat than the cells have above
  * its local bulk, or more than HS_SUBGRID_AREA_MAX of its area, they are
- * scaled down together (counted). The group's cells keep a share 1 - f of
+ * scaled down together (counted). The cells keep a share 1 - f of
  * their material (f = parcel area / A), and each cell's excess above the
  * bulk shrinks by one factor, T' = T - beta (T - T_bulk)^+, with beta such
- * that sum m T over the group is exactly S: the solver's heat the hot spots
+ * that sum m T over the neighbourhood is exactly S: the solver's heat the hot spots
  * take comes from where the solver smeared it, and cells at or under the
  * bulk keep their temperature (the bulk's mode is not moved). Plastic and viscous
- * heat per mass: the parcels take the group's mean, the cells keep theirs,
+ * heat per mass: the parcels take the neighbourhood's mean, the cells keep theirs,
  * so both totals are kept too. */
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
@@ -398,8 +398,7 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
                     if (jj < 0 || jj >= ny || iw < 0 || iw >= nx)
                         continue;
                     const size_t q = (size_t)(jj * nx + iw);
-                    if (owner[q] == (int32_t)g || stamp[q] == (int32_t)g ||
-                        !hs_cell_counts(s, q))
+                    if (owner[q] == (int32_t)g || stamp[q] == (int32_t)g || !hs_cell_counts(s, q))
                         continue;
                     stamp[q] = (int32_t)g;
                     rT[nr] = s->temperature[q];
@@ -439,7 +438,12 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
             hs_subgrid_spot *sp = &out->spot[out->n_spots++];
             *sp = (hs_subgrid_spot){((double)(centre[p] % nx) + 0.5) * dx,
                                     ((double)(centre[p] / nx) + 0.5) * dx,
-                                    d, p_local, T_bulk, 1.0, 0, 0};
+                                    d,
+                                    p_local,
+                                    T_bulk,
+                                    1.0,
+                                    0,
+                                    0};
             const double a_q = fmax(ratio, 0.0) * a_pore / HS_SUBGRID_SLICES;
             for (int q = 0; q < HS_SUBGRID_SLICES && a_q > 0.0; ++q) {
                 if (push(&pl, (parcel){a_q, rho * a_q, T_bulk + dT[q], HP / M, HV / M,
@@ -479,7 +483,7 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
         for (size_t sp = first_spot; sp < out->n_spots; ++sp)
             out->spot[sp].scale = scale;
         if (scale == 0.0) {
-            pl.n = first_parcel; /* no parcels: the group stays as the solver left it */
+            pl.n = first_parcel; /* no parcels: the neighbourhood stays as the solver left it */
             continue;
         }
         out->stats.heat_placed += mT_hot - m_hot * T_bulk;
@@ -496,7 +500,7 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
             }
     }
 
-    /* 3. the arrays: the grid's cells (the groups' at their rest share and
+    /* 3. the arrays: the grid's cells (the neighbourhoods' at their rest share and
      * temperature), then the parcels, split into pieces of at most a cell */
     size_t n_extra = 0;
     for (size_t q = 0; q < pl.n; ++q)
@@ -509,8 +513,8 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
                *hv = hp + n;
         for (size_t k = 0; k < ncell; ++k) {
             T[k] = T_new[k];
-            vf[k] = keep[k] < 1.0 ? 1.0 - (1.0 - s->void_fraction[k]) * keep[k]
-                                  : s->void_fraction[k];
+            vf[k] =
+                keep[k] < 1.0 ? 1.0 - (1.0 - s->void_fraction[k]) * keep[k] : s->void_fraction[k];
             rho[k] = s->density[k] * keep[k];
             sh[k] = s->shocked[k];
             hp[k] = s->heat_plastic ? s->heat_plastic[k] : 0.0;

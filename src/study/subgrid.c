@@ -146,8 +146,14 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
                                double cells, hs_subgrid_entry *e, hs_error *err)
 {
     memset(e, 0, sizeof *e);
-    *e = (hs_subgrid_entry){.model = model, .d = d, .up = up, .pressure = NAN, .bulk_T = NAN,
-                            .t_arrival = NAN, .t_close = NAN, .t_read = NAN};
+    *e = (hs_subgrid_entry){.model = model,
+                            .d = d,
+                            .up = up,
+                            .pressure = NAN,
+                            .bulk_T = NAN,
+                            .t_arrival = NAN,
+                            .t_close = NAN,
+                            .t_read = NAN};
     const double phi = cfg_in->pores.porosity;
     if (!(phi > 0.0 && phi < 0.5) || !(d > 0.0) || !(up > 0.0) || !(cells >= 4.0))
         return hs_fail(err, HS_EINPUT,
@@ -170,11 +176,21 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
     cfg.run.strength = model;
     cfg.impact.up = up;
     cfg.n_regions = 1;
-    cfg.regions[0] = (hs_region){.name = "pore", .shape = HS_SHAPE_CIRCLE,
-                                 .x0 = NAN, .x1 = NAN, .y0 = NAN, .y1 = NAN,
-                                 .cx = 0.5 * W, .cy = yc, .r = 0.5 * d,
-                                 .material = HS_MATERIAL_VOID, .density = NAN, .pressure = NAN,
-                                 .temperature = NAN, .velocity_x = NAN, .velocity_y = NAN,
+    cfg.regions[0] = (hs_region){.name = "pore",
+                                 .shape = HS_SHAPE_CIRCLE,
+                                 .x0 = NAN,
+                                 .x1 = NAN,
+                                 .y0 = NAN,
+                                 .y1 = NAN,
+                                 .cx = 0.5 * W,
+                                 .cy = yc,
+                                 .r = 0.5 * d,
+                                 .material = HS_MATERIAL_VOID,
+                                 .density = NAN,
+                                 .pressure = NAN,
+                                 .temperature = NAN,
+                                 .velocity_x = NAN,
+                                 .velocity_y = NAN,
                                  .velocity_r = NAN};
     hs_mesh m;
     hs_status st = hs_mesh_make(&m, cfg.slab.width, cfg.slab.height, dx, err);
@@ -187,7 +203,8 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
     const double us = hs_eos_hugoniot(&s.eos, up, 0.0).us, tau = d / us;
     /* the unit cell once shocked: rows that were [yc - W/2, yc + W/2) */
     const double squeeze = 1.0 - up / us;
-    const long j0 = lround((yc - 0.5 * W) * squeeze / dx), j1 = lround((yc + 0.5 * W) * squeeze / dx);
+    const long j0 = lround((yc - 0.5 * W) * squeeze / dx),
+               j1 = lround((yc + 0.5 * W) * squeeze / dx);
     const double a0 = 0.25 * M_PI * d * d;
     for (;;) {
         if ((st = hs_hydro_step(&s, INFINITY, err)) != HS_OK)
@@ -207,8 +224,9 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
             break;
         }
         if (front >= top - 2.0 * dx) {
-            st = hs_fail(err, HS_ERUN, "the shock reached the free surface before the hot spot "
-                                       "was read (box too short)");
+            st = hs_fail(err, HS_ERUN,
+                         "the shock reached the free surface before the hot spot "
+                         "was read (box too short)");
             break;
         }
         if (s.step >= cfg.run.max_steps) {
@@ -228,13 +246,12 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
 }
 
 hs_status hs_subgrid_table_build(const hs_config *cfg, const double *d, size_t n_d,
-                                 const double *up, size_t n_up, const int *models,
-                                 size_t n_models, double cells, bool progress,
-                                 hs_subgrid_table *t, hs_error *err)
+                                 const double *up, size_t n_up, const int *models, size_t n_models,
+                                 double cells, bool progress, hs_subgrid_table *t, hs_error *err)
 {
     memset(t, 0, sizeof *t);
-    if (n_d < 1 || n_d > HS_SUBGRID_MAX_D || n_up < 1 || n_up > HS_SUBGRID_MAX_UP ||
-        n_models < 1 || n_models > 2)
+    if (n_d < 1 || n_d > HS_SUBGRID_MAX_D || n_up < 1 || n_up > HS_SUBGRID_MAX_UP || n_models < 1 ||
+        n_models > 2)
         return hs_fail(err, HS_EINPUT,
                        "study subgrid: %zu diameters (accepted 1..%d), %zu velocities (1..%d), "
                        "%zu models (1..2)",
@@ -271,8 +288,10 @@ hs_status hs_subgrid_table_build(const hs_config *cfg, const double *d, size_t n
                 ++done;
                 if (progress) {
                     const double el = hs_now() - t0;
-                    fprintf(stderr, "\rhotspot study subgrid: %zu/%zu collapses, %.0f s, about %.0f s left ",
-                            done, total, el, el / (double)done * (double)(total - done));
+                    fprintf(
+                        stderr,
+                        "\rhotspot study subgrid: %zu/%zu collapses, %.0f s, about %.0f s left ",
+                        done, total, el, el / (double)done * (double)(total - done));
                     fflush(stderr);
                 }
             }
