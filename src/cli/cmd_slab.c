@@ -77,13 +77,10 @@ static hs_status slab_table(const hs_config *cfg, const char *named, const char 
         free(echo);
         return st;
     }
-    const char *candidates[2][2] = {{HS_SUBGRID_SHIPPED, "shipped"}, {NULL, "cached"}};
-    char cached[HS_PATH_MAX];
-    snprintf(cached, sizeof cached, "%s/subgrid.h5", dir);
-    candidates[1][0] = cached;
-    char shipped[HS_PATH_MAX];
+    char shipped[HS_PATH_MAX], cached[HS_PATH_MAX];
     snprintf(shipped, sizeof shipped, "%s/%s", hs_data_dir(), HS_SUBGRID_SHIPPED);
-    candidates[0][0] = shipped;
+    snprintf(cached, sizeof cached, "%s/subgrid.h5", dir);
+    const char *const candidates[2][2] = {{shipped, "shipped"}, {cached, "cached"}};
     for (int c = 0; c < 2; ++c) {
         hs_error why = {HS_OK, ""};
         if (hs_subgrid_table_read(candidates[c][0], t, &why) != HS_OK)
