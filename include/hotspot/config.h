@@ -93,6 +93,10 @@ hs_status hs_config_override(hs_config *cfg, const char *assignment, hs_error *e
 /* Resolve what depends on other keys (material built-ins, run.end) and
  * check across keys (d_min < d_max, cell smaller than the slab, regions). */
 hs_status hs_config_validate(hs_config *cfg, hs_error *err);
+/* The value of [section] key in resolved INI text (a run file's stored
+ * configuration), into out; "" if absent. */
+void hs_config_text_value(const char *text, const char *section, const char *key, char *out,
+                          size_t size);
 /* A copy whose keys read and write the copy (a plain struct copy's keys
  * still point at the original: its echo would print the original's
  * values). */

@@ -3,6 +3,7 @@
  * (Wood et al., PRB 97 014109 (2018), Fig. 7). */
 #include "hotspot/config.h"
 
+#include <ini.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -249,6 +250,28 @@ hs_status hs_config_override(hs_config *cfg, const char *assignment, hs_error *e
 int hs_config_key(const hs_config *cfg, const char *section, const char *name)
 {
     return hs_keyset_find(&cfg->keys, section, name);
+}
+
+typedef struct {
+    const char *section, *key;
+    char *out;
+    size_t size;
+} text_lookup;
+
+static int text_find(void *user, const char *section, const char *name, const char *value)
+{
+    text_lookup *l = user;
+    if (strcmp(section, l->section) == 0 && strcmp(name, l->key) == 0)
+        snprintf(l->out, l->size, "%s", value);
+    return 1;
+}
+
+void hs_config_text_value(const char *text, const char *section, const char *key, char *out,
+                          size_t size)
+{
+    text_lookup l = {section, key, out, size};
+    out[0] = '\0';
+    ini_parse_string(text ? text : "", text_find, &l);
 }
 
 void hs_config_copy(hs_config *dst, const hs_config *src)

@@ -4,7 +4,6 @@
 
 #include <cjson/cJSON.h>
 #include <errno.h>
-#include <ini.h>
 #include <stdlib.h>
 #include <math.h>
 #include <stdio.h>
@@ -13,29 +12,6 @@
 
 #include "hotspot/io/outputs.h"
 #include "hotspot/units.h"
-
-/* [section] key of resolved INI text, into out ("" if absent). */
-typedef struct {
-    const char *section, *key;
-    char *out;
-    size_t size;
-} ini_lookup;
-
-static int ini_find(void *user, const char *section, const char *name, const char *value)
-{
-    ini_lookup *l = user;
-    if (strcmp(section, l->section) == 0 && strcmp(name, l->key) == 0)
-        snprintf(l->out, l->size, "%s", value);
-    return 1;
-}
-
-static void config_value(const char *text, const char *section, const char *key, char *out,
-                         size_t size)
-{
-    ini_lookup l = {section, key, out, size};
-    out[0] = '\0';
-    ini_parse_string(text ? text : "", ini_find, &l);
-}
 
 /* The sub-grid model on the snapshot: the run's model, rho0 and resolve
  * from its configuration, the table checked against it. */
@@ -49,9 +25,9 @@ static hs_status apply_subgrid(hs_reduced_run *r, const hs_reduce_options *o, hs
                        "fraction and pores; this file lacks one",
                        r->path);
     char strength[32], rho0_text[64], resolve_text[64];
-    config_value(s->config, "run", "strength", strength, sizeof strength);
-    config_value(s->config, "material", "rho0", rho0_text, sizeof rho0_text);
-    config_value(s->config, "mesh", "resolve", resolve_text, sizeof resolve_text);
+    hs_config_text_value(s->config, "run", "strength", strength, sizeof strength);
+    hs_config_text_value(s->config, "material", "rho0", rho0_text, sizeof rho0_text);
+    hs_config_text_value(s->config, "mesh", "resolve", resolve_text, sizeof resolve_text);
     const int model = strcmp(strength, "sgl") == 0     ? HS_STRENGTH_SGL
                       : strcmp(strength, "hydro") == 0 ? HS_STRENGTH_HYDRO
                                                        : HS_STRENGTH_NONE;

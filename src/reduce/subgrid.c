@@ -60,14 +60,6 @@ static int material_line(void *user, const char *section, const char *name, cons
     return 1;
 }
 
-static int porosity_line(void *user, const char *section, const char *name, const char *value)
-{
-    material_lines *m = user;
-    if (strcmp(section, "pores") == 0 && strcmp(name, "porosity") == 0)
-        snprintf(m->out, m->size, "%s", value);
-    return 1;
-}
-
 void hs_subgrid_material_text(const char *config_text, char *out, size_t size)
 {
     material_lines m = {out, size, 0};
@@ -104,9 +96,8 @@ hs_status hs_subgrid_table_matches(const hs_subgrid_table *t, const char *table_
                        "'%s'); build one with hotspot study subgrid on the run's configuration",
                        table_path, line[0] ? line : "fewer keys");
     }
-    char porosity[64] = "";
-    material_lines l = {porosity, sizeof porosity, 0};
-    ini_parse_string(config_text ? config_text : "", porosity_line, &l);
+    char porosity[64];
+    hs_config_text_value(config_text, "pores", "porosity", porosity, sizeof porosity);
     const double phi = strtod(porosity, NULL);
     if (!(fabs(phi / t->porosity - 1.0) <= 1e-6))
         return hs_fail(err, HS_EINPUT,

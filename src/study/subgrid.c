@@ -145,7 +145,6 @@ static hs_status read_hot_spot(const hs_solver *s, long j0, long j1, double d, d
 hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, double up,
                                double cells, hs_subgrid_entry *e, hs_error *err)
 {
-    memset(e, 0, sizeof *e);
     *e = (hs_subgrid_entry){.model = model,
                             .d = d,
                             .up = up,
