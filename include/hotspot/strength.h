@@ -10,6 +10,8 @@
 
 #include "hotspot/config.h" /* hs_strength_name: HS_STRENGTH_NONE/HYDRO/SGL */
 
+#include <math.h>
+
 typedef struct {
     int model; /* hs_strength_name */
     double G0, Y_A, T_m0, gamma0, rho0;
@@ -50,6 +52,38 @@ typedef struct {
  * deviator by q/q_trial. */
 hs_return hs_strength_return(const hs_strength *m, double q_trial, double G, double dt, double T,
                              double rho);
+
+/* The elastic trial of one plane-strain step with shear modulus G0 (the
+ * Jaumann rotation by the spin of the velocity gradient, as the
+ * Hughes-Winget rotation of strength.c, then the increment 2 G0 dt d'), in
+ * place; returns the trial's equivalent stress q = sqrt(3/2 S:S).
+ * Branch-free (a zero spin keeps S as it is by a select), so that the
+ * solver's row of cells vectorises with it inline. */
+static inline double hs_strength_trial(double G0, double dt, double l_xx, double l_xy, double l_yx,
+                                       double l_yy, double *sxx_, double *syy_, double *sxy_)
+{
+    double sxx = *sxx_, syy = *syy_, sxy = *sxy_;
+    const double h = 0.25 * (l_yx - l_xy) * dt; /* tan(phi/2) = w dt/2 */
+    /* Q turns by phi: cos = (1-h^2)/(1+h^2), sin = 2h/(1+h^2); Q S Q^T turns
+     * ((sxx - syy)/2, sxy) by 2 phi */
+    const double n = 1.0 / (1.0 + h * h), c = (1.0 - h * h) * n, s = 2.0 * h * n;
+    const double c2 = c * c - s * s, s2 = 2.0 * s * c;
+    const double a = 0.5 * (sxx - syy), mean = 0.5 * (sxx + syy);
+    const double a2 = a * c2 - sxy * s2;
+    const int turns = h != 0.0;
+    sxy = turns ? a * s2 + sxy * c2 : sxy;
+    sxx = turns ? mean + a2 : sxx;
+    syy = turns ? mean - a2 : syy;
+    const double g2dt = 2.0 * G0 * dt, tr3 = (l_xx + l_yy) / 3.0;
+    sxx += g2dt * (l_xx - tr3); /* d'xx; d'zz = -tr/3 keeps szz = -(sxx + syy) */
+    syy += g2dt * (l_yy - tr3);
+    sxy += 0.5 * g2dt * (l_xy + l_yx);
+    const double szz = -(sxx + syy);
+    *sxx_ = sxx;
+    *syy_ = syy;
+    *sxy_ = sxy;
+    return sqrt(1.5 * (sxx * sxx + syy * syy + szz * szz + 2.0 * sxy * sxy));
+}
 
 /* One plane-strain material-point step with shear modulus G0: S = (sxx, syy,
  * sxy), szz = -(sxx + syy), is rotated objectively by the spin of the

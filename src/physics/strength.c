@@ -96,10 +96,10 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, bool earl
         }
         const double newton = -r.f / r.df;
         dx_old = dx;
-        const bool is_newton = fabs(newton) <= SGL_TOL || /* converged, even where x + newton
-                                                             rounds to x */
-                               (x + newton > lo && x + newton < hi &&
-                                fabs(2.0 * r.f) <= fabs(dx_old * r.df));
+        const bool is_newton =
+            fabs(newton) <= SGL_TOL || /* converged, even where x + newton
+                                          rounds to x */
+            (x + newton > lo && x + newton < hi && fabs(2.0 * r.f) <= fabs(dx_old * r.df));
         dx = is_newton ? newton : lo + 0.5 * (hi - lo) - x;
         x += dx;
         if (fabs(dx) <= SGL_TOL || hi - lo <= SGL_TOL)
@@ -292,24 +292,7 @@ hs_return hs_strength_update(const hs_strength *m, double S[3], double l_xx, dou
         return (hs_return){0};
     }
     double sxx = S[0], syy = S[1], sxy = S[2];
-    const double h = 0.25 * (l_yx - l_xy) * dt; /* tan(phi/2) = w dt/2 */
-    if (h != 0.0) {
-        /* Q turns by phi: cos = (1-h^2)/(1+h^2), sin = 2h/(1+h^2); Q S Q^T turns
-         * ((sxx - syy)/2, sxy) by 2 phi */
-        const double n = 1.0 / (1.0 + h * h), c = (1.0 - h * h) * n, s = 2.0 * h * n;
-        const double c2 = c * c - s * s, s2 = 2.0 * s * c;
-        const double a = 0.5 * (sxx - syy), mean = 0.5 * (sxx + syy);
-        const double a2 = a * c2 - sxy * s2;
-        sxy = a * s2 + sxy * c2;
-        sxx = mean + a2;
-        syy = mean - a2;
-    }
-    const double g2dt = 2.0 * m->G0 * dt, tr3 = (l_xx + l_yy) / 3.0;
-    sxx += g2dt * (l_xx - tr3); /* d'xx; d'zz = -tr/3 keeps szz = -(sxx + syy) */
-    syy += g2dt * (l_yy - tr3);
-    sxy += 0.5 * g2dt * (l_xy + l_yx);
-    const double szz = -(sxx + syy);
-    const double q_tr = sqrt(1.5 * (sxx * sxx + syy * syy + szz * szz + 2.0 * sxy * sxy));
+    const double q_tr = hs_strength_trial(m->G0, dt, l_xx, l_xy, l_yx, l_yy, &sxx, &syy, &sxy);
     const hs_return r = hs_strength_return(m, q_tr, m->G0, dt, T, rho);
     if (r.q != q_tr) {
         const double scale = q_tr > 0.0 ? r.q / q_tr : 0.0; /* radial return */

@@ -8,79 +8,276 @@
  * conserved); the part dissipated by plasticity is tallied in heat_plastic
  * and the equivalent plastic strain grows; the work of the hourglass
  * forces is heat too (tallied as viscous). Void and near-void cells carry
- * no deviator. A no-op for strength `none`. */
+ * no deviator. A no-op for strength `none`.
+ *
+ * For speed (src/solver/README.md) a hydro row is computed in strips,
+ * branch-free (stress_row, vectorised): the kinematics, the work terms, the
+ * elastic trial and the return (elastic, or plastic at Y_A) of every cell
+ * that is certainly solid, the melt test by an upper bound on T that needs
+ * no exponential. The cells that need more (a temperature near or above
+ * melting, a density outside the melt curve's monotone range, a state
+ * outside the isentrope's table) are left to stress_cell, the update in
+ * full, which computes hs_strength_update's expressions in the same order:
+ * the result is bitwise that of stress_cell alone (test_stress). SGL rows,
+ * where most moving cells need the iterative return, are done by
+ * stress_cell throughout: the row pass did not pay there. */
+#include <math.h>
+
+#include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 #include "hotspot/strength.h"
+
+/* Jump threading duplicates the row's blocks of selects into paths, and
+ * if-conversion then turns their stores into masked stores (slow on AMD's
+ * cores; src/solver/README.md). It changes no arithmetic. */
+#pragma GCC optimize("no-thread-jumps")
+
+/* Cell (i, j) in full: the update of DESIGN §8 through hs_eos_temperature
+ * and hs_strength_update. Returns its plastic work (J) for the row's sum. */
+static double stress_cell(hs_solver *s, long i, long j)
+{
+    hs_fields *f = &s->f;
+    const double h = 0.5 / f->mesh.dx, dt = s->dt, V = f->mesh.dx * f->mesh.dx;
+    const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
+    const double *restrict u1 = f->u_1, *restrict v1 = f->v_1;
+    const size_t k = hs_c(f, i, j);
+    const double phi = f->vf_1[k];
+    if (phi <= HS_VF_MIN) {
+        f->sxx[k] = f->syy[k] = f->sxy[k] = 0.0;
+        return 0.0;
+    }
+    const size_t n00 = hs_n(f, i, j), n10 = hs_n(f, i + 1, j);
+    const size_t n01 = hs_n(f, i, j + 1), n11 = hs_n(f, i + 1, j + 1);
+    /* time-centred velocities (the work); h = 1 / (2 dx) */
+    const double ua = 0.5 * (u0[n00] + u1[n00]), ub = 0.5 * (u0[n10] + u1[n10]);
+    const double uc = 0.5 * (u0[n01] + u1[n01]), ud = 0.5 * (u0[n11] + u1[n11]);
+    const double va = 0.5 * (v0[n00] + v1[n00]), vb = 0.5 * (v0[n10] + v1[n10]);
+    const double vc = 0.5 * (v0[n01] + v1[n01]), vd = 0.5 * (v0[n11] + v1[n11]);
+    const double l_xx = h * ((ub + ud) - (ua + uc)), l_xy = h * ((uc + ud) - (ua + ub));
+    const double l_yx = h * ((vb + vd) - (va + vc)), l_yy = h * ((vc + vd) - (va + vb));
+    const double rho_m = f->rho_1[k] / phi;
+    double S[3] = {f->sxx[k], f->syy[k], f->sxy[k]};
+    /* S^n : D (S is traceless, so S : D = S : D'), over the fixed
+     * cell and with the phi that the forces used: per unit mass
+     * phi S : D dt / (m / V) */
+    const double w_dev = phi * dt * (S[0] * l_xx + S[1] * l_yy + S[2] * (l_xy + l_yx)) / f->rho[k];
+    /* the constitutive update takes the new velocities: with the
+     * time-centred ones the force-stress pair is unstable (growth
+     * sqrt(1 + (omega dt)^2 / 2) per step for a shear wave of
+     * frequency omega); with the new ones it is symplectic */
+    const double n_xx = h * ((u1[n10] + u1[n11]) - (u1[n00] + u1[n01]));
+    const double n_xy = h * ((u1[n01] + u1[n11]) - (u1[n00] + u1[n10]));
+    const double n_yx = h * ((v1[n10] + v1[n11]) - (v1[n00] + v1[n01]));
+    const double n_yy = h * ((v1[n01] + v1[n11]) - (v1[n00] + v1[n10]));
+    /* unstressed and undeformed (ahead of the shock): nothing to do */
+    if (S[0] == 0.0 && S[1] == 0.0 && S[2] == 0.0 && n_xx == 0.0 && n_xy == 0.0 && n_yx == 0.0 &&
+        n_yy == 0.0 && w_dev == 0.0)
+        return 0.0;
+    const double T = hs_eos_temperature(&s->eos, rho_m, f->e_1[k]);
+    const hs_return r = hs_strength_update(&s->str, S, n_xx, n_xy, n_yx, n_yy, dt, T, rho_m);
+    f->sxx[k] = S[0];
+    f->syy[k] = S[1];
+    f->sxy[k] = S[2];
+    /* the work of the hourglass forces (accelerate.c) is heat; without
+     * hourglass control its arrays hold another stage's scratch */
+    const double h_u = 0.5 * (ua - ub + ud - uc), h_v = 0.5 * (va - vb + vd - vc);
+    const double w_hg = s->par.hourglass > 0.0
+                            ? 2.0 * (f->hg_u[k] * h_u + f->hg_v[k] * h_v) * dt / (f->rho[k] * V)
+                            : 0.0;
+    f->e_1[k] += w_dev + w_hg;
+    f->heat_visc[k] += w_hg;
+    f->heat_plastic[k] += r.work / rho_m;
+    f->eps_p[k] += r.dep;
+    return r.work * phi * f->vol_1[k];
+}
+
+/* What a row of the update reads that does not change within the step. */
+typedef struct {
+    double h, dt, V, G0, g3;  /* h = 1 / (2 dx); 3 G0 */
+    double Y_A, T_melt_below; /* T_m0 less a margin for round-off */
+    double rho_lo, rho_hi;    /* where T_m(rho) >= T_m0 (strength.c's melted) */
+    double T0, gamma0, cv, eta_min, deta, last_in, last;
+    double rho0_eos;
+} stress_const;
+
+enum { STRESS_STRIP = 256 };
+
+/* n cells of a hydro row from its first (cell arrays at the first cell;
+ * node arrays at its lower-left node, sn a row of nodes). Every material
+ * cell that moves or carries a deviator and is certainly solid is updated
+ * as stress_cell would, the return (elastic, or plastic at Y_A) by selects;
+ * the others are marked in left[] and their fields untouched; work[] gets
+ * each updated cell's plastic work. The isentrope is read at an index
+ * clamped into its table (gathers); a cell outside the table is left.
+ * Every value is computed in every lane and the selects only choose among
+ * them: an expression inside a select's arm makes GCC branch, and a store
+ * under such a branch becomes a masked store. The tallies add a selected 0
+ * where a cell is not updated (none of them is ever -0, so x + 0 is x). */
+__attribute__((always_inline)) static inline void
+stress_row(long n, ptrdiff_t sn, const stress_const c, hs_eos_kind kind, bool hourglass,
+           const hs_eos *eos, const double *restrict u0, const double *restrict v0,
+           const double *restrict u1, const double *restrict v1, const double *restrict vf_1,
+           const double *restrict rho_1, const double *restrict rho, const double *restrict vol_1,
+           const double *restrict hg_u, const double *restrict hg_v, double *restrict e_1,
+           double *restrict sxx, double *restrict syy, double *restrict sxy,
+           double *restrict heat_visc, double *restrict heat_plastic, double *restrict eps_p,
+           double *restrict work, unsigned char *restrict left)
+{
+    const double h = c.h; /* 1 / (2 dx) */
+#pragma GCC ivdep
+    for (long i = 0; i < n; ++i) {
+        const ptrdiff_t n00 = i, n10 = i + 1, n01 = i + sn, n11 = i + sn + 1;
+        const double phi = vf_1[i];
+        /* as in stress_cell */
+        const double ua = 0.5 * (u0[n00] + u1[n00]), ub = 0.5 * (u0[n10] + u1[n10]);
+        const double uc = 0.5 * (u0[n01] + u1[n01]), ud = 0.5 * (u0[n11] + u1[n11]);
+        const double va = 0.5 * (v0[n00] + v1[n00]), vb = 0.5 * (v0[n10] + v1[n10]);
+        const double vc = 0.5 * (v0[n01] + v1[n01]), vd = 0.5 * (v0[n11] + v1[n11]);
+        const double l_xx = h * ((ub + ud) - (ua + uc)), l_xy = h * ((uc + ud) - (ua + ub));
+        const double l_yx = h * ((vb + vd) - (va + vc)), l_yy = h * ((vc + vd) - (va + vb));
+        const double rho_m = rho_1[i] / phi;
+        const double s0 = sxx[i], s1 = syy[i], s2 = sxy[i];
+        const double w_dev = phi * c.dt * (s0 * l_xx + s1 * l_yy + s2 * (l_xy + l_yx)) / rho[i];
+        const double n_xx = h * ((u1[n10] + u1[n11]) - (u1[n00] + u1[n01]));
+        const double n_xy = h * ((u1[n01] + u1[n11]) - (u1[n00] + u1[n10]));
+        const double n_yx = h * ((v1[n10] + v1[n11]) - (v1[n00] + v1[n01]));
+        const double n_yy = h * ((v1[n01] + v1[n11]) - (v1[n00] + v1[n10]));
+        const int material = phi > HS_VF_MIN;
+        const int still = (s0 == 0.0) & (s1 == 0.0) & (s2 == 0.0) & (n_xx == 0.0) & (n_xy == 0.0) &
+                          (n_yx == 0.0) & (n_yy == 0.0) & (w_dev == 0.0);
+
+        /* certainly solid: T below T_m0 by a bound, and rho where
+         * T_m(rho) >= T_m0 (strength.c's melted) */
+        double T_up;
+        int bounded = 1;
+        if (kind == HS_EOS_IDEAL_GAS) {
+            T_up = e_1[i] / c.cv;
+        } else {
+            /* T = T0 exp(Gamma0 eta) + (e - e_s) / cv with exp(x) <=
+             * (2 + x) / (2 - x) for 0 <= x < 2 (the Pade form of
+             * exp(2 atanh(x/2)), and atanh(y) >= y), <= 1 for x <= 0 */
+            const double eta = 1.0 - c.rho0_eos / rho_m;
+            const double t = (eta - c.eta_min) / c.deta;
+            bounded = (t >= 0.0) & (t < c.last);
+            const double e_s = hs_eos_isentrope_table(eos, hs_min(hs_max(t, 0.0), c.last_in));
+            const double x = c.gamma0 * eta, pade = (2.0 + x) / (2.0 - x);
+            const double exp_up = x > 0.0 ? pade : 1.0;
+            bounded &= x < 1.0;
+            T_up = c.T0 * exp_up + (e_1[i] - e_s) / c.cv;
+        }
+        const int solid =
+            bounded & (T_up < c.T_melt_below) & (rho_m >= c.rho_lo) & (rho_m <= c.rho_hi);
+
+        double txx = s0, tyy = s1, txy = s2;
+        const double q_tr = hs_strength_trial(c.G0, c.dt, n_xx, n_xy, n_yx, n_yy, &txx, &tyy, &txy);
+        /* hs_strength_return for a solid hydro cell, then the radial scaling */
+        const int yields = q_tr > c.Y_A;
+        const double dep_y = (q_tr - c.Y_A) / c.g3, w_y = c.Y_A * dep_y;
+        const double dep = yields ? dep_y : 0.0;
+        const double q = yields ? c.Y_A : q_tr;
+        const double w_pl = yields ? w_y : 0.0;
+        const double ratio = q / q_tr;
+        const double scale = q_tr > 0.0 ? ratio : 0.0;
+        const int scaled = q != q_tr;
+        const double rxx = txx * scale, ryy = tyy * scale, rxy = txy * scale;
+        const double uxx = scaled ? rxx : txx, uyy = scaled ? ryy : tyy, uxy = scaled ? rxy : txy;
+
+        const double h_u = 0.5 * (ua - ub + ud - uc), h_v = 0.5 * (va - vb + vd - vc);
+        const double w_hg_all = 2.0 * (hg_u[i] * h_u + hg_v[i] * h_v) * c.dt / (rho[i] * c.V);
+        const double w_hg = hourglass ? w_hg_all : 0.0;
+        const double w_e = w_dev + w_hg, h_pl = w_pl / rho_m, w_cell = w_pl * phi * vol_1[i];
+
+        const int moves = material & (still ^ 1);
+        const int update = moves & solid;
+        left[i] = (unsigned char)(moves & (solid ^ 1));
+        const double kxx = material ? s0 : 0.0, kyy = material ? s1 : 0.0,
+                     kxy = material ? s2 : 0.0;
+        sxx[i] = update ? uxx : kxx;
+        syy[i] = update ? uyy : kyy;
+        sxy[i] = update ? uxy : kxy;
+        const double add_e = update ? w_e : 0.0, add_hg = update ? w_hg : 0.0;
+        const double add_pl = update ? h_pl : 0.0, add_dep = update ? dep : 0.0;
+        e_1[i] += add_e;
+        heat_visc[i] += add_hg;
+        heat_plastic[i] += add_pl;
+        eps_p[i] += add_dep;
+        work[i] = update ? w_cell : 0.0;
+    }
+}
+
+/* Hydro row j: strips of stress_row (one copy per EOS kind and hourglass
+ * setting), the cells it leaves by stress_cell; the plastic work summed in
+ * cell order. */
+__attribute__((always_inline)) static inline double
+stress_rows(hs_solver *s, const stress_const *c, hs_eos_kind kind, bool hourglass, long j)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    double work[STRESS_STRIP];
+    unsigned char left[STRESS_STRIP];
+    double sum = 0.0;
+    for (long i0 = 0; i0 < nx; i0 += STRESS_STRIP) {
+        const long m = nx - i0 < STRESS_STRIP ? nx - i0 : STRESS_STRIP;
+        const size_t k = hs_c(f, i0, j), n = hs_n(f, i0, j);
+        stress_row(m, (ptrdiff_t)f->snx, *c, kind, hourglass, &s->eos, f->u_0 + n, f->v_0 + n,
+                   f->u_1 + n, f->v_1 + n, f->vf_1 + k, f->rho_1 + k, f->rho + k, f->vol_1 + k,
+                   f->hg_u + k, f->hg_v + k, f->e_1 + k, f->sxx + k, f->syy + k, f->sxy + k,
+                   f->heat_visc + k, f->heat_plastic + k, f->eps_p + k, work, left);
+        for (long i = 0; i < m; ++i) {
+            if (left[i])
+                work[i] = stress_cell(s, i0 + i, j);
+            sum += work[i];
+        }
+    }
+    return sum;
+}
 
 void hs_stress(hs_solver *s)
 {
     if (s->par.strength == HS_STRENGTH_NONE)
         return;
     hs_fields *f = &s->f;
+    const hs_strength *m = &s->str;
+    const hs_eos *eos = &s->eos;
     const long nx = (long)f->mesh.nx, ny = s->rows;
-    const double h = 0.5 / f->mesh.dx, dt = s->dt, V = f->mesh.dx * f->mesh.dx;
     const bool hourglass = s->par.hourglass > 0.0; /* as in hs_accelerate */
-    const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
-    const double *restrict u1 = f->u_1, *restrict v1 = f->v_1;
-    /* the cost of a cell varies (elastic, a plastic return, void): rows are
+    const bool sgl = s->par.strength == HS_STRENGTH_SGL;
+    const bool gas = eos->kind == HS_EOS_IDEAL_GAS;
+    const double last = (double)(eos->n_table - 1);
+    const stress_const c = {.h = 0.5 / f->mesh.dx,
+                            .dt = s->dt,
+                            .V = f->mesh.dx * f->mesh.dx,
+                            .G0 = m->G0,
+                            .g3 = 3.0 * m->G0,
+                            .Y_A = m->Y_A,
+                            /* T_up and T differ by round-off too: a cell this
+                             * close to T_m0 is left to the exact test */
+                            .T_melt_below = m->T_m0 * (1.0 - 1e-9),
+                            .rho_lo = m->rho0,
+                            .rho_hi = 3.0 * m->gamma0 * m->rho0,
+                            .T0 = eos->T0,
+                            .gamma0 = eos->gamma0,
+                            .cv = eos->cv,
+                            .eta_min = eos->eta_min,
+                            .deta = eos->deta,
+                            .last = last,
+                            .last_in = last - 0.5,
+                            .rho0_eos = eos->rho0};
+    /* the cost of a row varies (elastic, plastic returns, void): rows are
      * handed out in small chunks, and the plastic work summed by row */
 #pragma omp parallel for schedule(dynamic, 4)
     for (long j = 0; j < ny; ++j) {
-        double work = 0.0;
-        for (long i = 0; i < nx; ++i) {
-            const size_t k = hs_c(f, i, j);
-            const double phi = f->vf_1[k];
-            if (phi <= HS_VF_MIN) {
-                f->sxx[k] = f->syy[k] = f->sxy[k] = 0.0;
-                continue;
-            }
-            const size_t n00 = hs_n(f, i, j), n10 = hs_n(f, i + 1, j);
-            const size_t n01 = hs_n(f, i, j + 1), n11 = hs_n(f, i + 1, j + 1);
-            /* time-centred velocities (the work); h = 1 / (2 dx) */
-            const double ua = 0.5 * (u0[n00] + u1[n00]), ub = 0.5 * (u0[n10] + u1[n10]);
-            const double uc = 0.5 * (u0[n01] + u1[n01]), ud = 0.5 * (u0[n11] + u1[n11]);
-            const double va = 0.5 * (v0[n00] + v1[n00]), vb = 0.5 * (v0[n10] + v1[n10]);
-            const double vc = 0.5 * (v0[n01] + v1[n01]), vd = 0.5 * (v0[n11] + v1[n11]);
-            const double l_xx = h * ((ub + ud) - (ua + uc)), l_xy = h * ((uc + ud) - (ua + ub));
-            const double l_yx = h * ((vb + vd) - (va + vc)), l_yy = h * ((vc + vd) - (va + vb));
-            const double rho_m = f->rho_1[k] / phi;
-            double S[3] = {f->sxx[k], f->syy[k], f->sxy[k]};
-            /* S^n : D (S is traceless, so S : D = S : D'), over the fixed
-             * cell and with the phi that the forces used: per unit mass
-             * phi S : D dt / (m / V) */
-            const double w_dev =
-                phi * dt * (S[0] * l_xx + S[1] * l_yy + S[2] * (l_xy + l_yx)) / f->rho[k];
-            /* the constitutive update takes the new velocities: with the
-             * time-centred ones the force-stress pair is unstable (growth
-             * sqrt(1 + (omega dt)^2 / 2) per step for a shear wave of
-             * frequency omega); with the new ones it is symplectic */
-            const double n_xx = h * ((u1[n10] + u1[n11]) - (u1[n00] + u1[n01]));
-            const double n_xy = h * ((u1[n01] + u1[n11]) - (u1[n00] + u1[n10]));
-            const double n_yx = h * ((v1[n10] + v1[n11]) - (v1[n00] + v1[n01]));
-            const double n_yy = h * ((v1[n01] + v1[n11]) - (v1[n00] + v1[n10]));
-            /* unstressed and undeformed (ahead of the shock): nothing to do */
-            if (S[0] == 0.0 && S[1] == 0.0 && S[2] == 0.0 && n_xx == 0.0 && n_xy == 0.0 &&
-                n_yx == 0.0 && n_yy == 0.0 && w_dev == 0.0)
-                continue;
-            const double T = hs_eos_temperature(&s->eos, rho_m, f->e_1[k]);
-            const hs_return r =
-                hs_strength_update(&s->str, S, n_xx, n_xy, n_yx, n_yy, dt, T, rho_m);
-            f->sxx[k] = S[0];
-            f->syy[k] = S[1];
-            f->sxy[k] = S[2];
-            /* the work of the hourglass forces (accelerate.c) is heat; without
-             * hourglass control its arrays hold another stage's scratch */
-            const double h_u = 0.5 * (ua - ub + ud - uc), h_v = 0.5 * (va - vb + vd - vc);
-            const double w_hg =
-                hourglass ? 2.0 * (f->hg_u[k] * h_u + f->hg_v[k] * h_v) * dt / (f->rho[k] * V)
-                          : 0.0;
-            f->e_1[k] += w_dev + w_hg;
-            f->heat_visc[k] += w_hg;
-            f->heat_plastic[k] += r.work / rho_m;
-            f->eps_p[k] += r.dep;
-            work += r.work * phi * f->vol_1[k];
-        }
-        f->row_sum[j] = work;
+        double w = 0.0;
+        if (sgl)
+            for (long i = 0; i < nx; ++i)
+                w += stress_cell(s, i, j);
+        else if (gas)
+            w = hourglass ? stress_rows(s, &c, HS_EOS_IDEAL_GAS, true, j)
+                          : stress_rows(s, &c, HS_EOS_IDEAL_GAS, false, j);
+        else
+            w = hourglass ? stress_rows(s, &c, HS_EOS_MIE_GRUNEISEN, true, j)
+                          : stress_rows(s, &c, HS_EOS_MIE_GRUNEISEN, false, j);
+        f->row_sum[j] = w;
     }
     for (long j = 0; j < ny; ++j)
         s->plastic_work += f->row_sum[j];
