@@ -32,43 +32,61 @@
  * cores; src/solver/README.md). It changes no arithmetic. */
 #pragma GCC optimize("no-thread-jumps")
 
+/* A cell's velocity gradients from its four nodes (the arrays at its
+ * lower-left node, sn a row of nodes; h = 1 / (2 dx)): l from the
+ * time-centred velocities (the work), n from the new ones (the
+ * constitutive update: with the time-centred ones the force-stress pair is
+ * unstable, growth sqrt(1 + (omega dt)^2 / 2) per step for a shear wave of
+ * frequency omega; with the new ones it is symplectic), and the
+ * time-centred hourglass amplitudes. Inline in stress_cell and stress_row. */
+typedef struct {
+    double l_xx, l_xy, l_yx, l_yy, n_xx, n_xy, n_yx, n_yy, h_u, h_v;
+} cell_motion;
+
+__attribute__((always_inline)) static inline cell_motion
+motion(double h, ptrdiff_t sn, const double *restrict u0, const double *restrict v0,
+       const double *restrict u1, const double *restrict v1)
+{
+    const ptrdiff_t n00 = 0, n10 = 1, n01 = sn, n11 = sn + 1;
+    const double ua = 0.5 * (u0[n00] + u1[n00]), ub = 0.5 * (u0[n10] + u1[n10]);
+    const double uc = 0.5 * (u0[n01] + u1[n01]), ud = 0.5 * (u0[n11] + u1[n11]);
+    const double va = 0.5 * (v0[n00] + v1[n00]), vb = 0.5 * (v0[n10] + v1[n10]);
+    const double vc = 0.5 * (v0[n01] + v1[n01]), vd = 0.5 * (v0[n11] + v1[n11]);
+    return (cell_motion){.l_xx = h * ((ub + ud) - (ua + uc)),
+                         .l_xy = h * ((uc + ud) - (ua + ub)),
+                         .l_yx = h * ((vb + vd) - (va + vc)),
+                         .l_yy = h * ((vc + vd) - (va + vb)),
+                         .n_xx = h * ((u1[n10] + u1[n11]) - (u1[n00] + u1[n01])),
+                         .n_xy = h * ((u1[n01] + u1[n11]) - (u1[n00] + u1[n10])),
+                         .n_yx = h * ((v1[n10] + v1[n11]) - (v1[n00] + v1[n01])),
+                         .n_yy = h * ((v1[n01] + v1[n11]) - (v1[n00] + v1[n10])),
+                         .h_u = 0.5 * (ua - ub + ud - uc),
+                         .h_v = 0.5 * (va - vb + vd - vc)};
+}
+
 /* Cell (i, j) in full: the update of DESIGN §8 through hs_eos_temperature
  * and hs_strength_update. Returns its plastic work (J) for the row's sum. */
 static double stress_cell(hs_solver *s, long i, long j)
 {
     hs_fields *f = &s->f;
     const double h = 0.5 / f->mesh.dx, dt = s->dt, V = f->mesh.dx * f->mesh.dx;
-    const double *restrict u0 = f->u_0, *restrict v0 = f->v_0;
-    const double *restrict u1 = f->u_1, *restrict v1 = f->v_1;
+    const double *u0 = f->u_0, *v0 = f->v_0, *u1 = f->u_1, *v1 = f->v_1;
     const size_t k = hs_c(f, i, j);
     const double phi = f->vf_1[k];
     if (phi <= HS_VF_MIN) {
         f->sxx[k] = f->syy[k] = f->sxy[k] = 0.0;
         return 0.0;
     }
-    const size_t n00 = hs_n(f, i, j), n10 = hs_n(f, i + 1, j);
-    const size_t n01 = hs_n(f, i, j + 1), n11 = hs_n(f, i + 1, j + 1);
-    /* time-centred velocities (the work); h = 1 / (2 dx) */
-    const double ua = 0.5 * (u0[n00] + u1[n00]), ub = 0.5 * (u0[n10] + u1[n10]);
-    const double uc = 0.5 * (u0[n01] + u1[n01]), ud = 0.5 * (u0[n11] + u1[n11]);
-    const double va = 0.5 * (v0[n00] + v1[n00]), vb = 0.5 * (v0[n10] + v1[n10]);
-    const double vc = 0.5 * (v0[n01] + v1[n01]), vd = 0.5 * (v0[n11] + v1[n11]);
-    const double l_xx = h * ((ub + ud) - (ua + uc)), l_xy = h * ((uc + ud) - (ua + ub));
-    const double l_yx = h * ((vb + vd) - (va + vc)), l_yy = h * ((vc + vd) - (va + vb));
+    const size_t n00 = hs_n(f, i, j);
+    const cell_motion g = motion(h, (ptrdiff_t)f->snx, u0 + n00, v0 + n00, u1 + n00, v1 + n00);
+    const double l_xx = g.l_xx, l_xy = g.l_xy, l_yx = g.l_yx, l_yy = g.l_yy;
     const double rho_m = f->rho_1[k] / phi;
     double S[3] = {f->sxx[k], f->syy[k], f->sxy[k]};
     /* S^n : D (S is traceless, so S : D = S : D'), over the fixed
      * cell and with the phi that the forces used: per unit mass
      * phi S : D dt / (m / V) */
     const double w_dev = phi * dt * (S[0] * l_xx + S[1] * l_yy + S[2] * (l_xy + l_yx)) / f->rho[k];
-    /* the constitutive update takes the new velocities: with the
-     * time-centred ones the force-stress pair is unstable (growth
-     * sqrt(1 + (omega dt)^2 / 2) per step for a shear wave of
-     * frequency omega); with the new ones it is symplectic */
-    const double n_xx = h * ((u1[n10] + u1[n11]) - (u1[n00] + u1[n01]));
-    const double n_xy = h * ((u1[n01] + u1[n11]) - (u1[n00] + u1[n10]));
-    const double n_yx = h * ((v1[n10] + v1[n11]) - (v1[n00] + v1[n01]));
-    const double n_yy = h * ((v1[n01] + v1[n11]) - (v1[n00] + v1[n10]));
+    const double n_xx = g.n_xx, n_xy = g.n_xy, n_yx = g.n_yx, n_yy = g.n_yy;
     /* unstressed and undeformed (ahead of the shock): nothing to do */
     if (S[0] == 0.0 && S[1] == 0.0 && S[2] == 0.0 && n_xx == 0.0 && n_xy == 0.0 && n_yx == 0.0 &&
         n_yy == 0.0 && w_dev == 0.0)
@@ -80,9 +98,8 @@ static double stress_cell(hs_solver *s, long i, long j)
     f->sxy[k] = S[2];
     /* the work of the hourglass forces (accelerate.c) is heat; without
      * hourglass control its arrays hold another stage's scratch */
-    const double h_u = 0.5 * (ua - ub + ud - uc), h_v = 0.5 * (va - vb + vd - vc);
     const double w_hg = s->par.hourglass > 0.0
-                            ? 2.0 * (f->hg_u[k] * h_u + f->hg_v[k] * h_v) * dt / (f->rho[k] * V)
+                            ? 2.0 * (f->hg_u[k] * g.h_u + f->hg_v[k] * g.h_v) * dt / (f->rho[k] * V)
                             : 0.0;
     f->e_1[k] += w_dev + w_hg;
     f->heat_visc[k] += w_hg;
@@ -126,22 +143,13 @@ stress_row(long n, ptrdiff_t sn, const stress_const c, hs_eos_kind kind, bool ho
     const double h = c.h; /* 1 / (2 dx) */
 #pragma GCC ivdep
     for (long i = 0; i < n; ++i) {
-        const ptrdiff_t n00 = i, n10 = i + 1, n01 = i + sn, n11 = i + sn + 1;
         const double phi = vf_1[i];
-        /* as in stress_cell */
-        const double ua = 0.5 * (u0[n00] + u1[n00]), ub = 0.5 * (u0[n10] + u1[n10]);
-        const double uc = 0.5 * (u0[n01] + u1[n01]), ud = 0.5 * (u0[n11] + u1[n11]);
-        const double va = 0.5 * (v0[n00] + v1[n00]), vb = 0.5 * (v0[n10] + v1[n10]);
-        const double vc = 0.5 * (v0[n01] + v1[n01]), vd = 0.5 * (v0[n11] + v1[n11]);
-        const double l_xx = h * ((ub + ud) - (ua + uc)), l_xy = h * ((uc + ud) - (ua + ub));
-        const double l_yx = h * ((vb + vd) - (va + vc)), l_yy = h * ((vc + vd) - (va + vb));
+        const cell_motion g = motion(h, sn, u0 + i, v0 + i, u1 + i, v1 + i);
+        const double l_xx = g.l_xx, l_xy = g.l_xy, l_yx = g.l_yx, l_yy = g.l_yy;
         const double rho_m = rho_1[i] / phi;
         const double s0 = sxx[i], s1 = syy[i], s2 = sxy[i];
         const double w_dev = phi * c.dt * (s0 * l_xx + s1 * l_yy + s2 * (l_xy + l_yx)) / rho[i];
-        const double n_xx = h * ((u1[n10] + u1[n11]) - (u1[n00] + u1[n01]));
-        const double n_xy = h * ((u1[n01] + u1[n11]) - (u1[n00] + u1[n10]));
-        const double n_yx = h * ((v1[n10] + v1[n11]) - (v1[n00] + v1[n01]));
-        const double n_yy = h * ((v1[n01] + v1[n11]) - (v1[n00] + v1[n10]));
+        const double n_xx = g.n_xx, n_xy = g.n_xy, n_yx = g.n_yx, n_yy = g.n_yy;
         const int material = phi > HS_VF_MIN;
         const int still = (s0 == 0.0) & (s1 == 0.0) & (s2 == 0.0) & (n_xx == 0.0) & (n_xy == 0.0) &
                           (n_yx == 0.0) & (n_yy == 0.0) & (w_dev == 0.0);
@@ -182,8 +190,7 @@ stress_row(long n, ptrdiff_t sn, const stress_const c, hs_eos_kind kind, bool ho
         const double rxx = txx * scale, ryy = tyy * scale, rxy = txy * scale;
         const double uxx = scaled ? rxx : txx, uyy = scaled ? ryy : tyy, uxy = scaled ? rxy : txy;
 
-        const double h_u = 0.5 * (ua - ub + ud - uc), h_v = 0.5 * (va - vb + vd - vc);
-        const double w_hg_all = 2.0 * (hg_u[i] * h_u + hg_v[i] * h_v) * c.dt / (rho[i] * c.V);
+        const double w_hg_all = 2.0 * (hg_u[i] * g.h_u + hg_v[i] * g.h_v) * c.dt / (rho[i] * c.V);
         const double w_hg = hourglass ? w_hg_all : 0.0;
         const double w_e = w_dev + w_hg, h_pl = w_pl / rho_m, w_cell = w_pl * phi * vol_1[i];
 
