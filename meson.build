@@ -74,6 +74,8 @@ core_src = files(
   'src/core/config.c',
   'src/core/rng.c',
   'src/core/mesh.c',
+  'src/core/textfile.c',
+  'src/core/gsl_errors.c',
 )
 micro_src = files(
   'src/micro/distribution.c',

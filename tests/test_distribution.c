@@ -269,6 +269,45 @@ int main(void)
         hs_dist_free(&d);
     }
 
+    {
+        /* A mixture with an atom (a monodisperse part): its generalized
+         * inverse inf{x : F(x) >= p} is the atom for every p inside the
+         * jump; Brent's bracket would not hold there (GSL aborted). */
+        FILE *f = fopen("atom-mix.ini", "w");
+        fprintf(f, "[distribution]\ntype = mixture\nparts = %s/distributions/monodisperse-100nm.ini,"
+                   " %s/distributions/parts/fine-50nm.ini\nweights = 0.3, 0.7\n",
+                HOTSPOT_DATADIR, HOTSPOT_DATADIR);
+        fclose(f);
+        hs_distribution d;
+        hs_error err;
+        CHECK_OK(hs_dist_load(&d, "atom-mix.ini", &err), err);
+        remove("atom-mix.ini");
+        const double atom = d.parts[0].a; /* 100 nm as parsed */
+        CHECK_NEAR(atom, 100e-9, 1e-21);
+        const double F_below = hs_dist_cdf(&d, atom * (1.0 - 1e-12)), F_at = hs_dist_cdf(&d, atom);
+        CHECK_NEAR(F_at - F_below, 0.3, 1e-9);
+        double worst = 0.0;
+        for (int k = 1; k < 200; ++k) {
+            const double p = k / 200.0, x = hs_dist_quantile(&d, p);
+            /* Q(p) = x exactly when F(x-) < p <= F(x) */
+            const bool in_jump = p > F_below && p <= F_at;
+            if (in_jump)
+                CHECK(x == atom, "Q(%g) = %.17g, expected the atom 100 nm", p, x);
+            else
+                worst = fmax(worst, fabs(hs_dist_cdf(&d, x) - p));
+        }
+        CHECK(worst < 1e-9, "atom mixture off the jump: |F(Q(p)) - p| up to %.3g", worst);
+        gsl_rng *rng = hs_rng_new(5);
+        size_t at_atom = 0;
+        for (int k = 0; k < N; ++k)
+            at_atom += hs_dist_sample(&d, rng) == atom;
+        gsl_rng_free(rng);
+        /* binomial(N, 0.3): 3 standard deviations */
+        CHECK(fabs((double)at_atom / N - 0.3) < 3.0 * sqrt(0.3 * 0.7 / N), "atom drawn %zu of %d",
+              at_atom, N);
+        hs_dist_free(&d);
+    }
+
     /* File errors name the file, line and key. */
     expect_file_error("[distribution]\ntype = lognormal\nmedian = 71 nm\n",
                       "sigma_ln: required for type = lognormal");

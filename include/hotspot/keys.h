@@ -92,6 +92,14 @@ bool hs_keyset_given(const hs_keyset *ks, int k);
 /* The resolved configuration, every key in SI, as INI text (malloc'd). */
 char *hs_keyset_echo(const hs_keyset *ks);
 
+/* inih's ini_parse_string over text (such as an echo), with the comments
+ * taken out and whole lines only, as for files; returns inih's code (0, or
+ * the first bad line). */
+int hs_ini_parse_text(const char *text,
+                      int (*handler)(void *user, const char *section, const char *name,
+                                     const char *value),
+                      void *user);
+
 /* The list of a section's keys, for messages. */
 void hs_keyset_list_keys(const hs_keyset *ks, const char *section, char *buf, size_t size);
 

@@ -80,7 +80,7 @@ void hs_subgrid_table_free(hs_subgrid_table *t);
 hs_subgrid_entry *hs_subgrid_at(const hs_subgrid_table *t, size_t model, size_t d, size_t up);
 
 /* The [material] section of resolved INI text (hs_config_echo's), its key
- * lines only, into out. */
+ * lines with a value only (unset keys left out), into out. */
 void hs_subgrid_material_text(const char *config_text, char *out, size_t size);
 
 /* Refuse a table whose material, porosity or models differ from a run's

@@ -59,8 +59,10 @@ int hs_cli_scene(int argc, char **argv, const char *cmd, void (*usage)(FILE *),
                  const char *default_config, const char *default_dir, hs_config *cfg,
                  const char **config, const char **dir);
 
-/* The stem of an output path: "run/micro.h5" -> "run/micro". */
-void hs_cli_stem(const char *path, char *stem, size_t size);
+/* The stem of an output path: "run/micro.h5" -> "run/micro"; HS_EINPUT when
+ * it names a folder ("out/") or its outputs would replace an input read so
+ * far (e.g. -o X.h5 with X.config.ini as the configuration). */
+hs_status hs_cli_stem(const char *path, char *stem, size_t size, hs_error *err);
 
 /* Write a built microstructure's outputs under stem (stem.h5, stem.xdmf,
  * stem.pores.csv, stem.sizes.csv, stem.slab.png, stem.sizes.png,

@@ -37,13 +37,14 @@ int hs_cmd_pack(int argc, char **argv)
     const char *config = args.config, *output = args.output ? args.output : "micro.h5";
     const hs_micro_options opt = {args.vdb, 0};
     hs_cli_args_free(&args);
+    char stem[HS_PATH_MAX];
+    if (st == HS_OK)
+        st = hs_cli_stem(output, stem, sizeof stem, &err);
     if (st != HS_OK)
         return hs_cli_fail("pack", &err);
     hs_micro m;
     if (hs_micro_build(&cfg, &opt, &m, &err) != HS_OK)
         return hs_cli_fail("pack", &err);
-    char stem[HS_PATH_MAX];
-    hs_cli_stem(output, stem, sizeof stem);
     st = hs_cli_write_micro(stem, &m, &cfg, &err);
     if (st == HS_OK) {
         printf("hotspot pack: %s -> %s.h5\n", config, stem);

@@ -53,7 +53,8 @@ int hs_cmd_run(int argc, char **argv)
     hs_config cfg;
     st = hs_cli_config(args.config, args.overrides, args.n_overrides, &cfg, &err);
     char stem[HS_PATH_MAX];
-    hs_cli_stem(args.output ? args.output : "run.h5", stem, sizeof stem);
+    if (st == HS_OK)
+        st = hs_cli_stem(args.output ? args.output : "run.h5", stem, sizeof stem, &err);
     hs_cli_args_free(&args);
     if (st != HS_OK)
         return hs_cli_fail("run", &err);

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "hotspot/gsl_errors.h"
 
 typedef struct {
     const char *name;
@@ -73,7 +74,13 @@ int main(int argc, char **argv)
                 fprintf(stderr, "hotspot %s: this stage is not built yet\n", argv[1]);
                 return 1;
             }
-            return commands[k].run(argc - 1, argv + 1);
+            hs_gsl_errors_install();
+            const int rc = commands[k].run(argc - 1, argv + 1);
+            hs_error err;
+            if (hs_gsl_error_take(&err, argv[1]))
+                fprintf(stderr, "hotspot %s: warning: a library error was not handled: %s\n",
+                        argv[1], err.msg);
+            return rc;
         }
     fprintf(stderr, "hotspot: unknown command '%s' (hotspot --help lists them)\n", argv[1]);
     return 2;

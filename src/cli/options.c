@@ -10,6 +10,7 @@
 #include "hotspot/io/outputs.h"
 #include "hotspot/io/plot.h"
 #include "hotspot/io/xdmf.h"
+#include "hotspot/textfile.h"
 
 int hs_cli_fail(const char *cmd, const hs_error *err)
 {
@@ -33,8 +34,12 @@ hs_status hs_cli_parse(int argc, char **argv, const char *cmd, bool with_vdb, hs
         const char *arg = argv[k];
         if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0)
             a->help = true;
-        else if (strcmp(arg, "-o") == 0 && k + 1 < argc)
+        else if (strcmp(arg, "-o") == 0 && k + 1 < argc) {
             a->output = argv[++k];
+            if (a->output[0] == '\0')
+                return hs_fail(err, HS_EINPUT, "-o: an empty output name (see hotspot %s --help)",
+                               cmd);
+        }
         else if (with_vdb && strcmp(arg, "--vdb") == 0 && k + 1 < argc)
             a->vdb = argv[++k];
         else if (is_override(arg))
@@ -87,12 +92,32 @@ int hs_cli_scene(int argc, char **argv, const char *cmd, void (*usage)(FILE *),
     return st != HS_OK ? hs_cli_fail(cmd, &err) : -1;
 }
 
-void hs_cli_stem(const char *path, char *stem, size_t size)
+hs_status hs_cli_stem(const char *path, char *stem, size_t size, hs_error *err)
 {
+    if (strlen(path) + 16 >= size)
+        return hs_fail(err, HS_EINPUT, "-o %.40s...: longer than %zu characters", path, size - 16);
     snprintf(stem, size, "%s", path);
     const size_t n = strlen(stem);
     if (n > 3 && strcmp(stem + n - 3, ".h5") == 0)
         stem[n - 3] = '\0';
+    const char *slash = strrchr(stem, '/');
+    const char *base = slash ? slash + 1 : stem;
+    if (base[0] == '\0' || strcmp(base, ".") == 0 || strcmp(base, "..") == 0)
+        return hs_fail(err, HS_EINPUT, "-o %s: names a folder, expected a file name (e.g. %s%s)",
+                       path, path, slash && !slash[1] ? "name.h5" : "/name.h5");
+    /* what the command writes: none may replace one of its inputs */
+    static const char *const suffixes[] = {".h5", ".xdmf", ".config.ini", ".pores.csv",
+                                           ".sizes.csv"};
+    for (size_t k = 0; k < sizeof suffixes / sizeof suffixes[0]; ++k) {
+        char out[HS_PATH_MAX + 16];
+        snprintf(out, sizeof out, "%s%s", stem, suffixes[k]);
+        if (hs_is_input_file(out))
+            return hs_fail(err, HS_EINPUT,
+                           "-o %s: would replace %s, one of this command's inputs; choose another "
+                           "output name",
+                           path, out);
+    }
+    return HS_OK;
 }
 
 static const char *base_name(const char *path)

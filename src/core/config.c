@@ -271,7 +271,7 @@ void hs_config_text_value(const char *text, const char *section, const char *key
 {
     text_lookup l = {section, key, out, size};
     out[0] = '\0';
-    ini_parse_string(text ? text : "", text_find, &l);
+    hs_ini_parse_text(text ? text : "", text_find, &l);
 }
 
 void hs_config_copy(hs_config *dst, const hs_config *src)

@@ -3,6 +3,8 @@
  * line number (Debian's inih is built without INI_HANDLER_LINENO). */
 #include "hotspot/keys.h"
 
+#include "hotspot/textfile.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <ini.h>
@@ -104,6 +106,23 @@ hs_status hs_keyset_set(hs_keyset *ks, int k, const char *text, const char *base
     ks->line[k] = line;
     hs_status st = HS_OK;
     char range[256];
+    /* An empty value in a file or on the command line is a mistake, never
+     * "unset": unset means leaving the key out (only defaults are empty) */
+    if (line != 0 && text[strspn(text, " \t\r\f\v")] == '\0') {
+        if (key->type == HS_KEY_CHOICE)
+            choices_text(key, range, sizeof range);
+        else if (key->type == HS_KEY_REAL || key->type == HS_KEY_INT)
+            range_text(key, range, sizeof range);
+        else
+            snprintf(range, sizeof range, "a %s", key->type == HS_KEY_PATH ? "file name" : "text");
+        const bool has_default = key->def && key->def[0];
+        st = hs_keyset_fail(ks, k, err, "empty value; give one (%s)%s%s%s", range,
+                            !key->def ? "" : " or leave the key out ",
+                            has_default ? "for its default, " : (key->def ? "to keep it unset" : ""),
+                            has_default ? key->def : "");
+        ks->line[k] = old_line;
+        return st;
+    }
     switch (key->type) {
     case HS_KEY_REAL: {
         double v = NAN;
@@ -208,25 +227,97 @@ hs_status hs_keyset_init(hs_keyset *ks, const hs_key *keys, size_t n, void *targ
     return HS_OK;
 }
 
-/* inih glue: a reader that counts lines, and the handler. */
+/* inih glue. Debian's inih splits a line longer than its 200-byte buffer
+ * into pieces and parses each (a long comment's tail could set a key), and
+ * counts the pieces as lines. So the reader hands inih whole lines only:
+ * comments are taken out first (a line starting with ';' or '#', and a ';'
+ * after white space, as inih does), and a line still too long for inih's
+ * buffer is refused. One handler call per physical line keeps the line
+ * count exact. */
 typedef struct {
-    FILE *file;
+    hs_lines *file;     /* from a file, or */
+    const char *cursor; /* from text */
     int line;
+    char text[HS_LINE_MAX];
+    const char *name; /* for messages */
+    hs_error *err;
+    bool failed;
+} ini_source;
+
+/* The next physical line into src->text: 1, 0 at the end, -1 on an error. */
+static int source_next(ini_source *src)
+{
+    if (src->file) {
+        const int got = hs_lines_next(src->file, src->err);
+        if (got > 0) {
+            snprintf(src->text, sizeof src->text, "%s", src->file->text);
+            src->line = src->file->line;
+        }
+        return got;
+    }
+    if (!src->cursor || !*src->cursor)
+        return 0;
+    const size_t n = strcspn(src->cursor, "\n");
+    ++src->line;
+    if (n >= sizeof src->text) {
+        hs_fail(src->err, HS_EINPUT, "%s:%d: line longer than %d characters", src->name,
+                src->line, (int)sizeof src->text - 1);
+        return -1;
+    }
+    memcpy(src->text, src->cursor, n);
+    src->text[n] = '\0';
+    src->cursor += n + (src->cursor[n] == '\n');
+    return 1;
+}
+
+static char *whole_line_reader(char *str, int num, void *stream)
+{
+    ini_source *src = stream;
+    const int got = source_next(src);
+    if (got <= 0) {
+        src->failed |= got < 0;
+        return NULL;
+    }
+    char *t = src->text;
+    const char *first = t + strspn(t, " \t\r\f\v");
+    if (*first == ';' || *first == '#')
+        t[0] = '\0';
+    for (char *q = t; *q; ++q)
+        if (*q == ';' && q > t && isspace((unsigned char)q[-1])) {
+            *q = '\0';
+            break;
+        }
+    const size_t len = strlen(t);
+    if (len + 2 > (size_t)num) {
+        hs_fail(src->err, HS_EINPUT,
+                "%s:%d: line longer than %d characters (comments aside), the INI reader's limit",
+                src->name, src->line, num - 2);
+        src->failed = true;
+        return NULL;
+    }
+    memcpy(str, t, len);
+    str[len] = '\n';
+    str[len + 1] = '\0';
+    return str;
+}
+
+int hs_ini_parse_text(const char *text, ini_handler handler, void *user)
+{
+    hs_error err;
+    ini_source src = {.cursor = text, .name = "text", .err = &err};
+    ini_allow_multiline = false;
+    const int rc = ini_parse_stream(whole_line_reader, &src, handler, user);
+    return src.failed ? src.line : rc;
+}
+
+typedef struct {
+    ini_source src;
     hs_keyset *ks;
     char dir[HS_PATH_MAX];
     hs_error *err;
     bool failed;
     bool seen[HS_MAX_KEYS];
 } ini_state;
-
-static char *counting_reader(char *str, int num, void *stream)
-{
-    ini_state *s = stream;
-    char *got = fgets(str, num, s->file);
-    if (got)
-        ++s->line;
-    return got;
-}
 
 static bool known_section(const hs_keyset *ks, const char *section)
 {
@@ -267,16 +358,17 @@ static int ini_handler_fn(void *user, const char *section, const char *name, con
     if (s->failed)
         return 1;
     hs_keyset *ks = s->ks;
+    const int line = s->src.line;
     char list[512];
     if (!known_section(ks, section)) {
         if (ks->hook) {
-            if (ks->hook(ks, section, name, value, s->line, s->dir, s->err) == HS_OK)
+            if (ks->hook(ks, section, name, value, line, s->dir, s->err) == HS_OK)
                 return 1;
             s->failed = true;
             return 0;
         }
         list_sections(ks, list, sizeof list);
-        hs_fail(s->err, HS_EINPUT, "%s:%d: [%s]: unknown section; known: %s", ks->file, s->line,
+        hs_fail(s->err, HS_EINPUT, "%s:%d: [%s]: unknown section; known: %s", ks->file, line,
                 section, list);
         s->failed = true;
         return 0;
@@ -284,19 +376,19 @@ static int ini_handler_fn(void *user, const char *section, const char *name, con
     const int k = hs_keyset_find(ks, section, name);
     if (k < 0) {
         hs_keyset_list_keys(ks, section, list, sizeof list);
-        hs_fail(s->err, HS_EINPUT, "%s:%d: [%s] %s: unknown key; [%s] takes %s", ks->file, s->line,
+        hs_fail(s->err, HS_EINPUT, "%s:%d: [%s] %s: unknown key; [%s] takes %s", ks->file, line,
                 section, name, section, list);
         s->failed = true;
         return 0;
     }
     if (s->seen[k]) {
         hs_fail(s->err, HS_EINPUT, "%s:%d: [%s] %s: set twice (first on line %d)", ks->file,
-                s->line, section, name, ks->line[k]);
+                line, section, name, ks->line[k]);
         s->failed = true;
         return 0;
     }
     s->seen[k] = true;
-    if (hs_keyset_set(ks, k, value, s->dir, s->line, s->err) != HS_OK) {
+    if (hs_keyset_set(ks, k, value, s->dir, line, s->err) != HS_OK) {
         s->failed = true;
         return 0;
     }
@@ -305,17 +397,18 @@ static int ini_handler_fn(void *user, const char *section, const char *name, con
 
 hs_status hs_keyset_load(hs_keyset *ks, const char *path, hs_error *err)
 {
-    ini_state s = {.line = 0, .ks = ks, .err = err, .failed = false};
+    ini_state s = {.ks = ks, .err = err, .failed = false};
     snprintf(ks->file, sizeof ks->file, "%s", path);
     hs_dirname(path, s.dir, sizeof s.dir);
-    s.file = fopen(path, "r");
-    if (!s.file)
-        return hs_fail(err, HS_EINPUT, "%s: cannot open: %s", path, strerror(errno));
-    /* One handler call per physical line keeps the line count exact. */
+    hs_lines lines;
+    hs_status st = hs_lines_open(&lines, path, err);
+    if (st != HS_OK)
+        return st;
+    s.src = (ini_source){.file = &lines, .name = path, .err = err};
     ini_allow_multiline = false;
-    const int rc = ini_parse_stream(counting_reader, &s, ini_handler_fn, &s);
-    fclose(s.file);
-    if (s.failed)
+    const int rc = ini_parse_stream(whole_line_reader, &s.src, ini_handler_fn, &s);
+    hs_lines_close(&lines);
+    if (s.failed || s.src.failed)
         return HS_EINPUT;
     if (rc > 0)
         return hs_fail(err, HS_EINPUT,
@@ -413,8 +506,11 @@ char *hs_keyset_echo(const hs_keyset *ks)
             len += snprintf(line, sizeof line, "%s[%s]\n", k ? "\n" : "", section);
         }
         const char *unit = key->type == HS_KEY_REAL ? hs_dim_si(key->dim) : "";
-        len += snprintf(line + len, sizeof line - (size_t)len, "%s = %s%s%s\n", key->name, value,
-                        unit[0] && value[0] ? " " : "", value[0] ? unit : "");
+        if (value[0])
+            len += snprintf(line + len, sizeof line - (size_t)len, "%s = %s%s%s\n", key->name,
+                            value, unit[0] ? " " : "", unit);
+        else /* unset: a comment, since an empty value does not parse */
+            len += snprintf(line + len, sizeof line - (size_t)len, "; %s (unset)\n", key->name);
         if (used + (size_t)len + 1 > cap) {
             cap = 2 * cap + (size_t)len;
             char *grown = realloc(out, cap);

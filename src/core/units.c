@@ -4,6 +4,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -117,6 +118,8 @@ hs_status hs_parse_quantity(const char *text, hs_dim dim, double *value, hs_erro
     while (isspace((unsigned char)*end))
         ++end;
     char unit[64];
+    if (strlen(end) >= sizeof unit)
+        return hs_fail(err, HS_EINPUT, "unknown unit in '%.80s...'", text);
     snprintf(unit, sizeof unit, "%s", end);
     for (size_t n = strlen(unit); n > 0 && isspace((unsigned char)unit[n - 1]); --n)
         unit[n - 1] = '\0';
@@ -133,6 +136,8 @@ hs_status hs_parse_quantity(const char *text, hs_dim dim, double *value, hs_erro
     if (u->dim != dim)
         return hs_fail(err, HS_EINPUT, "'%s' is a %s, expected a %s (%s)", text, dim_names[u->dim],
                        dim_names[dim], dim == HS_DIM_NONE ? "no unit" : accepted);
+    if (!isfinite(number * u->to_si))
+        return hs_fail(err, HS_EINPUT, "'%s' overflows (more than %g in SI units)", text, DBL_MAX);
     *value = number * u->to_si;
     return HS_OK;
 }

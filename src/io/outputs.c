@@ -1,6 +1,8 @@
 /* All-or-nothing output sets: see include/hotspot/io/outputs.h. */
 #include "hotspot/io/outputs.h"
 
+#include "hotspot/textfile.h"
+
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
@@ -22,6 +24,13 @@ const char *hs_outputs_add(hs_outputs *o, const char *final_path)
 
 hs_status hs_outputs_commit(hs_outputs *o, hs_error *err)
 {
+    for (size_t k = 0; k < o->n; ++k)
+        if (hs_is_input_file(o->final[k])) {
+            hs_fail(err, HS_EINPUT, "%s: is one of this command's inputs; not replaced (choose "
+                    "another output name)", o->final[k]);
+            hs_outputs_abort(o);
+            return HS_EINPUT;
+        }
     for (size_t k = 0; k < o->n; ++k)
         if (rename(o->temp[k], o->final[k]) != 0) {
             hs_fail(err, HS_ERUN, "%s: cannot move into place: %s", o->final[k], strerror(errno));

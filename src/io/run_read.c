@@ -1,6 +1,7 @@
 /* Reading a run file back (DESIGN §10) for the reduction: one snapshot's
  * fields, the mesh, the arrival and the run's budget. A file that is not a
- * hotspot run, is truncated or lacks the snapshot asked for is bad input. */
+ * hotspot run, is truncated, did not finish (no status or history), holds
+ * fields no run writes, or lacks the snapshot asked for is bad input. */
 #include <hdf5.h>
 #include <math.h>
 #include <stdlib.h>
@@ -122,12 +123,24 @@ hs_status hs_run_read(const char *path, long snapshot, hs_run_snapshot *out, hs_
             H5Gclose(micro);
         out->config = hs_h5_read_attr_text(file, "config", &why);
     }
-    /* the run's budget from its history (rows may be none for a failed run) */
+    /* A run file is complete once closed: the status attribute and the
+     * history are written last. Without them the run did not finish (a
+     * killed run's temporary file, renamed), and its budget is unknown. */
+    if (st == HS_OK) {
+        out->status = hs_h5_read_attr_text(file, "status", &why);
+        if (!out->status)
+            st = bad(err, path,
+                     "no status attribute: the run did not finish (a killed run's temporary "
+                     "file?); nothing to reduce");
+    }
     if (st == HS_OK) {
         double *h = NULL;
         size_t rows = 0, cols = 0;
-        if (hs_h5_read_matrix(file, "history", &h, &rows, &cols, &why) == HS_OK &&
-            cols == HS_HISTORY_COLUMNS && rows > 0) {
+        const bool ok_status = strcmp(out->status, "ok") == 0;
+        if (hs_h5_read_matrix(file, "history", &h, &rows, &cols, &why) != HS_OK ||
+            cols != HS_HISTORY_COLUMNS || (ok_status && rows == 0))
+            st = bad(err, path, "no /history of the run's steps: the file is incomplete");
+        else if (rows > 0) {
             out->steps = (long)h[(rows - 1) * cols];
             out->mass0 = h[3];
             out->mass1 = h[(rows - 1) * cols + 3];
@@ -135,7 +148,22 @@ hs_status hs_run_read(const char *path, long snapshot, hs_run_snapshot *out, hs_
             out->energy1 = h[(rows - 1) * cols + 4] + h[(rows - 1) * cols + 5];
         }
         free(h);
-        out->status = hs_h5_read_attr_text(file, "status", &why);
+    }
+    /* fields no run writes: the file is corrupt, or not what it claims */
+    for (size_t c = 0, n = out->nx * out->ny; st == HS_OK && c < n; ++c) {
+        const char *what = NULL;
+        double v = 0.0;
+        if (!(out->temperature[c] >= 0.0 && isfinite(out->temperature[c])))
+            what = "temperature", v = out->temperature[c];
+        else if (!(out->void_fraction[c] >= -1e-9 && out->void_fraction[c] <= 1.0 + 1e-9))
+            what = "void_fraction", v = out->void_fraction[c];
+        else if (!(out->density[c] >= 0.0 && isfinite(out->density[c])))
+            what = "density", v = out->density[c];
+        if (what)
+            st = hs_fail(err, HS_EINPUT,
+                         "%s: /snapshots/%s/%s: cell (%zu, %zu) holds %g, not a physical state "
+                         "(a corrupt file?)",
+                         path, name, what, c % out->nx, c / out->nx, v);
     }
     if (g >= 0)
         H5Gclose(g);

@@ -72,6 +72,18 @@ static double mixture_residual(double x, void *params)
     return raw_cdf(r->d, x) - r->p;
 }
 
+/* The smallest atom (a monodisperse part's diameter, at any depth) in
+ * (lo, hi], or INFINITY. */
+static double first_atom(const hs_distribution *d, double lo, double hi)
+{
+    if (d->type == HS_DIST_MONODISPERSE)
+        return d->a > lo && d->a <= hi ? d->a : INFINITY;
+    double a = INFINITY;
+    for (size_t k = 0; d->type == HS_DIST_MIXTURE && k < d->n_parts; ++k)
+        a = fmin(a, first_atom(&d->parts[k], lo, hi));
+    return a;
+}
+
 static double mixture_quantile(const hs_distribution *d, double p)
 {
     double x0 = INFINITY, x1 = -INFINITY;
@@ -82,20 +94,32 @@ static double mixture_quantile(const hs_distribution *d, double p)
     }
     if (x1 - x0 <= 1e-15 * x1)
         return x0;
+    /* The generalized inverse inf{x : F(x) >= p} lies in [x0, x1]: F < p
+     * left of every part's quantile, F >= p at the largest. A part with an
+     * atom (monodisperse) makes F jump, so F(x0) may already reach p (x0 is
+     * the answer), and round-off in the weights may leave F(x1) a hair
+     * under p; Brent needs F - p to change sign between the ends. */
+    if (raw_cdf(d, x0) >= p)
+        return x0;
+    if (raw_cdf(d, x1) < p)
+        return x1;
     root_args args = {d, p};
     gsl_function f = {mixture_residual, &args};
     gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
     gsl_root_fsolver_set(s, &f, x0, x1);
-    double x = 0.5 * (x0 + x1);
     for (int it = 0; it < 200; ++it) {
         gsl_root_fsolver_iterate(s);
-        x = gsl_root_fsolver_root(s);
         if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0.0,
                                    1e-13) == GSL_SUCCESS)
             break;
     }
+    /* The bracket keeps F(lower) < p <= F(upper): upper is the inverse to
+     * within the tolerance, on the side where F reaches p. When the bracket
+     * closed on a jump, the inverse is the atom itself. */
+    const double lower = gsl_root_fsolver_x_lower(s), upper = gsl_root_fsolver_x_upper(s);
     gsl_root_fsolver_free(s);
-    return x;
+    const double atom = first_atom(d, lower, upper);
+    return atom <= upper && raw_cdf(d, atom) >= p ? atom : upper;
 }
 
 static double raw_quantile(const hs_distribution *d, double p)

@@ -12,6 +12,8 @@
 #include <string.h>
 
 #include "hotspot/distribution.h"
+#include "hotspot/gsl_errors.h"
+#include "hotspot/textfile.h"
 
 typedef struct {
     int type;
@@ -109,19 +111,21 @@ static double header_unit(const char *header)
 
 static hs_status load_table(hs_distribution *dist, const char *path, hs_error *err)
 {
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return hs_fail(err, HS_EINPUT, "%s: cannot open: %s", path, strerror(errno));
-    char line[512];
-    int lineno = 0;
-    if (!fgets(line, sizeof line, f)) {
-        fclose(f);
-        return hs_fail(err, HS_EINPUT, "%s:1: empty file; expected a header d_<unit>,cdf", path);
+    hs_lines in;
+    hs_status st = hs_lines_open(&in, path, err);
+    if (st != HS_OK)
+        return st;
+    const int first = hs_lines_next(&in, err);
+    if (first <= 0) {
+        hs_lines_close(&in);
+        return first < 0 ? HS_EINPUT
+                         : hs_fail(err, HS_EINPUT,
+                                   "%s:1: empty file; expected a header d_<unit>,cdf", path);
     }
-    ++lineno;
+    char *line = in.text;
     char *comma = strchr(line, ',');
     if (!comma) {
-        fclose(f);
+        hs_lines_close(&in);
         return hs_fail(err, HS_EINPUT, "%s:1: header needs two columns: d_<unit>,cdf|density",
                        path);
     }
@@ -132,7 +136,7 @@ static hs_status load_table(hs_distribution *dist, const char *path, hs_error *e
     second[strcspn(second, " \r\n")] = '\0';
     const bool is_cdf = strcmp(second, "cdf") == 0;
     if (!(unit > 0.0) || (!is_cdf && strcmp(second, "density") != 0)) {
-        fclose(f);
+        hs_lines_close(&in);
         return hs_fail(err, HS_EINPUT,
                        "%s:1: header must be d_<length unit>,cdf or d_<length unit>,density "
                        "(e.g. d_nm,cdf)",
@@ -140,10 +144,10 @@ static hs_status load_table(hs_distribution *dist, const char *path, hs_error *e
     }
     size_t n = 0, cap = 64;
     double *x = malloc(cap * sizeof *x), *y = malloc(cap * sizeof *y);
-    hs_status st = HS_OK;
-    while (fgets(line, sizeof line, f)) {
-        ++lineno;
-        char *p = line;
+    int got_line;
+    while ((got_line = hs_lines_next(&in, err)) > 0) {
+        const int lineno = in.line;
+        char *p = in.text;
         while (isspace((unsigned char)*p))
             ++p;
         if (*p == '\0' || *p == '#')
@@ -157,7 +161,10 @@ static hs_status load_table(hs_distribution *dist, const char *path, hs_error *e
         }
         p = end + 1;
         const double yv = strtod(p, &end);
-        if (end == p || !isfinite(xv) || !isfinite(yv) || yv < 0.0 || xv < 0.0) {
+        while (end != p && isspace((unsigned char)*end))
+            ++end;
+        if (end == p || *end != '\0' || !isfinite(xv * unit) || !isfinite(yv) || yv < 0.0 ||
+            xv < 0.0) {
             st = hs_fail(err, HS_EINPUT, "%s:%d: expected a diameter >= 0 and a %s >= 0", path,
                          lineno, is_cdf ? "cdf" : "density");
             break;
@@ -172,14 +179,22 @@ static hs_status load_table(hs_distribution *dist, const char *path, hs_error *e
         }
         if (n == cap) {
             cap *= 2;
-            x = realloc(x, cap * sizeof *x);
-            y = realloc(y, cap * sizeof *y);
+            double *gx = realloc(x, cap * sizeof *x);
+            x = gx ? gx : x;
+            double *gy = gx ? realloc(y, cap * sizeof *y) : NULL;
+            y = gy ? gy : y;
+            if (!gx || !gy) {
+                st = hs_fail(err, HS_ERUN, "%s: out of memory at %zu rows", path, n);
+                break;
+            }
         }
         x[n] = xv * unit;
         y[n] = yv;
         ++n;
     }
-    fclose(f);
+    if (got_line < 0)
+        st = HS_EINPUT;
+    hs_lines_close(&in);
     if (st == HS_OK && n < 2)
         st = hs_fail(err, HS_EINPUT, "%s: needs at least two rows", path);
     if (st == HS_OK) {
@@ -335,6 +350,8 @@ static hs_status load_depth(hs_distribution *dist, const char *path, int depth, 
 hs_status hs_dist_load(hs_distribution *d, const char *path, hs_error *err)
 {
     hs_status st = load_depth(d, path, 0, err);
+    if (st == HS_OK && hs_gsl_error_take(err, path))
+        st = HS_EINPUT;
     if (st != HS_OK)
         hs_dist_free(d);
     return st;

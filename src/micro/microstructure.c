@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "hotspot/clock.h"
+#include "hotspot/gsl_errors.h"
 #include "hotspot/rng.h"
 
 enum { MAX_TRIALS_PER_PORE = 20000 };
@@ -102,6 +103,8 @@ hs_status hs_micro_build(const hs_config *cfg, const hs_micro_options *opt, hs_m
     if (st != HS_OK)
         return hs_keyset_fail(&cfg->keys, hs_config_key(cfg, "mesh", "cell"), err, "%s", err->msg);
     st = place_pores(cfg, m, err);
+    if (st == HS_OK && hs_gsl_error_take(err, "pack: sampling the pore sizes"))
+        st = HS_ERUN;
     if (st != HS_OK) {
         hs_micro_free(m);
         return st;

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "hotspot/microstructure.h"
+#include "hotspot/textfile.h"
 
 static double column_unit(const char *name, char axis)
 {
@@ -25,40 +26,47 @@ hs_status hs_read_pore_list(const char *path, hs_pore **pores, size_t *n, hs_err
 {
     *pores = NULL;
     *n = 0;
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return hs_fail(err, HS_EINPUT, "%s: cannot open: %s", path, strerror(errno));
-    char line[512];
+    hs_lines in;
+    hs_status st = hs_lines_open(&in, path, err);
+    if (st != HS_OK)
+        return st;
     double unit[3] = {0, 0, 0};
-    if (fgets(line, sizeof line, f)) {
-        char *save = NULL, *tok = strtok_r(line, ",", &save);
+    int got_line = hs_lines_next(&in, err);
+    if (got_line < 0) {
+        hs_lines_close(&in);
+        return HS_EINPUT;
+    }
+    if (got_line > 0) {
+        char *save = NULL, *tok = strtok_r(in.text, ",", &save);
         const char axes[3] = {'x', 'y', 'd'};
         for (int c = 0; c < 3 && tok; ++c, tok = strtok_r(NULL, ",", &save))
             unit[c] = column_unit(tok, axes[c]);
     }
     if (!(unit[0] > 0 && unit[1] > 0 && unit[2] > 0)) {
-        fclose(f);
+        hs_lines_close(&in);
         return hs_fail(err, HS_EINPUT,
                        "%s:1: header must be x_<unit>,y_<unit>,d_<unit> (e.g. x_um,y_um,d_um)",
                        path);
     }
     size_t cap = 256, count = 0;
     hs_pore *p = malloc(cap * sizeof *p);
-    int lineno = 1;
-    hs_status st = HS_OK;
-    while (fgets(line, sizeof line, f)) {
-        ++lineno;
-        char *s = line;
+    if (!p) {
+        hs_lines_close(&in);
+        return hs_fail(err, HS_ERUN, "out of memory");
+    }
+    while ((got_line = hs_lines_next(&in, err)) > 0) {
+        char *s = in.text;
         while (isspace((unsigned char)*s))
             ++s;
         if (*s == '\0' || *s == '#')
             continue;
         double v[3];
         int got = 0;
-        for (char *q = s; got < 3; ++got) {
+        char *q = s;
+        for (; got < 3; ++got) {
             char *end;
             v[got] = strtod(q, &end);
-            if (end == q || !isfinite(v[got]))
+            if (end == q || !isfinite(v[got] * unit[got]))
                 break;
             q = end;
             while (isspace((unsigned char)*q))
@@ -69,17 +77,25 @@ hs_status hs_read_pore_list(const char *path, hs_pore **pores, size_t *n, hs_err
                 ++q;
             }
         }
-        if (got < 3 || !(v[2] > 0.0)) {
-            st = hs_fail(err, HS_EINPUT, "%s:%d: expected x,y,d with d > 0", path, lineno);
+        if (got < 3 || !(v[2] > 0.0) || *q != '\0') {
+            st = hs_fail(err, HS_EINPUT, "%s:%d: expected x,y,d (finite, d > 0) and nothing after",
+                         path, in.line);
             break;
         }
         if (count == cap) {
             cap *= 2;
-            p = realloc(p, cap * sizeof *p);
+            hs_pore *grown = realloc(p, cap * sizeof *p);
+            if (!grown) {
+                st = hs_fail(err, HS_ERUN, "%s: out of memory at %zu pores", path, count);
+                break;
+            }
+            p = grown;
         }
         p[count++] = (hs_pore){v[0] * unit[0], v[1] * unit[1], 0.5 * v[2] * unit[2]};
     }
-    fclose(f);
+    if (got_line < 0)
+        st = HS_EINPUT;
+    hs_lines_close(&in);
     if (st == HS_OK && count == 0)
         st = hs_fail(err, HS_EINPUT, "%s: no pores listed", path);
     if (st != HS_OK) {

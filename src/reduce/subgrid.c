@@ -53,7 +53,8 @@ typedef struct {
 static int material_line(void *user, const char *section, const char *name, const char *value)
 {
     material_lines *m = user;
-    if (strcmp(section, "material") == 0 && m->used < m->size) {
+    /* an unset key: written "key = " by older echoes, left out by newer */
+    if (strcmp(section, "material") == 0 && value[0] != '\0' && m->used < m->size) {
         const int w = snprintf(m->out + m->used, m->size - m->used, "%s = %s\n", name, value);
         m->used += w > 0 ? (size_t)w : 0;
     }
@@ -64,7 +65,7 @@ void hs_subgrid_material_text(const char *config_text, char *out, size_t size)
 {
     material_lines m = {out, size, 0};
     out[0] = '\0';
-    ini_parse_string(config_text ? config_text : "", material_line, &m);
+    hs_ini_parse_text(config_text ? config_text : "", material_line, &m);
     if (m.used >= size)
         out[size - 1] = '\0';
 }

@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# Issue 15's defects, each as a user would meet it: bad input is one line,
+# exit 2 and nothing written, never a hang, a crash or a silently different
+# answer. Every command runs under a timeout, so a hang fails the test.
+set -u
+exe=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+fails=0
+checks=0
+ok() { checks=$((checks + 1)); }
+bad() { checks=$((checks + 1)); fails=$((fails + 1)); echo "FAIL: $*" >&2; }
+T="timeout 60"
+
+# expect CODE NEEDLE -- command...: exit code, one-line stderr containing NEEDLE
+expect() {
+  local code=$1 needle=$2
+  shift 3
+  local err rc
+  err=$($T "$@" 2>&1 >/dev/null)
+  rc=$?
+  if [ "$rc" -ne "$code" ]; then bad "$* -> exit $rc, expected $code ($err)"; return; fi
+  if [ -n "$needle" ] && ! grep -qF -- "$needle" <<<"$err"; then bad "$* -> '$err' lacks '$needle'"; return; fi
+  if [ "$code" -ne 0 ] && [ "$(printf '%s\n' "$err" | grep -c .)" -ne 1 ]; then bad "$* -> not one line: $err"; return; fi
+  ok
+}
+nothing_written() {  # DIR LABEL
+  [ -z "$(ls -A "$1")" ] && ok || bad "$2: something was written: $(ls -A "$1")"
+}
+
+cat > small.ini <<INI
+[slab]
+width = 1 um
+height = 1.2 um
+[pores]
+distribution = $src/distributions/hns-damm.ini
+porosity = 0.05
+[mesh]
+cell = 20 nm
+INI
+mkdir out
+
+# 1. Empty, non-finite and overflowing values: one line naming file, line, key.
+for key in width height; do
+  sed "s/^$key = .*/$key =/" small.ini > empty_$key.ini
+  expect 2 "empty_$key.ini:$(grep -n "^$key =" empty_$key.ini | cut -d: -f1): [slab] $key: empty value" -- "$exe" pack empty_$key.ini -o out/m.h5
+done
+sed "s/^porosity = .*/porosity =/" small.ini > empty_por.ini
+expect 2 "empty_por.ini:6: [pores] porosity: empty value" -- "$exe" pack empty_por.ini -o out/m.h5
+for kv in slab.width= pores.porosity= pores.d_min= run.cfl= impact.up= run.strength= pores.list= mesh.cell=' '; do
+  expect 2 "command line: [${kv%%.*}] $(cut -d. -f2 <<<"${kv%%=*}"): empty value" -- "$exe" pack small.ini -o out/m.h5 "$kv"
+done
+expect 2 "overflows" -- "$exe" pack small.ini -o out/m.h5 impact.up='1e308 km/s'
+expect 2 "not a number" -- "$exe" pack small.ini -o out/m.h5 impact.up=inf
+expect 2 "not a number" -- "$exe" pack small.ini -o out/m.h5 slab.width=nan
+expect 2 "[run] cfl: empty value" -- "$exe" run "$src/examples/single-pore.ini" -o out/r.h5 run.cfl=
+expect 2 "[region.pore] r: empty value" -- "$exe" run "$src/examples/single-pore.ini" -o out/r.h5 region.pore.r=
+expect 2 "[region.pore] cx: empty value" -- "$exe" run "$src/examples/single-pore.ini" -o out/r.h5 region.pore.cx=
+nothing_written out "empty values"
+# a distribution file's empty value
+printf '[distribution]\ntype = lognormal\nmedian =\nsigma_ln = 0.5\n' > empty.dist.ini
+expect 2 "empty.dist.ini:3: [distribution] median: empty value" -- "$exe" sample empty.dist.ini -n 5
+
+# The echoed configuration keeps unset keys as comments, and reads back.
+$T "$exe" pack small.ini -o m.h5 > /dev/null && ok || bad "pack small.ini"
+grep -q "^; d_min (unset)" m.config.ini && ok || bad "unset key echoed as a comment: $(grep d_min m.config.ini)"
+grep -q "= *$" m.config.ini && bad "empty value echoed: $(grep '= *$' m.config.ini)" || ok
+$T "$exe" pack m.config.ini -o again.h5 > /dev/null && ok || bad "pack reads its own echo"
+cmp -s m.pores.csv again.pores.csv && ok || bad "the echo packs the same pores"
+
+# 2. Long lines parse whole or are refused; line numbers stay right.
+long=$(printf 'x%.0s' $(seq 1 300))
+{ echo "[pores]"; echo "; $long seed = 9"; echo "seed = 3 ; $long seed = 7"; } > long.ini
+cat small.ini long.ini > long2.ini
+$T "$exe" pack long2.ini -o long.h5 > /dev/null && ok || bad "pack with long comments"
+grep -q "^seed = 3$" long.config.ini && ok || bad "long comments set nothing: $(grep '^seed' long.config.ini)"
+{ cat small.ini; echo "; $long"; echo "; $long"; echo "bogus line"; } > badline.ini
+expect 2 "badline.ini:11: malformed line" -- "$exe" pack badline.ini -o out/m.h5
+{ cat small.ini; echo "seed = 3 $long"; } > toolong.ini
+expect 2 "toolong.ini:9: line longer than" -- "$exe" pack toolong.ini -o out/m.h5
+# a pore list: a long comment line must not add a pore
+{ echo "x_um,y_um,d_um"; echo "0.5,0.5,0.2"; echo "# $long $long,0.2,0.2,0.1"; } > pores.csv
+$T "$exe" pack small.ini pores.list=pores.csv -o list.h5 > /dev/null && ok || bad "pack a pore list with a long comment"
+[ "$(tail -n +2 list.pores.csv | wc -l)" -eq 1 ] && ok || bad "long comment added pores: $(cat list.pores.csv)"
+{ echo "x_um,y_um,d_um"; echo "0.5,0.5,0.2 junk"; } > junk.csv
+expect 2 "junk.csv:2: expected x,y,d" -- "$exe" pack small.ini pores.list=junk.csv -o out/m.h5
+{ echo "x_um,y_um,d_um"; echo "0.5,0.5,0.2"; printf '0.5,0.5,%08000d\n' 1; } > huge.csv
+expect 2 "huge.csv:3: line longer than" -- "$exe" pack small.ini pores.list=huge.csv -o out/m.h5
+nothing_written out "long lines"
+
+# 3. A mixture with a monodisperse part samples (GSL aborted the program).
+printf '[distribution]\ntype = mixture\nparts = %s, %s\nweights = 0.3, 0.7\n' \
+  "$src/distributions/monodisperse-100nm.ini" "$src/distributions/parts/fine-50nm.ini" > atom.ini
+$T "$exe" sample atom.ini -n 2000 --seed 2 > atom.csv 2> atom.err && ok || bad "sample an atom mixture: $(cat atom.err)"
+n_atom=$(grep -c '^1.0000000000000001e-07$\|^1e-07$' atom.csv)
+[ "$n_atom" -gt 500 ] && [ "$n_atom" -lt 700 ] && ok || bad "atom drawn $n_atom of 2000 (expected ~600): $(head -3 atom.csv)"
+
+# 7. Folders, devices and self-overwriting outputs.
+expect 2 "is a folder" -- "$exe" pack /tmp -o out/m.h5
+expect 2 "not a regular file" -- "$exe" pack small.ini pores.distribution=/dev/urandom -o out/m.h5
+expect 2 "not a regular file" -- "$exe" sample /dev/zero -n 3
+expect 2 "empty output name" -- "$exe" pack small.ini -o ""
+expect 2 "names a folder" -- "$exe" pack small.ini -o out/
+nothing_written out "folders and devices"
+cp m.config.ini X.config.ini
+expect 2 "would replace X.config.ini" -- "$exe" run X.config.ini -o X.h5 run.end=1ps
+expect 2 "would replace X.config.ini" -- "$exe" pack X.config.ini -o X.h5
+cmp -s X.config.ini m.config.ini && ok || bad "the input was overwritten"
+[ ! -e X.h5 ] && ok || bad "X.h5 written"
+
+echo "reliability: $checks checks, $fails failed"
+[ "$fails" -eq 0 ]
