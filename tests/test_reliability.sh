@@ -97,6 +97,14 @@ $T "$exe" sample atom.ini -n 2000 --seed 2 > atom.csv 2> atom.err && ok || bad "
 n_atom=$(grep -c '^1.0000000000000001e-07$\|^1e-07$' atom.csv)
 [ "$n_atom" -gt 500 ] && [ "$n_atom" -lt 700 ] && ok || bad "atom drawn $n_atom of 2000 (expected ~600): $(head -3 atom.csv)"
 
+# 5. A run that did not finish says so when reduced (the damaged files:
+# test_run_file).
+$T "$exe" run "$src/examples/single-pore.ini" -o failed.h5 run.max_steps=3 > /dev/null 2>&1
+[ $? -eq 1 ] && ok || bad "a run stopped by max_steps exits 1"
+$T "$exe" reduce failed.h5 -o failed-reduce > /dev/null 2> failed.err && ok || bad "reduce a failed run: $(cat failed.err)"
+grep -q "warning: failed.h5: the run did not finish (failed: .*max_steps" failed.err && ok || bad "reduce warns of the failed run: $(cat failed.err)"
+grep -Eq '"complete":[[:space:]]*false' failed-reduce/metrics.json && ok || bad "metrics.json says complete false"
+
 # 7. Folders, devices and self-overwriting outputs.
 expect 2 "is a folder" -- "$exe" pack /tmp -o out/m.h5
 expect 2 "not a regular file" -- "$exe" pack small.ini pores.distribution=/dev/urandom -o out/m.h5

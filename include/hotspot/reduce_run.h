@@ -38,6 +38,11 @@ void hs_reduced_run_free(hs_reduced_run *r);
 cJSON *hs_reduced_run_json(const hs_reduced_run *r, const hs_reduce_options *o);
 
 /* DIR/histogram.csv, DIR/metrics.json, DIR/hotspots.csv, all or nothing. */
+/* Whether the reduced snapshot is not the end its run asked for: the run
+ * failed (its status is not "ok") or ran to the shock's arrival and never
+ * saw it. why: one line for a warning. metrics.json's run.complete. */
+bool hs_reduced_run_incomplete(const hs_reduced_run *r, char *why, size_t size);
+
 hs_status hs_reduced_run_write(const hs_reduced_run *r, const hs_reduce_options *o,
                                const char *dir, hs_error *err);
 

@@ -115,6 +115,9 @@ static hs_status parse(int argc, char **argv, size_t want_files, reduce_args *a,
 
 static void print_metrics(const char *label, const hs_reduced_run *r)
 {
+    char why[HS_ERROR_MSG + 128];
+    if (hs_reduced_run_incomplete(r, why, sizeof why))
+        fprintf(stderr, "hotspot: warning: %s: %s\n", r->path, why);
     const hs_metrics *m = &r->metrics;
     printf("%-6s snapshot %ld at %.4g ns: shocked area %.4g um^2, bulk T %.2f K, hot area %.4g "
            "um^2 (T >= %.2f K), potency %.5g K um^2, excess %.5g K um^2, %zu hot spots\n",

@@ -129,6 +129,22 @@ hs_status hs_reduce_run(const char *path, long snapshot, const hs_reduce_options
     return HS_OK;
 }
 
+bool hs_reduced_run_incomplete(const hs_reduced_run *r, char *why, size_t size)
+{
+    const hs_run_snapshot *s = &r->snap;
+    char end[64];
+    hs_config_text_value(s->config, "run", "end", end, sizeof end);
+    if (s->status && strcmp(s->status, "ok") != 0)
+        snprintf(why, size, "the run did not finish (%s); snapshot %ld at %.4g ns is before its end",
+                 s->status, s->snapshot, 1e9 * s->time);
+    else if (strcmp(end, "shock") == 0 && s->arrival_snapshot < 0)
+        snprintf(why, size, "the shock never reached the free surface; snapshot %ld at %.4g ns",
+                 s->snapshot, 1e9 * s->time);
+    else
+        return false;
+    return true;
+}
+
 void hs_reduced_run_free(hs_reduced_run *r)
 {
     hs_subgrid_applied_free(&r->sub);
@@ -153,6 +169,8 @@ cJSON *hs_reduced_run_json(const hs_reduced_run *r, const hs_reduce_options *o)
         cJSON_AddNullToObject(run, "shock_arrival_s");
     cJSON_AddNumberToObject(run, "steps", (double)s->steps);
     cJSON_AddStringToObject(run, "status", s->status ? s->status : "unknown");
+    char why[HS_ERROR_MSG + 128];
+    cJSON_AddBoolToObject(run, "complete", !hs_reduced_run_incomplete(r, why, sizeof why));
     cJSON *b = cJSON_AddObjectToObject(j, "budget");
     cJSON_AddNumberToObject(b, "mass_start_kg_per_m", s->mass0);
     cJSON_AddNumberToObject(b, "mass_end_kg_per_m", s->mass1);
