@@ -97,6 +97,55 @@ $T "$exe" sample atom.ini -n 2000 --seed 2 > atom.csv 2> atom.err && ok || bad "
 n_atom=$(grep -c '^1.0000000000000001e-07$\|^1e-07$' atom.csv)
 [ "$n_atom" -gt 500 ] && [ "$n_atom" -lt 700 ] && ok || bad "atom drawn $n_atom of 2000 (expected ~600): $(head -3 atom.csv)"
 
+# 4. Outputs are all or nothing.
+# a file-size limit (SIGXFSZ ignored: writes fail with EFBIG): exit 1, nothing
+# moved into place, no temporary file left, whatever the limit
+for L in 8 32 64; do
+  rm -rf lim && mkdir lim
+  (ulimit -f $L; trap '' XFSZ; $T "$exe" pack small.ini -o lim/m.h5 > /dev/null 2> lim.err; echo $? > lim.rc)
+  rc=$(cat lim.rc)
+  if [ "$rc" -eq 0 ]; then
+    for f in m.h5 m.xdmf m.pores.csv m.sizes.csv m.config.ini m.slab.png m.sizes.png; do
+      [ -s "lim/$f" ] || bad "limit $L: exit 0 without lim/$f"
+    done
+    ok
+  else
+    [ "$rc" -eq 1 ] && ok || bad "limit $L: exit $rc ($(cat lim.err))"
+    nothing_written lim "file-size limit $L KiB"
+  fi
+done
+# an output's final name is a folder: nothing moves, the old outputs stay
+rm -rf keep && mkdir keep
+$T "$exe" pack small.ini -o keep/m.h5 > /dev/null && ok || bad "pack into keep/"
+cp keep/m.pores.csv old.pores.csv
+rm keep/m.sizes.png && mkdir keep/m.sizes.png
+expect 1 "keep/m.sizes.png: is a folder" -- "$exe" pack small.ini -o keep/m.h5 pores.seed=7
+cmp -s keep/m.pores.csv old.pores.csv && ok || bad "a refused commit replaced m.pores.csv"
+ls keep | grep -q part && bad "temporary files left in keep/: $(ls keep)" || ok
+# SIGTERM and SIGINT remove the temporary files and end with the signal
+for sig in TERM INT; do
+  rm -rf sig && mkdir sig
+  $T "$exe" run "$src/examples/single-pore.ini" -o sig/r.h5 run.end=2ns > /dev/null 2>&1 &
+  pid=$!
+  for _ in $(seq 1 100); do ls sig | grep -q part && break; sleep 0.1; done
+  ls sig | grep -q part && ok || bad "SIG$sig: no temporary file appeared"
+  kill -s $sig $pid
+  wait $pid
+  rc=$?
+  [ "$rc" -ge 128 ] && ok || bad "SIG$sig: exit $rc, expected death by the signal"
+  nothing_written sig "SIG$sig"
+done
+# SIGKILL leaves a temporary file; the next command writing there removes it
+rm -rf sig && mkdir sig
+"$exe" run "$src/examples/single-pore.ini" -o sig/r.h5 run.end=2ns > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do ls sig | grep -q part && break; sleep 0.1; done
+kill -KILL $pid
+wait $pid 2> /dev/null
+ls sig/r.h5.part$pid > /dev/null 2>&1 && ok || bad "SIGKILL left no temporary file to clean (test broken)"
+$T "$exe" run "$src/examples/single-pore.ini" -o sig/r.h5 run.end=5ps > /dev/null 2>&1 && ok || bad "run after SIGKILL"
+ls sig | grep -q part && bad "stale temporary files: $(ls sig)" || ok
+
 # 5. A run that did not finish says so when reduced (the damaged files:
 # test_run_file).
 $T "$exe" run "$src/examples/single-pore.ini" -o failed.h5 run.max_steps=3 > /dev/null 2>&1

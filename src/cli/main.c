@@ -2,9 +2,12 @@
 #include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "hotspot/gsl_errors.h"
+#include "hotspot/io/h5.h"
+#include "hotspot/io/outputs.h"
 
 typedef struct {
     const char *name;
@@ -75,11 +78,16 @@ int main(int argc, char **argv)
                 return 1;
             }
             hs_gsl_errors_install();
+            hs_outputs_install_signal_cleanup();
             const int rc = commands[k].run(argc - 1, argv + 1);
             hs_error err;
             if (hs_gsl_error_take(&err, argv[1]))
                 fprintf(stderr, "hotspot %s: warning: a library error was not handled: %s\n",
                         argv[1], err.msg);
+            if (hs_h5_close_failed()) { /* see h5.h: past HDF5's exit handler */
+                fflush(NULL);
+                _exit(rc);
+            }
             return rc;
         }
     fprintf(stderr, "hotspot: unknown command '%s' (hotspot --help lists them)\n", argv[1]);

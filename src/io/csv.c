@@ -1,5 +1,6 @@
 /* CSV reports of the microstructure: SI values, unit in every header. */
 #include <errno.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -14,7 +15,8 @@ hs_status hs_micro_write_pores_csv(const char *path, const hs_micro *m, hs_error
     for (size_t k = 0; k < m->n; ++k)
         fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", m->pores[k].x, m->pores[k].y, 2.0 * m->pores[k].r,
                 m->nearest_gap ? m->nearest_gap[k] : 0.0);
-    if (fclose(f) != 0)
+    const bool failed = ferror(f) != 0;
+    if (fclose(f) != 0 || failed)
         return hs_fail(err, HS_ERUN, "%s: write failed: %s", path, strerror(errno));
     return HS_OK;
 }
@@ -28,7 +30,8 @@ hs_status hs_micro_write_sizes_csv(const char *path, const hs_micro *m, hs_error
     for (size_t b = 0; b < m->stats.n_bins; ++b)
         fprintf(f, "%.9g,%.9g,%.0f,%.6g\n", m->stats.bin_lo[b], m->stats.bin_hi[b],
                 m->stats.count[b], m->stats.expected[b]);
-    if (fclose(f) != 0)
+    const bool failed = ferror(f) != 0;
+    if (fclose(f) != 0 || failed)
         return hs_fail(err, HS_ERUN, "%s: write failed: %s", path, strerror(errno));
     return HS_OK;
 }

@@ -6,6 +6,22 @@
 #include <stdlib.h>
 #include <string.h>
 
+static bool close_failed;
+
+hs_status hs_h5_close_file(hid_t file, const char *path, const char *what, hs_error *err)
+{
+    if (H5Fclose(file) >= 0)
+        return HS_OK;
+    close_failed = true;
+    return hs_fail(err, HS_ERUN, "%s: cannot finish writing the %s (disk full, or a file-size "
+                   "limit?)", path, what);
+}
+
+bool hs_h5_close_failed(void)
+{
+    return close_failed;
+}
+
 hs_status hs_h5_write_matrix(hid_t loc, const char *name, const double *data, size_t rows,
                              size_t cols, hs_error *err)
 {

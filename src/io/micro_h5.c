@@ -100,8 +100,11 @@ hs_status hs_micro_write_h5(const char *path, const hs_micro *m, const char *con
     hs_status st = hs_h5_root_attrs(file, config_text, err);
     if (st == HS_OK)
         st = hs_micro_write_groups(file, m, true, err);
-    if (H5Fclose(file) < 0 && st == HS_OK)
-        st = hs_fail(err, HS_ERUN, "%s: cannot close HDF5 file", path);
+    hs_error close_err;
+    if (hs_h5_close_file(file, path, "microstructure", &close_err) != HS_OK && st == HS_OK) {
+        *err = close_err;
+        return HS_ERUN;
+    }
     if (st != HS_OK)
         hs_wrap(err, "%s", path);
     return st;

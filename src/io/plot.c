@@ -2,7 +2,9 @@
 #include "hotspot/io/plot.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <plplot/plplot.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -40,6 +42,27 @@ static hs_status begin(const char *path, int width_px, int height_px, hs_error *
     return HS_OK;
 }
 
+/* End the plot and check the file it wrote: PLplot reports no write errors
+ * (a full disk or a file-size limit leaves a truncated PNG behind), so the
+ * file must start with PNG's signature and end with its IEND chunk. */
+static hs_status finish(const char *path, hs_error *err)
+{
+    plend();
+    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+    unsigned char head[8], tail[12];
+    FILE *f = fopen(path, "rb");
+    bool whole = f && fread(head, 1, 8, f) == 8 && memcmp(head, signature, 8) == 0 &&
+                 fseek(f, -12, SEEK_END) == 0 && fread(tail, 1, 12, f) == 12 &&
+                 memcmp(tail, iend, 12) == 0;
+    if (f)
+        fclose(f);
+    if (!whole)
+        return hs_fail(err, HS_ERUN, "%s: the PNG was not written whole (disk full or a file-size "
+                       "limit?)", path);
+    return HS_OK;
+}
+
 hs_status hs_plot_slab(const char *path, const hs_micro *m, hs_error *err)
 {
     const size_t nx = m->mesh.nx, ny = m->mesh.ny;
@@ -68,10 +91,10 @@ hs_status hs_plot_slab(const char *path, const hs_micro *m, hs_error *err)
     snprintf(title, sizeof title, "%zu pores, porosity %.4f (target %.4f)", m->n,
              m->porosity_packed, m->porosity_target);
     pllab("x (#gmm)", "y (#gmm), shock direction", title);
-    plend();
+    const hs_status done = finish(path, err);
     free(cols);
     free(store);
-    return HS_OK;
+    return done;
 }
 
 hs_status hs_plot_sizes(const char *path, const hs_micro *m, hs_error *err)
@@ -118,8 +141,7 @@ hs_status hs_plot_sizes(const char *path, const hs_micro *m, hs_error *err)
     snprintf(title, sizeof title, "%zu pores placed (blue) vs target (red), KS D = %.4f", m->n,
              s->ks_distance);
     pllab("pore diameter (nm)", "pores per bin", title);
-    plend();
-    return HS_OK;
+    return finish(path, err);
 }
 
 static double axis_value(double v, int log_axis)
@@ -202,8 +224,7 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
     free(ys);
     plcol0(15);
     pllab(axes->x_label, axes->y_label, axes->title);
-    plend();
-    return HS_OK;
+    return finish(path, err);
 }
 
 typedef struct {
@@ -270,7 +291,7 @@ hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const 
                  T_lo, T_hi);
         pllab("x (#gmm)", "y (#gmm)", title);
     }
-    plend();
+    const hs_status done = finish(path, err);
     free(store), free(vstore), free(cols), free(vcols);
-    return HS_OK;
+    return done;
 }

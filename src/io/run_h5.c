@@ -14,6 +14,7 @@ hs_status hs_run_file_open(hs_run_file *rf, const char *path, const char *config
     rf->n_snapshots = 0;
     rf->mesh = micro->mesh;
     rf->snapshots = -1;
+    snprintf(rf->path, sizeof rf->path, "%s", path);
     rf->file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
     if (rf->file < 0)
         return hs_fail(err, HS_ERUN, "%s: cannot create HDF5 file", path);
@@ -29,7 +30,8 @@ hs_status hs_run_file_open(hs_run_file *rf, const char *path, const char *config
     if (st == HS_OK)
         rf->snapshots = H5Gcreate2(rf->file, "snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     if (st != HS_OK) {
-        H5Fclose(rf->file);
+        hs_error ignored;
+        hs_h5_close_file(rf->file, path, "run file", &ignored);
         rf->file = -1;
     }
     return st;
@@ -77,8 +79,11 @@ hs_status hs_run_file_close(hs_run_file *rf, const double *history, size_t rows,
         st = hs_h5_attr_text(rf->file, "status", status, err);
     if (rf->snapshots >= 0)
         H5Gclose(rf->snapshots);
-    if (H5Fclose(rf->file) < 0 && st == HS_OK)
-        st = hs_fail(err, HS_ERUN, "hdf5: cannot close the run file");
+    hs_error close_err;
+    if (hs_h5_close_file(rf->file, rf->path, "run file", &close_err) != HS_OK && st == HS_OK) {
+        *err = close_err;
+        st = HS_ERUN;
+    }
     rf->file = -1;
     return st;
 }

@@ -95,8 +95,11 @@ hs_status hs_subgrid_table_write(const char *path, const hs_subgrid_table *t,
         st = hs_h5_write_matrix(file, model_key(t->models[k]), m, rows, COLS, err);
     }
     free(m);
-    if (H5Fclose(file) < 0 && st == HS_OK)
-        st = hs_fail(err, HS_ERUN, "%s: cannot close HDF5 file", path);
+    hs_error close_err;
+    if (hs_h5_close_file(file, path, "sub-grid table", &close_err) != HS_OK && st == HS_OK) {
+        *err = close_err;
+        return HS_ERUN;
+    }
     return st == HS_OK ? HS_OK : hs_wrap(err, "%s", path);
 }
 

@@ -8,6 +8,7 @@
 #include "hotspot/io/xdmf.h"
 
 #include <errno.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -58,7 +59,8 @@ hs_status hs_xdmf_write(const char *path, const char *h5_name, const hs_mesh *me
         fprintf(f, "    </Grid>\n");
     }
     fprintf(f, "  </Domain>\n</Xdmf>\n");
-    if (fclose(f) != 0)
+    const bool failed = ferror(f) != 0;
+    if (fclose(f) != 0 || failed)
         return hs_fail(err, HS_ERUN, "%s: write failed: %s", path, strerror(errno));
     return HS_OK;
 }

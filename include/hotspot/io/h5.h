@@ -4,6 +4,7 @@
 #define HOTSPOT_IO_H5_H
 
 #include <hdf5.h>
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "hotspot/error.h"
@@ -24,5 +25,13 @@ hs_status hs_h5_read_attr_double(hid_t obj, const char *name, double *value, hs_
 hs_status hs_h5_read_attr_long(hid_t obj, const char *name, long *value, hs_error *err);
 /* malloc'd text, NULL on failure. */
 char *hs_h5_read_attr_text(hid_t obj, const char *name, hs_error *err);
+
+/* H5Fclose of a file written at path (what = "run file", ...): HS_ERUN when
+ * the last writes failed (disk full, a file-size limit). HDF5 1.10 keeps
+ * such a file open and, at exit, closes it again and crashes inside
+ * H5F__close_cb: hs_h5_close_failed then tells main to end the program
+ * with _exit, past HDF5's exit handler. */
+hs_status hs_h5_close_file(hid_t file, const char *path, const char *what, hs_error *err);
+bool hs_h5_close_failed(void);
 
 #endif

@@ -16,6 +16,7 @@ enum { HS_MAX_SNAPSHOTS = 10000, HS_HISTORY_COLUMNS = 7 };
 
 typedef struct {
     hid_t file, snapshots;
+    char path[HS_PATH_MAX + 32];
     hs_mesh mesh;
     size_t n_snapshots;
     double times[HS_MAX_SNAPSHOTS];
