@@ -132,6 +132,7 @@ io_src = files(
 )
 run_src = files(
   'src/run/simulate.c',
+  'src/run/memory.c',
 )
 study_src = files(
   'src/study/collapse.c',

@@ -73,6 +73,7 @@ typedef struct {
         int remap;            /* hs_remap_order */
         int interfaces;       /* hs_interface_method */
         int quiescent;        /* hs_quiescent_mode */
+        double memory_limit;  /* B; NaN: 80% of this machine's memory */
     } run;
     size_t n_regions;
     hs_region regions[HS_MAX_REGIONS];

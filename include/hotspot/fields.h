@@ -97,6 +97,8 @@ static inline size_t hs_n(const hs_fields *f, long i, long j)
 }
 
 int hs_fields_alloc(hs_fields *f, const hs_mesh *m);
+/* What hs_fields_alloc would allocate for m, in bytes (nothing allocated). */
+size_t hs_fields_bytes(const hs_mesh *m);
 void hs_fields_free(hs_fields *f);
 
 #endif

@@ -37,6 +37,7 @@ typedef struct {
     double width, height;
     double porosity_target, porosity_packed, porosity_resolved, porosity_voxel;
     unsigned long seed;
+    double memory_bytes; /* the stage's estimated peak (memory.h) */
     hs_sample_stats sample;
     size_t trials, rejected;
     hs_voxel_stats voxel;

@@ -27,6 +27,7 @@ typedef struct {
     double mass_drift, energy_drift, wall_s, grind_ns; /* grind: per stepped cell */
     double stepped; /* share of the cells x steps stepped (the rest was still material) */
     bool failed; /* a guard stopped the run (err says where) */
+    double memory_bytes; /* estimated peak (memory.h) */
 } hs_run_result;
 
 hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_run_options *o,

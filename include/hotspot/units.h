@@ -18,6 +18,7 @@ typedef enum {
     HS_DIM_RATE,          /* 1/s */
     HS_DIM_SPECIFIC_HEAT, /* J/(kg K) */
     HS_DIM_VISCOSITY,     /* Pa s */
+    HS_DIM_BYTES,         /* B */
     HS_DIM_COUNT
 } hs_dim;
 

@@ -221,6 +221,8 @@ void hs_cli_print_micro(const hs_micro *m, const hs_config *cfg)
            "no overlap (min_gap %.4g nm)\n",
            m->stats.graph.n_pairs, m->stats.graph.mean_degree, m->stats.graph.n_images,
            cfg->pores.min_gap * 1e9);
+    if (m->memory_bytes >= 1e9)
+        printf("  memory          about %.3g GB estimated for this stage\n", 1e-9 * m->memory_bytes);
     printf("  wall time       sample %.3f s  pack %.3f s  check %.3f s  voxelize %.3f s\n",
            m->wall_sample, m->wall_pack, m->wall_check, m->wall_voxel);
 }

@@ -121,6 +121,8 @@ static const hs_key config_keys[] = {
      OFF(run.quiescent),
      "the still material ahead of the shock: skip (step only the rows a wave has reached) or "
      "compute"},
+    {"run", "memory_limit", HS_KEY_REAL, HS_DIM_BYTES, "", 0, INFINITY, HS_KEY_MIN_OPEN, NULL,
+     OFF(run.memory_limit), "refuse jobs estimated above this (unset: 80% of the machine's memory)"},
 };
 
 #define ROFF(field) offsetof(hs_region, field)

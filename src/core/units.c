@@ -53,13 +53,22 @@ static const unit_def units[] = {
     {"Pa s", HS_DIM_VISCOSITY, 1.0},
     {"Pa*s", HS_DIM_VISCOSITY, 1.0},
     {"mPa s", HS_DIM_VISCOSITY, 1e-3},
+    {"B", HS_DIM_BYTES, 1.0},
+    {"kB", HS_DIM_BYTES, 1e3},
+    {"MB", HS_DIM_BYTES, 1e6},
+    {"GB", HS_DIM_BYTES, 1e9},
+    {"TB", HS_DIM_BYTES, 1e12},
+    {"KiB", HS_DIM_BYTES, 1024.0},
+    {"MiB", HS_DIM_BYTES, 1048576.0},
+    {"GiB", HS_DIM_BYTES, 1073741824.0},
+    {"TiB", HS_DIM_BYTES, 1099511627776.0},
 };
 
 static const char *const dim_si[HS_DIM_COUNT] = {
     [HS_DIM_NONE] = "",          [HS_DIM_LENGTH] = "m",    [HS_DIM_TIME] = "s",
     [HS_DIM_VELOCITY] = "m/s",   [HS_DIM_PRESSURE] = "Pa", [HS_DIM_TEMPERATURE] = "K",
     [HS_DIM_DENSITY] = "kg/m3",  [HS_DIM_RATE] = "1/s",    [HS_DIM_SPECIFIC_HEAT] = "J/(kg K)",
-    [HS_DIM_VISCOSITY] = "Pa s",
+    [HS_DIM_VISCOSITY] = "Pa s", [HS_DIM_BYTES] = "B",
 };
 
 static const char *const dim_names[HS_DIM_COUNT] = {
@@ -73,6 +82,7 @@ static const char *const dim_names[HS_DIM_COUNT] = {
     [HS_DIM_RATE] = "rate",
     [HS_DIM_SPECIFIC_HEAT] = "specific heat",
     [HS_DIM_VISCOSITY] = "viscosity",
+    [HS_DIM_BYTES] = "memory size",
 };
 
 const char *hs_dim_si(hs_dim dim)

@@ -9,6 +9,7 @@
 
 #include "hotspot/clock.h"
 #include "hotspot/gsl_errors.h"
+#include "hotspot/memory.h"
 #include "hotspot/rng.h"
 
 enum { MAX_TRIALS_PER_PORE = 20000 };
@@ -41,8 +42,9 @@ static hs_status load_distribution(const hs_config *cfg, hs_distribution *dist, 
 static hs_status place_pores(const hs_config *cfg, hs_micro *m, hs_error *err)
 {
     const double slab_area = m->width * m->height;
+    hs_status st;
     if (cfg->pores.list[0]) {
-        hs_status st = hs_read_pore_list(cfg->pores.list, &m->pores, &m->n, err);
+        st = hs_read_pore_list(cfg->pores.list, &m->pores, &m->n, err);
         if (st != HS_OK)
             return hs_keyset_fail(&cfg->keys, hs_config_key(cfg, "pores", "list"), err, "%s",
                                   err->msg);
@@ -54,9 +56,18 @@ static hs_status place_pores(const hs_config *cfg, hs_micro *m, hs_error *err)
                 m->pores[k].x -= m->width * floor(m->pores[k].x / m->width);
         }
         m->porosity_target = area / slab_area;
-        return HS_OK;
+        hs_memory_estimate e;
+        st = hs_memory_check_micro(cfg, &m->mesh, NULL, m->n, &e, err);
+        m->memory_bytes = e.bytes;
+        return st;
     }
-    hs_status st = load_distribution(cfg, &m->dist, err);
+    st = load_distribution(cfg, &m->dist, err);
+    if (st != HS_OK)
+        return st;
+    /* the pores and the voxels' bytes before any is sampled */
+    hs_memory_estimate e;
+    st = hs_memory_check_micro(cfg, &m->mesh, &m->dist, 0, &e, err);
+    m->memory_bytes = e.bytes;
     if (st != HS_OK)
         return st;
     gsl_rng *rng = hs_rng_new(m->seed);

@@ -37,6 +37,7 @@
 #include <ini.h>
 #include <math.h>
 #include <stdint.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -81,11 +82,26 @@ static long model_index(const hs_subgrid_table *t, int model)
 hs_status hs_subgrid_table_matches(const hs_subgrid_table *t, const char *table_path,
                                    const char *config_text, int model, hs_error *err)
 {
-    char mine[sizeof t->material];
+    char mine[sizeof t->material], theirs[sizeof t->material];
     hs_subgrid_material_text(config_text, mine, sizeof mine);
-    if (strcmp(mine, t->material) != 0) {
+    /* the table's lines as hs_subgrid_material_text gives them: a table
+     * built by an older version lists unset keys as "key = " */
+    size_t used = 0;
+    for (const char *line = t->material; *line && used + 1 < sizeof theirs;) {
+        const size_t n = strcspn(line, "\n");
+        const char *eq = memchr(line, '=', n);
+        const bool unset = eq && strspn(eq + 1, " \t") == (size_t)(line + n - eq - 1);
+        if (!unset && used + n + 2 <= sizeof theirs) {
+            memcpy(theirs + used, line, n);
+            used += n;
+            theirs[used++] = '\n';
+        }
+        line += n + (line[n] == '\n');
+    }
+    theirs[used] = '\0';
+    if (strcmp(mine, theirs) != 0) {
         /* name the first line that differs */
-        const char *a = mine, *b = t->material;
+        const char *a = mine, *b = theirs;
         while (*a && *a == *b)
             ++a, ++b;
         while (a > mine && a[-1] != '\n')

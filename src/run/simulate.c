@@ -11,6 +11,7 @@
 #include "hotspot/io/h5.h"
 #include "hotspot/io/outputs.h"
 #include "hotspot/io/run_io.h"
+#include "hotspot/memory.h"
 #include "hotspot/solver.h"
 
 typedef struct {
@@ -63,8 +64,13 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
     r->nx = m->mesh.nx;
     r->ny = m->mesh.ny;
     const double wall0 = hs_now();
+    hs_memory_estimate e;
+    hs_status st = hs_memory_check_run(cfg, &m->mesh, m->n, &e, err);
+    r->memory_bytes = e.bytes;
+    if (st != HS_OK)
+        return st;
     hs_solver s;
-    hs_status st = hs_solver_init(&s, cfg, &m->mesh, m->void_fraction, err);
+    st = hs_solver_init(&s, cfg, &m->mesh, m->void_fraction, err);
     if (st != HS_OK)
         return st;
     const size_t cells = hs_mesh_cells(&m->mesh);

@@ -61,7 +61,9 @@ static void share_scratch(hs_fields *f)
     f->pre_mass = f->heat;
 }
 
-int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
+/* The sizes of f's arrays for mesh m, their slots and offsets in one block
+ * (returned: the block's bytes), f->bytes: everything the fields allocate. */
+static size_t layout(hs_fields *f, const hs_mesh *m, field_slot *s, size_t *n, size_t *offset)
 {
     memset(f, 0, sizeof *f);
     f->mesh = *m;
@@ -69,21 +71,37 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
     f->sy = m->ny + 2 * HS_GHOST;
     f->snx = m->nx + 1 + 2 * HS_GHOST;
     f->sny = m->ny + 1 + 2 * HS_GHOST;
-    field_slot s[64];
-    const size_t n = slots(f, s);
+    *n = slots(f, s);
     /* One block for all the arrays, each starting 64 bytes further round
      * a 4096-byte page than the last: arrays that each start a page (as
      * large callocs do) share their cache sets and 4K-alias one another in
      * every loop that walks several of them in step. calloc maps the block
      * lazily, so an array never written is never resident. */
-    size_t bytes = 0, offset[64];
-    for (size_t k = 0; k < n; ++k) {
+    size_t bytes = 0;
+    for (size_t k = 0; k < *n; ++k) {
         const size_t count = s[k].on_nodes ? f->snx * f->sny : f->sx * f->sy;
         offset[k] = bytes + 64 * (k % 64);
         bytes = (offset[k] + count * sizeof(double) + 4095) / 4096 * 4096;
     }
     f->bytes =
         bytes + 4096 + f->sy * sizeof(double) + HS_TALLY_MAX * f->sx * sizeof(double) + f->sny;
+    return bytes;
+}
+
+size_t hs_fields_bytes(const hs_mesh *m)
+{
+    hs_fields f;
+    field_slot s[64];
+    size_t n, offset[64];
+    layout(&f, m, s, &n, offset);
+    return f.bytes;
+}
+
+int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
+{
+    field_slot s[64];
+    size_t n, offset[64];
+    const size_t bytes = layout(f, m, s, &n, offset);
     f->block = calloc(bytes + 4096, 1);
     if (!f->block) {
         hs_fields_free(f);
