@@ -3,28 +3,13 @@
 # failure, 2 bad input), one-line errors naming file, line and key, and
 # nothing written when the input is bad.
 set -u
+here=$(cd "$(dirname "$0")" && pwd)
 exe=$1
 src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
-fails=0
-checks=0
-ok() { checks=$((checks + 1)); }
-bad() { checks=$((checks + 1)); fails=$((fails + 1)); echo "FAIL: $*" >&2; }
-
-# expect CODE NEEDLE -- command...: exit code, one-line stderr containing NEEDLE
-expect() {
-  local code=$1 needle=$2
-  shift 3
-  local out err rc
-  err=$("$@" 2>&1 >/dev/null)
-  rc=$?
-  if [ "$rc" -ne "$code" ]; then bad "$* -> exit $rc, expected $code ($err)"; return; fi
-  if [ -n "$needle" ] && ! grep -qF -- "$needle" <<<"$err"; then bad "$* -> '$err' lacks '$needle'"; return; fi
-  if [ "$code" -ne 0 ] && [ "$(printf '%s\n' "$err" | grep -c .)" -ne 1 ]; then bad "$* -> not one line: $err"; return; fi
-  ok
-}
+source "$here/check.sh"
 
 expect 0 "" -- "$exe" --help
 expect 0 "" -- "$exe" pack --help
@@ -281,5 +266,4 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 chmod +w .
 
-echo "cli: $checks checks, $fails failed"
-[ "$fails" -eq 0 ]
+check_report cli

@@ -3,29 +3,15 @@
 # exit 2 and nothing written, never a hang, a crash or a silently different
 # answer. Every command runs under a timeout, so a hang fails the test.
 set -u
+here=$(cd "$(dirname "$0")" && pwd)
 exe=$1
 src=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
-fails=0
-checks=0
-ok() { checks=$((checks + 1)); }
-bad() { checks=$((checks + 1)); fails=$((fails + 1)); echo "FAIL: $*" >&2; }
+source "$here/check.sh"
+EXPECT_TIMEOUT=60
 T="timeout 60"
-
-# expect CODE NEEDLE -- command...: exit code, one-line stderr containing NEEDLE
-expect() {
-  local code=$1 needle=$2
-  shift 3
-  local err rc
-  err=$($T "$@" 2>&1 >/dev/null)
-  rc=$?
-  if [ "$rc" -ne "$code" ]; then bad "$* -> exit $rc, expected $code ($err)"; return; fi
-  if [ -n "$needle" ] && ! grep -qF -- "$needle" <<<"$err"; then bad "$* -> '$err' lacks '$needle'"; return; fi
-  if [ "$code" -ne 0 ] && [ "$(printf '%s\n' "$err" | grep -c .)" -ne 1 ]; then bad "$* -> not one line: $err"; return; fi
-  ok
-}
 nothing_written() {  # DIR LABEL
   [ -z "$(ls -A "$1")" ] && ok || bad "$2: something was written: $(ls -A "$1")"
 }
@@ -178,5 +164,4 @@ expect 2 "would replace X.config.ini" -- "$exe" pack X.config.ini -o X.h5
 cmp -s X.config.ini m.config.ini && ok || bad "the input was overwritten"
 [ ! -e X.h5 ] && ok || bad "X.h5 written"
 
-echo "reliability: $checks checks, $fails failed"
-[ "$fails" -eq 0 ]
+check_report reliability
