@@ -88,9 +88,9 @@ int main(void)
     hs_config cfg;
     hs_error err = {HS_OK, ""};
     CHECK_OK(hs_config_init(&cfg, &err), err);
-    const char *overrides[] = {"slab.width=0.4um", "slab.height=0.3um", "mesh.cell=20nm",
-                               "pores.distribution=none", "run.end=5ps", "run.snapshots=2",
-                               "run.threads=1"};
+    const char *overrides[] = {
+        "slab.width=0.4um", "slab.height=0.3um", "mesh.cell=20nm", "pores.distribution=none",
+        "run.end=5ps",      "run.snapshots=2",   "run.threads=1"};
     for (size_t k = 0; k < sizeof overrides / sizeof overrides[0]; ++k)
         CHECK_OK(hs_config_override(&cfg, overrides[k], &err), err);
     CHECK_OK(hs_config_validate(&cfg, &err), err);

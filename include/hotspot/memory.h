@@ -27,8 +27,8 @@ double hs_expected_pores(const hs_distribution *d, double target_area);
 /* The microstructure stage for cfg on mesh: pores (n_pores when known, e.g.
  * a pore list; else expected from dist) and voxelization. */
 hs_status hs_memory_check_micro(const hs_config *cfg, const hs_mesh *mesh,
-                                const hs_distribution *dist, size_t n_pores,
-                                hs_memory_estimate *e, hs_error *err);
+                                const hs_distribution *dist, size_t n_pores, hs_memory_estimate *e,
+                                hs_error *err);
 /* A run on mesh with n_pores kept: the solver's fields (hs_fields_bytes),
  * the output buffer and the microstructure. */
 hs_status hs_memory_check_run(const hs_config *cfg, const hs_mesh *mesh, size_t n_pores,

@@ -17,7 +17,7 @@ enum { HS_LINE_MAX = 4096 };
 typedef struct {
     FILE *file;
     char path[HS_PATH_MAX];
-    int line;             /* of the last line read, from 1 */
+    int line;               /* of the last line read, from 1 */
     char text[HS_LINE_MAX]; /* the last line read, its newline removed */
 } hs_lines;
 

@@ -17,8 +17,8 @@
 #include "hotspot/fields.h"
 #include "hotspot/solver.h"
 
-static const double BASE_BYTES = 40e6;        /* the program and its libraries */
-static const double BYTES_PER_PORE = 600.0;   /* sampling, packing, CGAL, lists */
+static const double BASE_BYTES = 40e6;          /* the program and its libraries */
+static const double BYTES_PER_PORE = 600.0;     /* sampling, packing, CGAL, lists */
 static const double VOXEL_BASE_PER_CELL = 80.0; /* void fraction and scratch */
 static const double LEVEL_SET_PER_CELL = 300.0; /* at supersample 4 */
 
@@ -68,13 +68,13 @@ static hs_status verdict(const hs_config *cfg, hs_memory_estimate *e, const char
 }
 
 hs_status hs_memory_check_micro(const hs_config *cfg, const hs_mesh *mesh,
-                                const hs_distribution *dist, size_t n_pores,
-                                hs_memory_estimate *e, hs_error *err)
+                                const hs_distribution *dist, size_t n_pores, hs_memory_estimate *e,
+                                hs_error *err)
 {
     const double cells = (double)mesh->nx * (double)mesh->ny;
-    e->pores = dist ? hs_expected_pores(dist, cfg->pores.porosity * cfg->slab.width *
-                                                  cfg->slab.height)
-                    : (double)n_pores;
+    e->pores =
+        dist ? hs_expected_pores(dist, cfg->pores.porosity * cfg->slab.width * cfg->slab.height)
+             : (double)n_pores;
     const double ss = (double)cfg->mesh.supersample / 4.0;
     e->bytes = BASE_BYTES + e->pores * BYTES_PER_PORE +
                cells * (VOXEL_BASE_PER_CELL + LEVEL_SET_PER_CELL * ss * ss);
