@@ -43,6 +43,13 @@ add_project_link_arguments(isa_args, language : ['c', 'cpp'])
 add_project_arguments('-DHOTSPOT_ISA="' + (isa_args.length() > 0 ? isa : 'baseline') + '"',
                       language : ['c', 'cpp'])
 
+if get_option('sanitize')
+  san_args = ['-fsanitize=address,undefined', '-fno-sanitize-recover=undefined',
+              '-fno-omit-frame-pointer']
+  add_project_arguments(san_args, language : 'c')
+  add_project_link_arguments(san_args, language : ['c', 'cpp'])
+endif
+
 m_dep = cc.find_library('m')
 gsl_dep = dependency('gsl')
 hdf5_dep = dependency('hdf5', language : 'c')

@@ -13,10 +13,11 @@ foreach t : unit_tests
   test_exes += {t : exe}
 endforeach
 
+# (also suite 'long': the sanitizer tier, .ci/sanitize, leaves it out)
 test('cli', find_program('test_cli.sh'),
   args : [hotspot_exe.full_path(), meson.project_source_root()],
   depends : hotspot_exe,
-  suite : 'fast', timeout : 600, workdir : meson.current_build_dir())
+  suite : ['fast', 'long'], timeout : 600, workdir : meson.current_build_dir())
 
 test('reliability', find_program('test_reliability.sh'),
   args : [hotspot_exe.full_path(), meson.project_source_root()],

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Fuzz the parsers with libFuzzer (clang, AddressSanitizer and UBSan):
+#   tests/fuzz/run.sh [SECONDS per target, default 30] [WORKDIR]
+# Builds each target from the sources it reaches, runs it from the seed
+# corpus in tests/fuzz/corpus/TARGET (copied: the tree's corpus stays as it
+# is), and prints one line per target: executions and crashes. Exits 1 if
+# any target crashed (its reproducer is kept in WORKDIR). CI runs it short;
+# run it longer on demand (e.g. 600).
+set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+seconds=${1:-30}
+work=${2:-$(mktemp -d)}
+mkdir -p "$work"
+cc=${CLANG:-clang}
+srcs="$root/src/core/error.c $root/src/core/units.c $root/src/core/keys.c $root/src/core/config.c
+      $root/src/core/textfile.c $root/src/core/gsl_errors.c $root/src/core/rng.c $root/src/core/mesh.c
+      $root/src/micro/distribution.c $root/src/micro/distribution_file.c $root/src/micro/pore_list.c"
+flags="-g -O1 -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHOTSPOT_DATADIR=\"$root\"
+       -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I$root/include
+       -I/usr/include/cjson"
+export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+failed=0
+for target in config distribution table pore_list; do
+  exe="$work/fuzz_$target"
+  if ! $cc $flags "$here/fuzz_$target.c" $srcs -o "$exe" -lgsl -lgslcblas -linih -lm \
+       > "$work/$target.build.log" 2>&1; then
+    echo "fuzz $target: build failed ($(head -3 "$work/$target.build.log" | tr '\n' ' '))"
+    failed=1
+    continue
+  fi
+  mkdir -p "$work/corpus-$target" "$work/crash-$target"
+  cp "$here/corpus/$target"/* "$work/corpus-$target/" 2> /dev/null
+  (cd "$work/crash-$target" && "$exe" -max_total_time="$seconds" -max_len=4096 -rss_limit_mb=2048 \
+     -timeout=10 -print_final_stats=1 "$work/corpus-$target" > "$work/$target.log" 2>&1)
+  rc=$?
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/$target.log" | grep -o '[0-9]*$')
+  crashes=$(ls "$work/crash-$target" | grep -c '^\(crash\|leak\|timeout\|oom\)-')
+  echo "fuzz $target: ${execs:-0} executions in ${seconds} s, $crashes crashes (exit $rc)"
+  if [ "$rc" -ne 0 ] || [ "$crashes" -ne 0 ]; then
+    failed=1
+    grep -m 5 -E 'ERROR|SUMMARY|runtime error' "$work/$target.log"
+  fi
+done
+exit $failed
