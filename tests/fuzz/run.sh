@@ -19,7 +19,7 @@ srcs="$root/src/core/error.c $root/src/core/units.c $root/src/core/keys.c $root/
 flags="-g -O1 -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -DHOTSPOT_DATADIR=\"$root\"
        -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I$root/include
        -I/usr/include/cjson"
-export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}:allocator_may_return_null=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 failed=0
 for target in config distribution table pore_list; do
