@@ -132,6 +132,17 @@ ls sig/r.h5.part$pid > /dev/null 2>&1 && ok || bad "SIGKILL left no temporary fi
 $T "$exe" run "$src/examples/single-pore.ini" -o sig/r.h5 run.end=5ps > /dev/null 2>&1 && ok || bad "run after SIGKILL"
 ls sig | grep -q part && bad "stale temporary files: $(ls sig)" || ok
 
+# a commit killed part-way leaves FINAL.old<PID> (the previous file): the next
+# command writing FINAL removes it, or puts it back when FINAL is missing
+rm -rf stale && mkdir stale
+$T "$exe" pack small.ini -o stale/m.h5 > /dev/null && ok || bad "pack into stale/"
+cp stale/m.pores.csv stale/m.pores.csv.old99999999
+mv stale/m.xdmf stale/m.xdmf.old99999999
+touch stale/m.h5.part99999999
+$T "$exe" pack small.ini -o stale/m.h5 > /dev/null && ok || bad "pack over stale files"
+ls stale | grep -q 'old\|part' && bad "stale files left: $(ls stale)" || ok
+[ -s stale/m.xdmf ] && ok || bad "m.xdmf missing"
+
 # 5. A run that did not finish says so when reduced (the damaged files:
 # test_run_file).
 $T "$exe" run "$src/examples/single-pore.ini" -o failed.h5 run.max_steps=3 > /dev/null 2>&1

@@ -75,7 +75,7 @@ int hs_lines_next(hs_lines *r, hs_error *err)
     size_t n = 0;
     bool nul = false;
     int c;
-    while ((c = getc(r->file)) != EOF && c != '\n') {
+    while ((c = getc_unlocked(r->file)) != EOF && c != '\n') {
         if (n == HS_LINE_MAX - 2) {
             hs_fail(err, HS_EINPUT, "%s:%d: line longer than %d characters", r->path, r->line + 1,
                     HS_LINE_MAX - 2);

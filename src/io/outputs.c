@@ -66,7 +66,9 @@ void hs_outputs_install_signal_cleanup(void)
 /* ---- stale temporary files of processes that died (SIGKILL, a crash) ---- */
 
 /* Remove FINAL.part<PID> beside final_path for every PID that is no longer
- * a process: what a killed command left behind. */
+ * a process: what a killed command left behind. A FINAL.old<PID> (a commit
+ * killed part-way) is the previous FINAL: removed if FINAL exists, else
+ * put back. */
 static void remove_stale(const char *final_path)
 {
     char dir[HS_PATH_MAX];
@@ -79,9 +81,10 @@ static void remove_stale(const char *final_path)
         return;
     const struct dirent *e;
     while ((e = readdir(d)) != NULL) {
-        if (strncmp(e->d_name, base, n) != 0 || strncmp(e->d_name + n, ".part", 5) != 0)
+        const bool part = strncmp(e->d_name + n, ".part", 5) == 0;
+        if (strncmp(e->d_name, base, n) != 0 || (!part && strncmp(e->d_name + n, ".old", 4) != 0))
             continue;
-        const char *digits = e->d_name + n + 5;
+        const char *digits = e->d_name + n + (part ? 5 : 4);
         char *end;
         const long pid = strtol(digits, &end, 10);
         if (end == digits || *end != '\0' || pid <= 0 || pid == (long)getpid())
@@ -90,7 +93,10 @@ static void remove_stale(const char *final_path)
             continue; /* alive (or not ours to ask): leave it */
         char path[2 * HS_PATH_MAX + 8];
         snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-        unlink(path);
+        if (part || access(final_path, F_OK) == 0)
+            unlink(path);
+        else
+            rename(path, final_path);
     }
     closedir(d);
 }
