@@ -152,11 +152,10 @@ grep -q "warning: failed.h5: the run did not finish (failed: .*max_steps" failed
 grep -Eq '"complete":[[:space:]]*false' failed-reduce/metrics.json && ok || bad "metrics.json says complete false"
 
 # 6. Memory is estimated before work starts, and a job over the limit is
-# refused at once (it ran 94 s to 4.2 GB before this check).
-start=$(date +%s)
+# refused before any sampling (it ran 94 s to 4.2 GB before this check; the
+# timeout of expect catches a relapse).
 expect 2 "the microstructure needs about" -- "$exe" pack small.ini -o out/m.h5 slab.width=1cm slab.height=1m mesh.cell=10um
 expect 2 "[slab] width and height, [mesh] cell" -- "$exe" pack small.ini -o out/m.h5 slab.width=1cm slab.height=1m mesh.cell=2.5mm
-[ $(( $(date +%s) - start )) -lt 10 ] && ok || bad "the refusals took $(( $(date +%s) - start )) s"
 expect 2 "more than [run] memory_limit = 0.001 GB" -- "$exe" run "$src/examples/single-pore.ini" -o out/r.h5 run.memory_limit=1MB
 expect 2 "unknown unit 'parsec'" -- "$exe" pack small.ini -o out/m.h5 run.memory_limit='1 parsec'
 nothing_written out "memory limits"

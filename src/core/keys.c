@@ -3,8 +3,6 @@
  * line number (Debian's inih is built without INI_HANDLER_LINENO). */
 #include "hotspot/keys.h"
 
-#include "hotspot/textfile.h"
-
 #include <ctype.h>
 #include <errno.h>
 #include <ini.h>
@@ -13,6 +11,8 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "hotspot/textfile.h"
 
 static const char *section_of(const hs_keyset *ks, int k)
 {
