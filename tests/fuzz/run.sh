@@ -12,6 +12,7 @@ root=$(cd "$here/../.." && pwd)
 seconds=${1:-30}
 work=${2:-$(mktemp -d)}
 mkdir -p "$work"
+work=$(cd "$work" && pwd)  # absolute: each target runs from its own crash folder
 cc=${CLANG:-clang}
 srcs="$root/src/core/error.c $root/src/core/units.c $root/src/core/keys.c $root/src/core/config.c
       $root/src/core/textfile.c $root/src/core/gsl_errors.c $root/src/core/rng.c $root/src/core/mesh.c
