@@ -125,6 +125,7 @@ solver_src = files(
   'src/solver/guard.c',
   'src/solver/diagnostics.c',
   'src/solver/hydro.c',
+  'src/solver/state.c',
 )
 io_src = files(
   'src/io/h5.c',
@@ -136,6 +137,7 @@ io_src = files(
   'src/io/run_h5.c',
   'src/io/run_read.c',
   'src/io/subgrid_h5.c',
+  'src/io/checkpoint_h5.c',
 )
 run_src = files(
   'src/run/simulate.c',

@@ -100,7 +100,7 @@ int main(void)
     m.height = cfg.slab.height;
     m.periodic_x = true;
     CHECK_OK(hs_mesh_make(&m.mesh, m.width, m.height, cfg.mesh.cell, &err), err);
-    const hs_run_options opt = {"whole", "test", false};
+    const hs_run_options opt = {"whole", "test", false, false};
     hs_run_result r;
     CHECK_OK(hs_run_simulation(&cfg, &m, &opt, &r, &err), err);
 

@@ -63,7 +63,7 @@ int main(void)
     m.height = k.slab.height;
     m.periodic_x = true;
     CHECK_OK(hs_mesh_make(&m.mesh, m.width, m.height, k.mesh.cell, &err), err);
-    const hs_run_options o = {"stability_guard", "test", false};
+    const hs_run_options o = {"stability_guard", "test", false, false};
     hs_run_result res;
     const hs_status st = hs_run_simulation(&k, &m, &o, &res, &err);
     CHECK(st == HS_ERUN && res.failed, "the guard stopped the run: %s", err.msg);

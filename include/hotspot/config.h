@@ -74,6 +74,7 @@ typedef struct {
         int interfaces;       /* hs_interface_method */
         int quiescent;        /* hs_quiescent_mode */
         double memory_limit;  /* B; NaN: 80% of this machine's memory */
+        double checkpoint;    /* s of wall-clock time between checkpoints; NaN: none */
     } run;
     size_t n_regions;
     hs_region regions[HS_MAX_REGIONS];
@@ -98,6 +99,10 @@ hs_status hs_config_validate(hs_config *cfg, hs_error *err);
  * configuration), into out; "" if absent. */
 void hs_config_text_value(const char *text, const char *section, const char *key, char *out,
                           size_t size);
+/* Do two resolved configuration texts (hs_config_echo) differ in a key
+ * that changes the answer (all but [run] checkpoint, threads and
+ * memory_limit)? If so, what names the first such line of each. */
+bool hs_config_text_differs(const char *a, const char *b, char *what, size_t size);
 /* A copy whose keys read and write the copy (a plain struct copy's keys
  * still point at the original: its echo would print the original's
  * values). */

@@ -15,6 +15,7 @@ typedef enum {
     HS_OK = 0,
     HS_ERUN = 1,   /* a run failed: I/O, jamming, guard, library failure */
     HS_EINPUT = 2, /* bad input: config, distribution, CLI arguments */
+    HS_ESTOPPED = 3, /* stopped by SIGINT/SIGTERM/SIGHUP at the end of a step, checkpoint written */
 } hs_status;
 
 enum { HS_ERROR_MSG = 512 };

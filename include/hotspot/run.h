@@ -4,7 +4,15 @@
  * an XDMF time series and the resolved configuration, all under temporary
  * names and moved into place together. A guard failure keeps what was
  * written (the file's status attribute says what failed) and returns
- * HS_ERUN with the result filled. */
+ * HS_ERUN with the result filled.
+ *
+ * Checkpoints (DESIGN §15): every [run] checkpoint of wall-clock time, and
+ * when SIGINT, SIGTERM or SIGHUP arrives, the run's whole state goes to
+ * stem.h5.checkpoint (include/hotspot/io/checkpoint_io.h). A signal stops
+ * the run at the end of its step: the checkpoint is written, the temporary
+ * outputs are removed and HS_ESTOPPED is returned. A run that ends (done or
+ * failed) removes the checkpoint. restart: continue from the checkpoint,
+ * to the same fields, bitwise, as a run never stopped. */
 #ifndef HOTSPOT_RUN_H
 #define HOTSPOT_RUN_H
 
@@ -18,6 +26,7 @@ typedef struct {
     const char *stem;  /* writes stem.h5, stem.xdmf, stem.config.ini */
     const char *label; /* progress lines: "hotspot LABEL: step ..." */
     bool progress;     /* progress with step, time and ETA on stderr */
+    bool restart;      /* continue from stem.h5.checkpoint (checkpoint_io.h) */
 } hs_run_options;
 
 typedef struct {

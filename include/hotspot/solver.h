@@ -133,6 +133,18 @@ void hs_quiescent_cell(const hs_solver *s, long i, long j, double *rho, double *
  * above it. */
 double hs_solver_vf(const hs_solver *s, long i, long j);
 
+/* The state a step starts from (state.c), for checkpoints: the scalars
+ * named in hs_state_scalar_names, as doubles (integers and the flag exact),
+ * and the arrays that carry over between steps, whole (ghosts included).
+ * hs_solver_state_set refuses values no solver could hold (false). */
+enum { HS_STATE_SCALARS = 9, HS_STATE_ARRAYS = 16 };
+extern const char *const hs_state_scalar_names[HS_STATE_SCALARS];
+void hs_solver_state_get(const hs_solver *s, double *values);
+bool hs_solver_state_set(hs_solver *s, const double *values);
+/* Fills names, arrays and counts (entries each) for HS_STATE_ARRAYS
+ * arrays; returns how many. */
+size_t hs_solver_state_arrays(hs_solver *s, const char **names, double **arrays, size_t *counts);
+
 /* Diagnostics. */
 typedef struct {
     double mass, kinetic, internal; /* per unit depth: kg/m, J/m */

@@ -1,6 +1,6 @@
 /* The hotspot program's subcommands and their shared helpers. Only the CLI
  * prints to the user and picks exit codes: 0 success, 1 run failure, 2 bad
- * input (DESIGN §11). */
+ * input (DESIGN §11), 3 stopped by a signal with a checkpoint written. */
 #ifndef HOTSPOT_CLI_H
 #define HOTSPOT_CLI_H
 

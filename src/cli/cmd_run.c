@@ -3,7 +3,9 @@
  * hydrocode to [run] end (a time, or until the detected shock reaches the
  * free surface), writing snapshots evenly in time, the per-step history and
  * an XDMF time series. A guard failure keeps the snapshots written so far,
- * records what failed in the file's status attribute and exits 1. */
+ * records what failed in the file's status attribute and exits 1.
+ * --restart continues from run.h5.checkpoint (written every [run]
+ * checkpoint, and when a signal stops the run: exit 3). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,9 +21,13 @@
 
 static void usage(FILE *out)
 {
-    fprintf(out, "usage: hotspot run CONFIG.ini [-o run.h5] [section.key=value ...]\n"
+    fprintf(out, "usage: hotspot run CONFIG.ini [-o run.h5] [--restart] [section.key=value ...]\n"
                  "  One simulation: pack (unless [pores] distribution = none), run to [run] end,\n"
-                 "  write run.h5 (snapshots, history), run.xdmf and run.config.ini.\n");
+                 "  write run.h5 (snapshots, history), run.xdmf and run.config.ini.\n"
+                 "  [run] checkpoint = TIME writes run.h5.checkpoint every TIME of wall clock;\n"
+                 "  SIGINT/SIGTERM stop at the end of a step with a checkpoint (exit 3).\n"
+                 "  --restart: continue from run.h5.checkpoint (same configuration), to the\n"
+                 "  same fields, bitwise, as a run never stopped.\n");
 }
 
 static hs_status build_scene(const hs_config *cfg, hs_micro *m, hs_error *err)
@@ -42,6 +48,14 @@ static hs_status build_scene(const hs_config *cfg, hs_micro *m, hs_error *err)
 int hs_cmd_run(int argc, char **argv)
 {
     hs_error err = {HS_OK, ""};
+    bool restart = false;
+    int n = 0;
+    for (int k = 0; k < argc; ++k) /* --restart out, the rest to hs_cli_parse */
+        if (k > 0 && strcmp(argv[k], "--restart") == 0)
+            restart = true;
+        else
+            argv[n++] = argv[k];
+    argc = n;
     hs_cli_args args;
     hs_status st = hs_cli_parse(argc, argv, "run", false, &args, &err);
     if (st != HS_OK || args.help || !args.config) {
@@ -70,12 +84,12 @@ int hs_cmd_run(int argc, char **argv)
     hs_micro m;
     if (build_scene(&cfg, &m, &err) != HS_OK)
         return hs_cli_fail("run", &err);
-    const hs_run_options opt = {stem, "run", isatty(STDERR_FILENO)};
+    const hs_run_options opt = {stem, "run", isatty(STDERR_FILENO), restart};
     hs_run_result r;
     st = hs_run_simulation(&cfg, &m, &opt, &r, &err);
     hs_micro_free(&m);
     if (st != HS_OK && !r.failed)
-        return hs_cli_fail("run", &err);
+        return hs_cli_fail("run", &err); /* bad input, I/O, or stopped (exit 3) */
     printf("hotspot run: %s.h5: %ld steps, t = %.6g ns, %zu snapshots, %zu x %zu cells\n", stem,
            r.steps, r.t * 1e9, r.snapshots, r.nx, r.ny);
     if (!isnan(r.arrival))

@@ -7,7 +7,9 @@
  * slab-out) gets micro.*, hydro.h5/.xdmf, sgl.h5/.xdmf, Hydro/ and SGL/
  * (histogram.csv, metrics.json, hotspots.csv), compare.json and the
  * figures. A short summary goes to stdout; progress to stderr when it is a
- * terminal. */
+ * terminal. --restart resumes a job that was stopped or killed: a run
+ * stage already complete with this configuration is kept, one with a
+ * checkpoint continues from it, the rest run as usual. */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -38,7 +40,10 @@ static void usage(FILE *out)
             "  (histogram.csv, metrics.json, hotspots.csv), DIR/compare.json and figures.\n"
             "  Unresolved pores get sub-grid hot spots from the shipped HNS table\n"
             "  (" HS_SUBGRID_SHIPPED ") when it fits the configuration, else from\n"
-            "  DIR/subgrid.h5, built (1-2 minutes) when missing; --subgrid off: none.\n");
+            "  DIR/subgrid.h5, built (1-2 minutes) when missing; --subgrid off: none.\n"
+            "  --restart: resume a stopped or killed job: keep the runs already complete\n"
+            "  with this configuration, continue those with a checkpoint (DIR/*.h5.checkpoint,\n"
+            "  written every [run] checkpoint and when SIGINT/SIGTERM stop a run: exit 3).\n");
 }
 
 /* Does table t serve cfg's runs: its material, porosity and both models,
@@ -120,6 +125,34 @@ static hs_status slab_table(const hs_config *cfg, const char *named, const char 
     return st;
 }
 
+/* --restart: is the run file complete ("ok") and written by this
+ * configuration? Then r gets what the summary prints of it. */
+static bool stage_done(const char *file, const hs_config *c, hs_run_result *r)
+{
+    if (access(file, F_OK) != 0)
+        return false;
+    char *echo = hs_config_echo(c);
+    hs_run_snapshot snap;
+    hs_error why = {HS_OK, ""};
+    char what[256];
+    bool done = echo && hs_run_read(file, -1, &snap, &why) == HS_OK;
+    if (done) {
+        done = strcmp(snap.status, "ok") == 0 && snap.config &&
+               !hs_config_text_differs(snap.config, echo, what, sizeof what);
+        memset(r, 0, sizeof *r);
+        r->steps = snap.steps;
+        r->arrival = snap.arrival;
+        r->t = snap.time;
+        r->nx = snap.nx;
+        r->ny = snap.ny;
+        r->mass_drift = snap.mass1 / snap.mass0 - 1.0;
+        r->energy_drift = snap.energy1 / snap.energy0 - 1.0;
+        hs_run_snapshot_free(&snap);
+    }
+    free(echo);
+    return done;
+}
+
 static double band_area(const hs_reduced_run *r, size_t k)
 {
     return k < r->metrics.n_bands ? r->metrics.band[k].area : NAN;
@@ -129,7 +162,7 @@ int hs_cmd_slab(int argc, char **argv)
 {
     hs_error err = {HS_OK, ""};
     const char *micro_path = NULL, *subgrid = NULL;
-    bool subgrid_off = false;
+    bool subgrid_off = false, restart = false;
     char **rest = calloc((size_t)argc + 1, sizeof *rest);
     int n_rest = 0;
     if (!rest)
@@ -141,6 +174,8 @@ int hs_cmd_slab(int argc, char **argv)
             subgrid = argv[++k];
             subgrid_off = strcmp(subgrid, "off") == 0;
         }
+        else if (strcmp(argv[k], "--restart") == 0 && k > 0)
+            restart = true;
         else
             rest[n_rest++] = argv[k];
     }
@@ -236,7 +271,17 @@ int hs_cmd_slab(int argc, char **argv)
         snprintf(run_stem, sizeof run_stem, "%s/%s", dir, names[k]);
         snprintf(files[k], sizeof files[k], "%s.h5", run_stem);
         snprintf(label, sizeof label, "slab [%d/4 %s]", 2 + k, names[k]);
-        const hs_run_options o = {run_stem, label, progress};
+        if (restart && stage_done(files[k], &c, &runs[k])) {
+            printf("stage %d/4 %-5s run: %s kept (complete, same configuration), %ld steps, shock "
+                   "at the free surface at %.4g ns, energy drift %.2e, mass %.1e\n",
+                   2 + k, names[k], files[k], runs[k].steps, 1e9 * runs[k].arrival,
+                   runs[k].energy_drift, runs[k].mass_drift);
+            fflush(stdout);
+            continue;
+        }
+        char ckpt[HS_PATH_MAX + 24];
+        snprintf(ckpt, sizeof ckpt, "%s.checkpoint", files[k]);
+        const hs_run_options o = {run_stem, label, progress, restart && access(ckpt, F_OK) == 0};
         st = hs_run_simulation(&c, &m, &o, &runs[k], &err);
         if (st != HS_OK) {
             hs_micro_free(&m);

@@ -15,7 +15,7 @@
 int hs_cli_fail(const char *cmd, const hs_error *err)
 {
     fprintf(stderr, "hotspot %s: %s\n", cmd, err->msg);
-    return err->status == HS_EINPUT ? 2 : 1;
+    return err->status == HS_EINPUT ? 2 : err->status == HS_ESTOPPED ? 3 : 1;
 }
 
 static bool is_override(const char *arg)

@@ -121,6 +121,9 @@ static const hs_key config_keys[] = {
      OFF(run.quiescent),
      "the still material ahead of the shock: skip (step only the rows a wave has reached) or "
      "compute"},
+    {"run", "checkpoint", HS_KEY_REAL, HS_DIM_TIME, "", 0, INFINITY, HS_KEY_MIN_OPEN, NULL,
+     OFF(run.checkpoint),
+     "wall-clock interval between checkpoints (unset: none; --restart continues from one)"},
     {"run", "memory_limit", HS_KEY_REAL, HS_DIM_BYTES, "", 0, INFINITY, HS_KEY_MIN_OPEN, NULL,
      OFF(run.memory_limit), "refuse jobs estimated above this (unset: 80% of the machine's memory)"},
 };
@@ -274,6 +277,68 @@ void hs_config_text_value(const char *text, const char *section, const char *key
     text_lookup l = {section, key, out, size};
     out[0] = '\0';
     hs_ini_parse_text(text ? text : "", text_find, &l);
+}
+
+/* Is the line a key that does not change the answer: [run] checkpoint,
+ * threads or memory_limit (set or commented out as unset)? */
+static bool ignored_key(const char *section, const char *line, size_t len)
+{
+    if (strcmp(section, "run") != 0)
+        return false;
+    static const char *const keys[] = {"checkpoint", "threads", "memory_limit"};
+    const char *p = line;
+    if (len > 2 && p[0] == ';' && p[1] == ' ')
+        p += 2;
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; ++k) {
+        const size_t n = strlen(keys[k]);
+        if ((size_t)(p - line) + n < len && strncmp(p, keys[k], n) == 0 && p[n] == ' ')
+            return true;
+    }
+    return false;
+}
+
+/* The next line of text at *pos that counts (tracking its section);
+ * false at the end. */
+static bool next_line(const char *text, size_t *pos, char *section, size_t size,
+                      const char **line, size_t *len)
+{
+    while (text[*pos]) {
+        const char *start = text + *pos;
+        const char *end = strchr(start, '\n');
+        const size_t n = end ? (size_t)(end - start) : strlen(start);
+        *pos += n + (end ? 1 : 0);
+        if (n >= 2 && start[0] == '[') {
+            const char *close = memchr(start, ']', n);
+            if (close)
+                snprintf(section, size, "%.*s", (int)(close - start - 1), start + 1);
+        }
+        if (n == 0 || ignored_key(section, start, n))
+            continue;
+        *line = start;
+        *len = n;
+        return true;
+    }
+    return false;
+}
+
+bool hs_config_text_differs(const char *a, const char *b, char *what, size_t size)
+{
+    size_t pa = 0, pb = 0;
+    char sa[64] = "", sb[64] = "";
+    for (;;) {
+        const char *la = NULL, *lb = NULL;
+        size_t na = 0, nb = 0;
+        const bool ha = next_line(a, &pa, sa, sizeof sa, &la, &na);
+        const bool hb = next_line(b, &pb, sb, sizeof sb, &lb, &nb);
+        if (!ha && !hb)
+            return false;
+        if (ha != hb || na != nb || memcmp(la, lb, na) != 0) {
+            snprintf(what, size, "[%s] '%.*s' against [%s] '%.*s'", sa,
+                     ha ? (int)(na > 80 ? 80 : na) : 0, ha ? la : "", sb,
+                     hb ? (int)(nb > 80 ? 80 : nb) : 0, hb ? lb : "");
+            return true;
+        }
+    }
 }
 
 void hs_config_copy(hs_config *dst, const hs_config *src)

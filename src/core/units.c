@@ -23,6 +23,8 @@ static const unit_def units[] = {
     {"um", HS_DIM_LENGTH, 1e-6},
     {"\xc2\xb5m", HS_DIM_LENGTH, 1e-6},
     {"nm", HS_DIM_LENGTH, 1e-9},
+    {"h", HS_DIM_TIME, 3600.0},
+    {"min", HS_DIM_TIME, 60.0},
     {"s", HS_DIM_TIME, 1.0},
     {"ms", HS_DIM_TIME, 1e-3},
     {"us", HS_DIM_TIME, 1e-6},

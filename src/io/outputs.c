@@ -41,14 +41,46 @@ static void live_remove(const char *path)
 
 /* SIGINT, SIGTERM, SIGHUP: remove what is half-written (unlink is
  * async-signal-safe), then die of the signal as if uncaught, so the exit
- * status says which (130, 143, 129 in a shell). */
-static void on_signal(int sig)
+ * status says which (130, 143, 129 in a shell). While stops are deferred
+ * (a run's time loop), the first signal is only recorded. */
+static volatile sig_atomic_t deferring, stop_signal;
+
+static void die_of(int sig)
 {
     for (int k = 0; k < MAX_LIVE; ++k)
         if (live_used[k])
             unlink(live_path[k]);
     signal(sig, SIG_DFL);
     raise(sig);
+}
+
+static void on_signal(int sig)
+{
+    if (deferring && !stop_signal) {
+        stop_signal = sig;
+        return;
+    }
+    die_of(sig);
+}
+
+void hs_stop_defer(bool on)
+{
+    deferring = on;
+    if (!on && stop_signal) {
+        const int sig = stop_signal;
+        stop_signal = 0;
+        die_of(sig);
+    }
+}
+
+int hs_stop_requested(void)
+{
+    return stop_signal;
+}
+
+void hs_stop_clear(void)
+{
+    stop_signal = 0;
 }
 
 void hs_outputs_install_signal_cleanup(void)

@@ -3,11 +3,14 @@
 #include "hotspot/run.h"
 
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "hotspot/clock.h"
+#include "hotspot/io/checkpoint_io.h"
 #include "hotspot/io/h5.h"
 #include "hotspot/io/outputs.h"
 #include "hotspot/io/run_io.h"
@@ -56,6 +59,27 @@ static hs_status snapshot(hs_run_file *rf, const hs_solver *s, double front, dou
                                 HS_OUT_COUNT, err);
 }
 
+static const char *signal_name(int sig)
+{
+    return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : "a signal";
+}
+
+/* The checkpoint (checkpoint_io.h) under its temporary name, renamed onto
+ * path when whole. */
+static hs_status checkpoint(const char *path, hs_solver *s, const hs_run_file *rf,
+                            const char *config_text, const history *h, long next, double wall_s,
+                            hs_error *err)
+{
+    hs_outputs out;
+    hs_outputs_init(&out);
+    const hs_checkpoint_loop loop = {h->rows, h->n, next, wall_s};
+    hs_status st = hs_checkpoint_write(hs_outputs_add(&out, path), s, rf, config_text, &loop, err);
+    if (st == HS_OK)
+        return hs_outputs_commit(&out, err);
+    hs_outputs_abort(&out);
+    return st;
+}
+
 hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_run_options *o,
                             hs_run_result *r, hs_error *err)
 {
@@ -83,6 +107,7 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
         return hs_fail(err, HS_ERUN, "run: out of memory for %zu cells", cells);
     }
     hs_solver_output(&s, HS_OUT_VOID_FRACTION, buffer);
+    const hs_budget b0 = hs_solver_budget(&s); /* the initial state's, restarted or not */
     hs_outputs out;
     hs_outputs_init(&out);
     char h5[HS_PATH_MAX + 8], xdmf[HS_PATH_MAX + 8], ini[HS_PATH_MAX + 16];
@@ -99,15 +124,41 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
         return st;
     }
 
+    char ckpt[HS_PATH_MAX + 16];
+    snprintf(ckpt, sizeof ckpt, "%s.h5.checkpoint", o->stem);
+    history hist = {NULL, 0, 0};
+    long next = 0;
+    double wall_before = 0.0;
+    if (o->restart) {
+        hs_checkpoint_loop loop;
+        st = hs_checkpoint_read(ckpt, config_text, &s, &rf, &loop, err);
+        if (st != HS_OK) {
+            hs_error ignored;
+            hs_run_file_close(&rf, NULL, 0, "failed: restart", &ignored);
+            hs_outputs_abort(&out);
+            free(buffer);
+            free(config_text);
+            hs_solver_free(&s);
+            return st;
+        }
+        hist = (history){loop.history, loop.rows, loop.rows};
+        next = loop.next_snapshot;
+        wall_before = loop.wall_s;
+    } else if (access(ckpt, F_OK) == 0) {
+        fprintf(stderr, "hotspot %s: %s is there: this run starts afresh and replaces it "
+                        "(--restart continues from it)\n", o->label, ckpt);
+    }
+
     const bool to_shock = isnan(cfg->run.end_time);
     const double t_end = to_shock ? cfg->slab.height / hs_eos_hugoniot(&s.eos, cfg->impact.up, 0.0).us
                                   : cfg->run.end_time;
     const long n_snap = cfg->run.snapshots;
-    long next = 0, arrival_snapshot = -1;
-    history hist = {NULL, 0, 0};
-    const hs_budget b0 = hs_solver_budget(&s);
+    long arrival_snapshot = -1;
     hs_status run_status = HS_OK;
-    double last_report = hs_now();
+    double last_report = hs_now(), last_checkpoint = hs_now();
+    const double interval = cfg->run.checkpoint; /* NaN: none */
+    bool stopped = false;
+    hs_stop_defer(true); /* SIGINT, SIGTERM, SIGHUP: stop at the end of the step */
     for (;;) {
         const double t_next = n_snap > 1 ? t_end * (double)next / (double)(n_snap - 1) : t_end;
         if (next < n_snap && s.t >= t_next * (1.0 - 1e-12)) {
@@ -117,6 +168,30 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
             if (!to_shock && next == n_snap)
                 break;
             continue;
+        }
+        /* here the loop's state is all in s, hist, next and rf's snapshots:
+         * a checkpoint of them restarts the loop at this point */
+        const int sig = hs_stop_requested();
+        if (sig || (interval > 0.0 && hs_now() - last_checkpoint >= interval)) {
+            hs_error why = {HS_OK, ""};
+            const hs_status cs = checkpoint(ckpt, &s, &rf, config_text, &hist, next,
+                                            wall_before + hs_now() - wall0, &why);
+            last_checkpoint = hs_now();
+            if (sig) {
+                hs_stop_clear();
+                stopped = true;
+                run_status =
+                    cs != HS_OK
+                        ? hs_fail(err, HS_ERUN, "stopped by %s at step %ld, but the checkpoint "
+                                  "failed: %s", signal_name(sig), s.step, why.msg)
+                        : hs_fail(err, HS_ESTOPPED, "stopped by %s at step %ld, t = %.6g ns; "
+                                  "checkpoint %s written (--restart continues from it)",
+                                  signal_name(sig), s.step, s.t * 1e9, ckpt);
+                break;
+            }
+            if (cs != HS_OK)
+                fprintf(stderr, "\nhotspot %s: warning: step %ld: %s (the run goes on)\n",
+                        o->label, s.step, why.msg);
         }
         double dt_max = next < n_snap ? t_next - s.t : INFINITY;
         if (!to_shock)
@@ -149,6 +224,20 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
     }
     if (o->progress)
         fprintf(stderr, "\n");
+    if (stopped) { /* the checkpoint holds it all: nothing else is kept */
+        hs_error ignored;
+        hs_run_file_close(&rf, hist.rows, hist.n, "stopped", &ignored);
+        hs_outputs_abort(&out);
+        r->steps = s.step;
+        r->t = s.t;
+        r->snapshots = rf.n_snapshots;
+        free(hist.rows);
+        free(buffer);
+        free(config_text);
+        hs_solver_free(&s);
+        hs_stop_defer(false);
+        return run_status;
+    }
     char status[HS_ERROR_MSG + 16] = "ok";
     if (run_status != HS_OK)
         snprintf(status, sizeof status, "failed: %s", err->msg);
@@ -174,13 +263,15 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
         cst = hs_outputs_commit(&out, &close_err);
     else
         hs_outputs_abort(&out);
+    if (cst == HS_OK)
+        unlink(ckpt); /* the run file says how it ended: the checkpoint has served */
     const hs_budget b1 = hs_solver_budget(&s);
     r->steps = s.step;
     r->t = s.t;
     r->snapshots = rf.n_snapshots;
     r->mass_drift = b1.mass / b0.mass - 1.0;
     r->energy_drift = (b1.kinetic + b1.internal) / (b0.kinetic + b0.internal) - 1.0;
-    r->wall_s = hs_now() - wall0;
+    r->wall_s = wall_before + hs_now() - wall0;
     r->grind_ns = s.step ? 1e9 * r->wall_s / s.cell_steps : 0.0;
     r->stepped = s.step ? s.cell_steps / ((double)s.step * (double)cells) : 1.0;
     r->failed = run_status != HS_OK;
@@ -188,6 +279,7 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
     free(buffer);
     free(config_text);
     hs_solver_free(&s);
+    hs_stop_defer(false); /* a signal after the last step ends the program here */
     if (cst != HS_OK) {
         *err = close_err;
         return cst;

@@ -4,6 +4,8 @@
 #ifndef HOTSPOT_IO_OUTPUTS_H
 #define HOTSPOT_IO_OUTPUTS_H
 
+#include <stdbool.h>
+
 #include "hotspot/error.h"
 #include "hotspot/keys.h"
 
@@ -31,6 +33,15 @@ void hs_outputs_abort(hs_outputs *o);
  * signal. A set's add also removes FINAL.part<PID> files of processes that
  * no longer exist (left by SIGKILL or a crash). */
 void hs_outputs_install_signal_cleanup(void);
+
+/* Deferred stops (a run's time loop, run/simulate.c): while on, the first
+ * SIGINT, SIGTERM or SIGHUP is only recorded, for the loop to stop at the
+ * end of its step; a second one acts at once, as above. Turning deferral
+ * off with a stop still recorded acts on it then. hs_stop_requested: the
+ * recorded signal, 0 if none; hs_stop_clear: forget it (handled). */
+void hs_stop_defer(bool on);
+int hs_stop_requested(void);
+void hs_stop_clear(void);
 
 /* Write text to a file. */
 hs_status hs_write_text(const char *path, const char *text, hs_error *err);
