@@ -86,7 +86,7 @@ fi
 # checkpoint left; the restart on two threads.
 "$exe" run s.ini -o t.h5 > t.out 2> t.err &
 pid=$!
-sleep 1
+sleep 0.5
 kill -TERM $pid
 wait $pid
 rc=$?
@@ -104,7 +104,7 @@ leftovers "SIGTERM, restart"
 timeout 300 "$exe" run s.ini -o refn.h5 run.strength=none > /dev/null || bad "the run without strength failed"
 "$exe" run s.ini -o i.h5 run.strength=none > /dev/null 2> i.err &
 pid=$!
-sleep 1
+sleep 0.5
 kill -INT $pid
 wait $pid
 rc=$?

@@ -33,6 +33,9 @@ int main(void)
     CHECK_NEAR(parse("2.5e-9", HS_DIM_LENGTH), 2.5e-9, 0.0);
     CHECK_NEAR(parse("1.125 Pa s", HS_DIM_VISCOSITY), 1.125, 0.0);
     CHECK_NEAR(parse("  7  ", HS_DIM_NONE), 7.0, 0.0);
+    CHECK_NEAR(parse("10 min", HS_DIM_TIME), 600.0, 0.0);
+    CHECK_NEAR(parse("1.5 h", HS_DIM_TIME), 5400.0, 0.0);
+    CHECK_NEAR(parse("250 ms", HS_DIM_TIME), 0.25, 1e-16);
     rejects("3 km/s", HS_DIM_LENGTH, "is a velocity, expected a length");
     rejects("15 furlongs", HS_DIM_LENGTH, "unknown unit 'furlongs'");
     rejects("abc", HS_DIM_LENGTH, "not a number");
