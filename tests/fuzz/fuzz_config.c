@@ -1,6 +1,8 @@
 /* The run configuration: the INI loader (inih behind the whole-line
  * reader), the key table, the [region.NAME] hook and the validation. The
- * input's first line is also tried as a section.key=value override. */
+ * input's first line is also tried as a section.key=value override, and
+ * the input as text is compared with the resolved configuration as a
+ * restart compares a checkpoint's (hs_config_text_differs). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,6 +20,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (hs_config_init(&cfg, &err) == HS_OK && hs_config_load(&cfg, path, &err) == HS_OK) {
         hs_config_validate(&cfg, &err);
         char *echo = hs_config_echo(&cfg);
+        char *text = malloc(size + 1);
+        if (echo && text) {
+            memcpy(text, data, size);
+            text[size] = '\0';
+            char what[256];
+            hs_config_text_differs(text, echo, what, sizeof what);
+            hs_config_text_differs(echo, echo, what, sizeof what);
+        }
+        free(text);
         free(echo);
     }
     char line[512];
