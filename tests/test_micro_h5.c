@@ -82,6 +82,43 @@ int main(void)
     CHECK(hs_micro_read_h5("micro-cut.h5", &bad, &err) == HS_EINPUT, "truncated file refused");
     CHECK(hs_micro_read_h5("no-such.h5", &bad, &err) == HS_EINPUT, "missing file refused");
 
+    /* Values no packing writes are refused, naming them: a pore with a NaN
+     * radius, a mesh of no cells, a void fraction outside [0, 1]. */
+    struct {
+        double r;
+        long nx;
+        double vf;
+        const char *needle;
+    } corrupt[] = {{NAN, 150, 0.5, "/microstructure/pores row 0"},
+                   {-1e-9, 150, 0.5, "/microstructure/pores row 0"},
+                   {m.pores[0].r, -3, 0.5, "/mesh: -3 x 200 cells"},
+                   {m.pores[0].r, 150, 7.0, "/fields/void_fraction: cell (0, 0) holds 7"}};
+    for (size_t k = 0; k < sizeof corrupt / sizeof corrupt[0]; ++k) {
+        hs_micro c = m;
+        hs_pore pores[1] = {m.pores[0]};
+        pores[0].r = corrupt[k].r;
+        c.pores = pores;
+        c.n = 1;
+        c.mesh.nx = (size_t)corrupt[k].nx;
+        c.void_fraction = calloc(hs_mesh_cells(&m.mesh), sizeof(double));
+        c.void_fraction[0] = corrupt[k].vf;
+        hid_t w = H5Fcreate("micro-bad.h5", H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+        hs_h5_root_attrs(w, "", &err);
+        c.mesh.nx = 150; /* the fields' shape; the attribute below says otherwise */
+        hs_micro_write_groups(w, &c, true, &err);
+        hid_t g2 = H5Gopen2(w, "mesh", H5P_DEFAULT);
+        H5Adelete(g2, "nx");
+        hs_h5_attr_long(g2, "nx", corrupt[k].nx, &err);
+        H5Gclose(g2);
+        H5Fclose(w);
+        free(c.void_fraction);
+        hs_error why = {HS_OK, ""};
+        CHECK(hs_micro_read_h5("micro-bad.h5", &bad, &why) == HS_EINPUT &&
+                  strstr(why.msg, corrupt[k].needle),
+              "corrupt microstructure %zu: '%s' lacks '%s'", k, why.msg, corrupt[k].needle);
+    }
+    remove("micro-bad.h5");
+
     /* XDMF: a one-cell-thick 3D mesh over the slab, cells matching the mesh. */
     static const char *const fields[] = {"void_fraction"};
     const hs_xdmf_step step = {0.0, "/fields", fields, 1};

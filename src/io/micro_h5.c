@@ -143,12 +143,35 @@ hs_status hs_micro_read_h5(const char *path, hs_micro *m, hs_error *err)
         st = hs_fail(err, HS_EINPUT, "/microstructure/pores has %zu columns, expected 3", nc);
         goto done;
     }
+    /* what no packing writes: the file is corrupt, or not what it claims */
+    if (!(m->width > 0.0 && isfinite(m->width) && m->height > 0.0 && isfinite(m->height))) {
+        st = hs_fail(err, HS_EINPUT, "/microstructure: width_m %g, height_m %g: not a slab",
+                     m->width, m->height);
+        goto done;
+    }
+    for (size_t k = 0; k < nr; ++k) {
+        const double *p = &rows[3 * k];
+        if (!(isfinite(p[0]) && isfinite(p[1]) && p[2] > 0.0 && isfinite(p[2]))) {
+            st = hs_fail(err, HS_EINPUT, "/microstructure/pores row %zu: (%g, %g, %g) is not a pore",
+                         k, p[0], p[1], p[2]);
+            goto done;
+        }
+    }
     m->n = nr;
     m->pores = malloc((nr ? nr : 1) * sizeof *m->pores);
+    if (!m->pores) {
+        st = hs_fail(err, HS_ERUN, "out of memory for %zu pores", nr);
+        goto done;
+    }
     memcpy(m->pores, rows, nr * sizeof *m->pores);
     TRY(hs_h5_read_attr_long(mesh, "nx", &nx, err));
     TRY(hs_h5_read_attr_long(mesh, "ny", &ny, err));
     TRY(hs_h5_read_attr_double(mesh, "dx_m", &m->mesh.dx, err));
+    if (nx <= 0 || ny <= 0 || !(m->mesh.dx > 0.0 && isfinite(m->mesh.dx))) {
+        st = hs_fail(err, HS_EINPUT, "/mesh: %ld x %ld cells of %g m is not a mesh", nx, ny,
+                     m->mesh.dx);
+        goto done;
+    }
     m->mesh.nx = (size_t)nx;
     m->mesh.ny = (size_t)ny;
     if (H5Lexists(file, "fields", H5P_DEFAULT) > 0) {
@@ -158,6 +181,11 @@ hs_status hs_micro_read_h5(const char *path, hs_micro *m, hs_error *err)
         if (st == HS_OK && (nr != m->mesh.ny || nc != m->mesh.nx))
             st = hs_fail(err, HS_EINPUT, "void_fraction is %zu x %zu, mesh says %zu x %zu", nr, nc,
                          m->mesh.ny, m->mesh.nx);
+        for (size_t c = 0; st == HS_OK && c < nr * nc; ++c)
+            if (!(m->void_fraction[c] >= 0.0 && m->void_fraction[c] <= 1.0))
+                st = hs_fail(err, HS_EINPUT,
+                             "/fields/void_fraction: cell (%zu, %zu) holds %g, outside [0, 1]",
+                             c % nc, c / nc, m->void_fraction[c]);
     }
 done:
     free(rows);
