@@ -108,19 +108,37 @@ rm keep/m.sizes.png && mkdir keep/m.sizes.png
 expect 1 "keep/m.sizes.png: is a folder" -- "$exe" pack small.ini -o keep/m.h5 pores.seed=7
 cmp -s keep/m.pores.csv old.pores.csv && ok || bad "a refused commit replaced m.pores.csv"
 ls keep | grep -q part && bad "temporary files left in keep/: $(ls keep)" || ok
-# SIGTERM and SIGINT remove the temporary files and end with the signal
+# SIGTERM and SIGINT stop a run at the end of its step: exit 3, one line,
+# the temporary files removed and only the checkpoint left
+# (test_checkpoint.sh restarts from it)
 for sig in TERM INT; do
   rm -rf sig && mkdir sig
-  $T "$exe" run "$src/examples/single-pore.ini" -o sig/r.h5 run.end=2ns > /dev/null 2>&1 &
+  $T "$exe" run "$src/examples/single-pore.ini" -o sig/r.h5 run.end=2ns > /dev/null 2> sig.err &
   pid=$!
   for _ in $(seq 1 100); do ls sig | grep -q part && break; sleep 0.1; done
   ls sig | grep -q part && ok || bad "SIG$sig: no temporary file appeared"
   kill -s $sig $pid
   wait $pid
   rc=$?
-  [ "$rc" -ge 128 ] && ok || bad "SIG$sig: exit $rc, expected death by the signal"
-  nothing_written sig "SIG$sig"
+  [ "$rc" -eq 3 ] && [ "$(grep -c . sig.err)" -eq 1 ] && grep -q "stopped by SIG$sig" sig.err && ok ||
+    bad "SIG$sig: exit $rc, expected 3 ($(cat sig.err))"
+  [ "$(ls sig)" = "r.h5.checkpoint" ] && ok || bad "SIG$sig: left $(ls sig)"
 done
+# a second signal before the step ends: the program ends at once, by the
+# signal handled second (the kernel may deliver the pending two in either
+# order; if the first won the race, exit 3 as above), and removes its
+# temporary files
+rm -rf sig && mkdir sig
+$T "$exe" run "$src/examples/single-pore.ini" -o sig/r.h5 run.end=2ns > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do ls sig | grep -q part && break; sleep 0.1; done
+kill -s TERM $pid
+kill -s INT $pid
+wait $pid
+rc=$?
+{ [ "$rc" -eq 130 ] || [ "$rc" -eq 143 ] || [ "$rc" -eq 3 ]; } && ok ||
+  bad "SIGTERM then SIGINT: exit $rc, expected 130 or 143 (or 3)"
+ls sig | grep -q part && bad "SIGTERM then SIGINT: temporary files left: $(ls sig)" || ok
 # SIGKILL leaves a temporary file; the next command writing there removes it
 rm -rf sig && mkdir sig
 "$exe" run "$src/examples/single-pore.ini" -o sig/r.h5 run.end=2ns > /dev/null 2>&1 &
