@@ -114,10 +114,14 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
     snprintf(h5, sizeof h5, "%s.h5", o->stem);
     snprintf(xdmf, sizeof xdmf, "%s.xdmf", o->stem);
     snprintf(ini, sizeof ini, "%s.config.ini", o->stem);
+    /* from the run file's creation on, SIGINT, SIGTERM and SIGHUP stop the
+     * run at the end of a step (the loop checks) */
+    hs_stop_defer(true);
     hs_run_file rf;
     st = hs_run_file_open(&rf, hs_outputs_add(&out, h5), config_text, m, buffer, err);
     if (st != HS_OK) {
         hs_outputs_abort(&out);
+        hs_stop_defer(false);
         free(buffer);
         free(config_text);
         hs_solver_free(&s);
@@ -136,6 +140,7 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
             hs_error ignored;
             hs_run_file_close(&rf, NULL, 0, "failed: restart", &ignored);
             hs_outputs_abort(&out);
+            hs_stop_defer(false);
             free(buffer);
             free(config_text);
             hs_solver_free(&s);
@@ -158,7 +163,6 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
     double last_report = hs_now(), last_checkpoint = hs_now();
     const double interval = cfg->run.checkpoint; /* NaN: none */
     bool stopped = false;
-    hs_stop_defer(true); /* SIGINT, SIGTERM, SIGHUP: stop at the end of the step */
     for (;;) {
         const double t_next = n_snap > 1 ? t_end * (double)next / (double)(n_snap - 1) : t_end;
         if (next < n_snap && s.t >= t_next * (1.0 - 1e-12)) {
