@@ -30,10 +30,29 @@ static inline double limited_velocity(double up, double donor, double down, doub
     return duw * ddw <= 0.0 ? donor : limited;
 }
 
-/* One velocity component carried across the dual faces: the momentum
- * fluxes go to mom_flux (kept for DeBar's return), the velocities are
- * updated in place. */
-static void carry(hs_solver *s, const hs_sweep *w, double *vel, double *mom_flux)
+/* A node's momentum flux across its dual face along the sweep for one
+ * velocity component (vel at the node, n): donor n or n + sa, upwind
+ * n - sa or n + 2 sa, downwind n + sa or n; all four read and the values
+ * selected, so that the reads are contiguous (a selected index would be a
+ * gather). */
+__attribute__((always_inline)) static inline double
+momentum_flux(const double *restrict vel, ptrdiff_t sa, bool pos, double F, double sigma,
+              bool second_order)
+{
+    const double v_m = vel[-sa], v_0 = vel[0], v_1 = vel[sa], v_2 = vel[2 * sa];
+    const double donor = pos ? v_0 : v_1;
+    const double v =
+        second_order ? limited_velocity(pos ? v_m : v_2, donor, pos ? v_1 : v_0, sigma) : donor;
+    return v * F;
+}
+
+/* Both velocity components carried across the dual faces, in one pass
+ * for the fluxes and one for the update (u and v share the face's mass
+ * flux, donor mass and Courant number, and the node masses): the momentum
+ * fluxes go to mom_flux_u and mom_flux_v (kept for DeBar's return), the
+ * velocities are updated in place. */
+static void carry(hs_solver *s, const hs_sweep *w, double *u, double *mom_flux_u, double *v,
+                  double *mom_flux_v)
 {
     hs_fields *f = &s->f;
     const bool second_order = s->par.remap == HS_REMAP_VANLEER;
@@ -44,40 +63,36 @@ static void carry(hs_solver *s, const hs_sweep *w, double *vel, double *mom_flux
 #pragma omp parallel for schedule(static)
     for (long o = box1.o0; o <= box1.o1; ++o) {
         const double *restrict flux = f->node_flux, *restrict mass_pre = f->node_mass_pre;
-        const double *restrict vel_in = vel;
-        double *restrict mflux = mom_flux;
+        const double *restrict u_in = u, *restrict v_in = v;
+        double *restrict flux_u = mom_flux_u, *restrict flux_v = mom_flux_v;
         const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
+#pragma GCC ivdep /* reads at n +- sa, writes at n only (src/solver/README.md) */
         for (long in = box1.i0; in <= box1.i1; ++in) {
             const ptrdiff_t n = n0 + in;
             const double F = flux[n];
-            /* donor a or a + 1, upwind a - 1 or a + 2, downwind a + 1 or a:
-             * all four read and the values selected, so that the reads are
-             * contiguous (a selected index would be a gather) */
             const bool pos = F > 0.0;
-            const double v_m = vel_in[n - sa], v_0 = vel_in[n], v_1 = vel_in[n + sa];
-            const double v_2 = vel_in[n + 2 * sa];
             const double m = pos ? mass_pre[n] : mass_pre[n + sa];
             const double sigma = m > 0.0 ? hs_min(fabs(F) / m, 1.0) : 1.0;
-            const double donor = pos ? v_0 : v_1;
-            const double v = second_order
-                                 ? limited_velocity(pos ? v_m : v_2, donor, pos ? v_1 : v_0, sigma)
-                                 : donor;
-            mflux[n] = v * F;
+            flux_u[n] = momentum_flux(u_in + n, sa, pos, F, sigma, second_order);
+            flux_v[n] = momentum_flux(v_in + n, sa, pos, F, sigma, second_order);
         }
     }
     const sweep_box box2 = sweep_box_of(w, 0, w->n_along, 0, w->n_across);
 #pragma omp parallel for schedule(static)
     for (long o = box2.o0; o <= box2.o1; ++o) {
         const double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
-        const double *restrict mflux = mom_flux;
-        double *restrict vel_out = vel;
+        const double *restrict flux_u = mom_flux_u, *restrict flux_v = mom_flux_v;
+        double *restrict u_out = u, *restrict v_out = v;
         const double mass_min = s->node_mass_min;
         const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
+#pragma GCC ivdep
         for (long in = box2.i0; in <= box2.i1; ++in) {
             const ptrdiff_t n = n0 + in;
-            const double post = mass_post[n];
-            const double carried = (vel_out[n] * mass_pre[n] + mflux[n - sa] - mflux[n]) / post;
-            vel_out[n] = post >= mass_min ? carried : vel_out[n];
+            const double post = mass_post[n], pre = mass_pre[n];
+            const double cu = (u_out[n] * pre + flux_u[n - sa] - flux_u[n]) / post;
+            const double cv = (v_out[n] * pre + flux_v[n - sa] - flux_v[n]) / post;
+            u_out[n] = post >= mass_min ? cu : u_out[n];
+            v_out[n] = post >= mass_min ? cv : v_out[n];
         }
     }
 }
@@ -481,7 +496,6 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
             ke_pre[n] = 0.5 * mass_pre[n] * (u[n] * u[n] + v[n] * v[n]);
         }
     }
-    carry(s, w, f->u_1, f->mom_flux_u);
-    carry(s, w, f->v_1, f->mom_flux);
+    carry(s, w, f->u_1, f->mom_flux_u, f->v_1, f->mom_flux);
     return_kinetic_energy(s, w, f->ener_flux);
 }
