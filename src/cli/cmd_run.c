@@ -81,6 +81,15 @@ int hs_cmd_run(int argc, char **argv)
     if (cfg.run.threads > 0)
         omp_set_num_threads((int)cfg.run.threads);
 #endif
+    char ckpt[HS_PATH_MAX + 16];
+    snprintf(ckpt, sizeof ckpt, "%s.h5.checkpoint", stem);
+    if (restart && access(ckpt, F_OK) != 0) { /* before the packing, which can take long */
+        hs_fail(&err, HS_EINPUT,
+                "%s: no checkpoint to restart from (a run leaves one when [run] checkpoint is "
+                "set, or when stopped by SIGINT or SIGTERM)",
+                ckpt);
+        return hs_cli_fail("run", &err);
+    }
     hs_micro m;
     if (build_scene(&cfg, &m, &err) != HS_OK)
         return hs_cli_fail("run", &err);
