@@ -124,6 +124,22 @@ for sig in TERM INT; do
     bad "SIG$sig: exit $rc, expected 3 ($(cat sig.err))"
   [ "$(ls sig)" = "r.h5.checkpoint" ] && ok || bad "SIG$sig: left $(ls sig)"
 done
+# the same signal twice within a second (as timeout(1), which runs every
+# command here, delivers it: to the child, then to its process group) is
+# one stop
+rm -rf sig && mkdir sig
+# (the default slab on one thread: a step takes longer than the gap; run
+# without timeout(1), which would relay the signals itself)
+"$exe" run "$src/examples/hns-slab.ini" -o sig/r.h5 run.threads=1 > /dev/null 2> sig.err &
+pid=$!
+for _ in $(seq 1 100); do ls sig | grep -q part && break; sleep 0.1; done
+kill -s TERM $pid
+sleep 0.05
+kill -s TERM $pid
+wait $pid
+rc=$?
+[ "$rc" -eq 3 ] && [ "$(ls sig)" = "r.h5.checkpoint" ] && ok ||
+  bad "SIGTERM twice within 50 ms: exit $rc, left $(ls sig), expected 3 and the checkpoint ($(cat sig.err))"
 # a second signal before the step ends: the program ends at once, by the
 # signal handled second (the kernel may deliver the pending two in either
 # order; if the first won the race, exit 3 as above), and removes its

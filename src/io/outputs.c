@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "hotspot/textfile.h"
@@ -44,6 +45,7 @@ static void live_remove(const char *path)
  * status says which (130, 143, 129 in a shell). While stops are deferred
  * (a run's time loop), the first signal is only recorded. */
 static volatile sig_atomic_t deferring, stop_signal;
+static struct timespec stop_time; /* when stop_signal came */
 
 static void die_of(int sig)
 {
@@ -54,12 +56,23 @@ static void die_of(int sig)
     raise(sig);
 }
 
+/* A repeat of the stop's own signal within a second is the same request
+ * delivered twice (timeout(1), for one, signals its child and then the
+ * child's process group): it is ignored. Another signal, or a repeat
+ * later, ends the program at once. clock_gettime is async-signal-safe. */
 static void on_signal(int sig)
 {
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
     if (deferring && !stop_signal) {
+        stop_time = now;
         stop_signal = sig;
         return;
     }
+    if (deferring && sig == stop_signal &&
+        (double)(now.tv_sec - stop_time.tv_sec) + 1e-9 * (double)(now.tv_nsec - stop_time.tv_nsec) <
+            1.0)
+        return;
     die_of(sig);
 }
 

@@ -36,7 +36,9 @@ void hs_outputs_install_signal_cleanup(void);
 
 /* Deferred stops (a run's time loop, run/simulate.c): while on, the first
  * SIGINT, SIGTERM or SIGHUP is only recorded, for the loop to stop at the
- * end of its step; a second one acts at once, as above. Turning deferral
+ * end of its step; a second one acts at once, as above (the same signal
+ * again within a second is taken for the first delivered twice, and
+ * ignored). Turning deferral
  * off with a stop still recorded acts on it then. hs_stop_requested: the
  * recorded signal, 0 if none; hs_stop_clear: forget it (handled). */
 void hs_stop_defer(bool on);
