@@ -80,6 +80,18 @@ static hs_status checkpoint(const char *path, hs_solver *s, const hs_run_file *r
     return st;
 }
 
+/* A run given up before its time loop: nothing of it is kept. */
+static hs_status abandon(hs_outputs *out, double *buffer, char *config_text, hs_solver *s,
+                         hs_status st)
+{
+    hs_outputs_abort(out);
+    hs_stop_defer(false);
+    free(buffer);
+    free(config_text);
+    hs_solver_free(s);
+    return st;
+}
+
 hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_run_options *o,
                             hs_run_result *r, hs_error *err)
 {
@@ -119,14 +131,8 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
     hs_stop_defer(true);
     hs_run_file rf;
     st = hs_run_file_open(&rf, hs_outputs_add(&out, h5), config_text, m, buffer, err);
-    if (st != HS_OK) {
-        hs_outputs_abort(&out);
-        hs_stop_defer(false);
-        free(buffer);
-        free(config_text);
-        hs_solver_free(&s);
-        return st;
-    }
+    if (st != HS_OK)
+        return abandon(&out, buffer, config_text, &s, st);
 
     char ckpt[HS_PATH_MAX + 16];
     snprintf(ckpt, sizeof ckpt, "%s.h5.checkpoint", o->stem);
@@ -139,12 +145,7 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
         if (st != HS_OK) {
             hs_error ignored;
             hs_run_file_close(&rf, NULL, 0, "failed: restart", &ignored);
-            hs_outputs_abort(&out);
-            hs_stop_defer(false);
-            free(buffer);
-            free(config_text);
-            hs_solver_free(&s);
-            return st;
+            return abandon(&out, buffer, config_text, &s, st);
         }
         hist = (history){loop.history, loop.rows, loop.rows};
         next = loop.next_snapshot;
