@@ -2,7 +2,10 @@
  * carries over from one step to the next. Everything else in hs_solver is
  * fixed by the configuration (the EOS, the strength model, the parameters,
  * the still material above the window) or rebuilt by every step before it
- * is read (p, q and c are kept too: the outputs read them between steps). */
+ * is read. p, q and c are among the latter (each step's EOS and viscosity
+ * set them first; the outputs recompute pressure from the EOS); they are
+ * kept anyway, so that a stage that comes to read one early restarts the
+ * same. */
 #include "hotspot/solver.h"
 
 #include <math.h>
