@@ -59,6 +59,8 @@ inih_dep = dependency('inih')
 plplot_dep = dependency('plplot')
 cjson_dep = dependency('libcjson')
 omp_dep = dependency('openmp')
+# Ensembles over MPI ranks (DESIGN §14): only the ensemble command uses it.
+mpi_dep = dependency('mpi', language : 'c')
 
 # CGAL 5 is header-only; its exact kernels need gmp and mpfr.
 cgal_deps = [cxx.find_library('gmp'), cxx.find_library('mpfr')]
@@ -148,6 +150,12 @@ study_src = files(
   'src/study/scene.c',
   'src/study/subgrid.c',
 )
+ensemble_src = files(
+  'src/ensemble/plan.c',
+  'src/ensemble/member.c',
+  'src/ensemble/aggregate.c',
+  'src/ensemble/slurm.c',
+)
 reduce_src = files(
   'src/reduce/histogram.c',
   'src/reduce/bulk.c',
@@ -169,7 +177,7 @@ deps = [m_dep, gsl_dep, hdf5_dep, hdf5_hl_dep, inih_dep, plplot_dep, cjson_dep, 
 # optimization inlines them (the C++ adapters stay out of it).
 lto_args = ['-flto=auto', '-ffat-lto-objects']
 
-hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src + run_src + study_src + reduce_src,
+hotspot_lib = static_library('hotspot', core_src + micro_src + physics_src + solver_src + io_src + run_src + study_src + reduce_src + ensemble_src,
   include_directories : inc,
   dependencies : deps,
   c_args : lto_args,
@@ -194,10 +202,11 @@ cli_src = files(
   'src/cli/study_subgrid.c',
   'src/cli/cmd_reduce.c',
   'src/cli/cmd_run.c',
+  'src/cli/cmd_ensemble.c',
   'src/cli/options.c',
 )
 hotspot_exe = executable('hotspot', cli_src,
-  dependencies : hotspot_dep,
+  dependencies : [hotspot_dep, mpi_dep],
   link_language : 'cpp',
   install : true)
 

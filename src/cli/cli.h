@@ -17,6 +17,7 @@ int hs_cmd_slab(int argc, char **argv);
 int hs_cmd_bench(int argc, char **argv);
 int hs_cmd_run(int argc, char **argv);
 int hs_cmd_study(int argc, char **argv);
+int hs_cmd_ensemble(int argc, char **argv);
 int hs_study_collapse_cmd(int argc, char **argv);
 int hs_study_convergence_cmd(int argc, char **argv);
 int hs_study_stability_cmd(int argc, char **argv);

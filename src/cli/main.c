@@ -23,6 +23,7 @@ static const command commands[] = {
     {"reduce", hs_cmd_reduce, "run.h5 [-o DIR]                 histograms, potency, hot spots"},
     {"compare", hs_cmd_compare, "a.h5 b.h5 [-o DIR]              two runs compared (Hydro vs SGL)"},
     {"bench", hs_cmd_bench, "pack [CONFIG.ini] [-n N ...]     packing benchmark"},
+    {"ensemble", hs_cmd_ensemble, "PLAN.ini -o DIR                 many members (MPI, Slurm)"},
     {"study", hs_cmd_study, "collapse [CONFIG.ini] [-o DIR]   single-pore collapse study"},
 };
 
