@@ -13,11 +13,15 @@
  * among the node's ranks). */
 #define _GNU_SOURCE
 #include <errno.h>
+#include <fcntl.h>
 #include <mpi.h>
 #include <sched.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -278,6 +282,9 @@ int hs_cmd_ensemble(int argc, char **argv)
     const bool mpi = under_mpirun() && !slurm && member < 0;
     int rank = 0, size = 1, local = 1;
     if (mpi) {
+        /* a rank goes when its launcher goes (SIGKILL of mpirun would
+         * otherwise leave it running members into the folder) */
+        prctl(PR_SET_PDEATHSIG, SIGTERM);
         MPI_Init(&argc, &argv);
         MPI_Comm_rank(MPI_COMM_WORLD, &rank);
         MPI_Comm_size(MPI_COMM_WORLD, &size);
@@ -352,7 +359,22 @@ int hs_cmd_ensemble(int argc, char **argv)
     /* rank 0 prepares (plan.json, the hash check, what is left to run) */
     size_t *todo = NULL, n_todo = 0;
     int ok = 1;
+    int lock = -1;
     if (rank == 0) {
+        /* one ensemble at a time in a folder */
+        char lock_path[HS_PATH_MAX + 16];
+        snprintf(lock_path, sizeof lock_path, "%s/.lock", dir);
+        mkdir(dir, 0777);
+        lock = open(lock_path, O_RDWR | O_CREAT, 0666);
+        if (lock < 0 || flock(lock, LOCK_EX | LOCK_NB) != 0) {
+            hs_fail(&err, HS_EINPUT, "%s: %s", dir,
+                    lock < 0 ? strerror(errno)
+                             : "another ensemble is running in this folder (it holds .lock)");
+            code = hs_cli_fail("ensemble", &err);
+            ok = 0;
+        }
+    }
+    if (rank == 0 && ok) {
         if (hs_ensemble_prepare(&e, &p, &todo, &n_todo, &err) != HS_OK) {
             code = hs_cli_fail("ensemble", &err);
             ok = 0;
@@ -368,6 +390,8 @@ int hs_cmd_ensemble(int argc, char **argv)
     if (mpi)
         MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
     if (!ok) {
+        if (lock >= 0)
+            close(lock);
         hs_plan_free(&p);
         if (mpi)
             MPI_Finalize();
@@ -390,6 +414,8 @@ int hs_cmd_ensemble(int argc, char **argv)
             code = t.errors ? 1 : 3;
         }
     }
+    if (lock >= 0)
+        close(lock);
     if (mpi)
         MPI_Finalize();
     return code;

@@ -182,10 +182,18 @@ hs_status hs_member_start(const hs_ensemble *e, const hs_plan *p, size_t m, long
     mp->index = m;
     mp->pid = -1;
     member_paths(e, m, mp->tmp, mp->final, sizeof mp->final);
-    char *text;
+    char *text, up[40];
     hs_status st = member_text(p, m, &text, mp->hash, err);
     if (st != HS_OK)
         return st;
+    if (p->job == HS_JOB_COLLAPSE) { /* the study's one velocity: the member's */
+        hs_config c;
+        if ((st = hs_plan_member_config(p, m, &c, err)) != HS_OK) {
+            free(text);
+            return st;
+        }
+        snprintf(up, sizeof up, "%.17g", c.impact.up);
+    }
     /* a partial folder of this configuration is resumed, any other removed */
     char had[20], path[HS_PATH_MAX + 32], out[HS_PATH_MAX + 8];
     struct stat sb;
@@ -240,6 +248,8 @@ hs_status hs_member_start(const hs_ensemble *e, const hs_plan *p, size_t m, long
         argv[n++] = "study";
         argv[n++] = "collapse";
         argv[n++] = cfg;
+        argv[n++] = "--up";
+        argv[n++] = up;
         argv[n++] = "-o";
         argv[n++] = out;
         argv[n++] = thr;
@@ -398,7 +408,7 @@ static cJSON *member_metrics(const hs_plan *p, const char *out, hs_error *err)
         cJSON_Delete(r);
         return m;
     }
-    /* collapse: slopes.csv, one row per model and velocity */
+    /* collapse: slopes.csv, one row per model at the member's velocity */
     snprintf(path, sizeof path, "%s/slopes.csv", out);
     FILE *f = fopen(path, "r");
     char line[512];
@@ -411,9 +421,10 @@ static cJSON *member_metrics(const hs_plan *p, const char *out, hs_error *err)
                        &half) != 7)
                 continue;
             char name[96];
-            snprintf(name, sizeof name, "%s_%.0fms_slope", model, up);
+            (void)up;
+            snprintf(name, sizeof name, "%s_slope", model);
             cJSON_AddNumberToObject(m, name, slope);
-            snprintf(name, sizeof name, "%s_%.0fms_t_half_over_tau", model, up);
+            snprintf(name, sizeof name, "%s_t_half_over_tau", model);
             if (isfinite(half))
                 cJSON_AddNumberToObject(m, name, half);
             else
@@ -453,6 +464,9 @@ hs_status hs_member_finish(const hs_ensemble *e, const hs_plan *p, hs_member_pro
         snprintf(why, sizeof why, "killed by signal %d (%s)", sig, strsignal(sig));
     else {
         last_error(log, why, sizeof why);
+        /* it names its files under the folder's final name */
+        for (char *at; (at = strstr(why, ".tmp/"));)
+            memmove(at, at + 4, strlen(at + 4) + 1);
         if (!why[0])
             snprintf(why, sizeof why, "exit status %d (see %s)", code, log);
     }

@@ -283,7 +283,7 @@ static void key_value(const hs_plan *p, size_t k, size_t point, char *out, size_
         for (size_t q = 0; q < k; ++q)
             r += p->keys[q].is_range;
         const double u = p->sample[s * dim + r];
-        snprintf(out, size, "%.17g%s%s", key->lo + u * (key->hi - key->lo), key->unit[0] ? " " : "",
+        snprintf(out, size, "%.12g%s%s", key->lo + u * (key->hi - key->lo), key->unit[0] ? " " : "",
                  key->unit);
         return;
     }
@@ -351,9 +351,14 @@ static hs_status try_value(const hs_plan *p, const hs_config *base, const hs_pla
     hs_status st = hs_config_override(&c, assignment, &why);
     if (st == HS_OK)
         st = hs_config_validate(&c, &why);
-    if (st != HS_OK)
+    if (st != HS_OK) {
+        /* the override's own "command line: " says nothing here */
+        const char *msg = why.msg;
+        if (strncmp(msg, "command line: ", 14) == 0)
+            msg += 14;
         return hs_fail(err, HS_EINPUT, "%s:%d: [%s] %s = %s: %s", p->path, k->line,
-                       k->is_range ? "range" : "vary", k->key, value, why.msg);
+                       k->is_range ? "range" : "vary", k->key, value, msg);
+    }
     return HS_OK;
 }
 
