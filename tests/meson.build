@@ -29,6 +29,11 @@ test('checkpoint', find_program('test_checkpoint.sh'),
   depends : hotspot_exe,
   suite : 'fast', timeout : 600, workdir : meson.current_build_dir())
 
+test('ensemble', find_program('test_ensemble.sh'),
+  args : [hotspot_exe.full_path(), meson.project_source_root()],
+  depends : hotspot_exe,
+  suite : 'fast', timeout : 600, workdir : meson.current_build_dir())
+
 # The fine tier: `meson test -C build --suite fine` (not in CI).
 test('noh-fine', test_exes['noh'],
   args : ['fine'], suite : 'fine', timeout : 1200, workdir : meson.current_build_dir())

@@ -122,9 +122,11 @@ killed() { # killed DIR HOW: start mpirun, kill once member 00001 is done
   local pid=$!
   for _ in $(seq 600); do [ -d "$1/members/00001" ] && break; sleep 0.05; done
   sleep 0.3
-  if [ "$2" = group ]; then kill -9 -- -"$pid"; else pkill -9 -f "$work/$1" ; pkill -9 -f "o $1\$"; fi
+  # group: mpirun's process group (the ranks, whose launcher is gone,
+  # stop their members with a checkpoint); all: every process, members too
+  if [ "$2" = group ]; then kill -9 -- -"$pid"; else pkill -9 -f "$1"; fi
   wait "$pid" 2> /dev/null
-  sleep 0.5
+  for _ in $(seq 200); do pgrep -f "$1/members" > /dev/null || break; sleep 0.05; done
 }
 for how in group all; do
   killed "k_$how" "$how"

@@ -89,6 +89,7 @@ typedef enum { HS_MEMBER_OK, HS_MEMBER_FAILED, HS_MEMBER_INTERRUPTED } hs_member
 typedef struct {
     size_t index;
     int pid;
+    int lock; /* DIR/members/NNNNN.lock, held until the folder has its final name */
     double t0;
     char tmp[HS_PATH_MAX], final[HS_PATH_MAX];
     char hash[20];

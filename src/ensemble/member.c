@@ -24,6 +24,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -181,6 +182,7 @@ hs_status hs_member_start(const hs_ensemble *e, const hs_plan *p, size_t m, long
     memset(mp, 0, sizeof *mp);
     mp->index = m;
     mp->pid = -1;
+    mp->lock = -1;
     member_paths(e, m, mp->tmp, mp->final, sizeof mp->final);
     char *text, up[40];
     hs_status st = member_text(p, m, &text, mp->hash, err);
@@ -194,8 +196,24 @@ hs_status hs_member_start(const hs_ensemble *e, const hs_plan *p, size_t m, long
         }
         snprintf(up, sizeof up, "%.17g", c.impact.up);
     }
-    /* a partial folder of this configuration is resumed, any other removed */
+    /* the member's lock (NNNNN.lock beside its folder), held by this
+     * process and the member's until the folder has its final name: a rank
+     * or task that lost its launcher may leave its member running, and
+     * nobody else may work in that folder then */
     char had[20], path[HS_PATH_MAX + 32], out[HS_PATH_MAX + 8];
+    snprintf(path, sizeof path, "%s/members/%05zu.lock", e->dir, m);
+    if ((mp->lock = open(path, O_RDWR | O_CREAT, 0666)) < 0 ||
+        flock(mp->lock, LOCK_EX | LOCK_NB) != 0) {
+        st = hs_fail(err, HS_ERUN, "%s: %s", mp->tmp,
+                     mp->lock < 0 ? strerror(errno)
+                                  : "the member is still running in another process");
+        if (mp->lock >= 0)
+            close(mp->lock);
+        mp->lock = -1;
+        free(text);
+        return st;
+    }
+    /* a partial folder of this configuration is resumed, any other removed */
     struct stat sb;
     bool resume = false;
     if (stat(mp->tmp, &sb) == 0) {
@@ -217,8 +235,10 @@ hs_status hs_member_start(const hs_ensemble *e, const hs_plan *p, size_t m, long
             st = hs_write_text(path, line, err); /* last: a folder with it is whole */
     }
     free(text);
-    if (st != HS_OK)
+    if (st != HS_OK) {
+        close(mp->lock);
         return st;
+    }
 
     /* the job's command line */
     char cfg[HS_PATH_MAX + 16], thr[32], run_h5[HS_PATH_MAX + 16], red[HS_PATH_MAX + 16],
@@ -271,8 +291,10 @@ hs_status hs_member_start(const hs_ensemble *e, const hs_plan *p, size_t m, long
     const pid_t parent = getpid();
     fflush(NULL);
     const pid_t pid = fork();
-    if (pid < 0)
+    if (pid < 0) {
+        close(mp->lock);
         return hs_fail(err, HS_ERUN, "member %zu: cannot start a process: %s", m, strerror(errno));
+    }
     if (pid == 0) {
         /* the member goes when its rank goes (SIGTERM: it stops with a
          * checkpoint, which a rerun resumes) */
@@ -450,6 +472,7 @@ hs_status hs_member_finish(const hs_ensemble *e, const hs_plan *p, hs_member_pro
     /* stopped from outside (with a checkpoint, or killed): resumed by a rerun */
     if (code == 3 || sig == SIGKILL || sig == SIGTERM || sig == SIGINT || sig == SIGHUP) {
         *outcome = HS_MEMBER_INTERRUPTED;
+        close(mp->lock);
         return HS_OK;
     }
     char log[HS_PATH_MAX + 16], out[HS_PATH_MAX + 8], why[HS_ERROR_MSG] = "";
@@ -497,7 +520,11 @@ hs_status hs_member_finish(const hs_ensemble *e, const hs_plan *p, hs_member_pro
     if (st == HS_OK && rename(mp->tmp, mp->final) != 0)
         st = hs_fail(err, HS_ERUN, "%s: cannot rename to %s: %s", mp->tmp, mp->final,
                      strerror(errno));
-    (void)e;
+    if (st == HS_OK) { /* the folder is final: nobody runs it again */
+        snprintf(path, sizeof path, "%s/members/%05zu.lock", e->dir, mp->index);
+        remove(path);
+    }
+    close(mp->lock);
     return st;
 }
 
