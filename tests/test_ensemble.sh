@@ -22,6 +22,13 @@ EXPECT_TIMEOUT=120
 # CI runs as root, on 2 cores: OpenMPI needs both to be allowed
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_rmaps_base_oversubscribe=1
+# Under the sanitizer tier, OpenMPI's own start-up leaks (in plugins that
+# it has unloaded by exit, so that no suppression can name them): the
+# ranks of mpirun, and their members, run without the leak check; the
+# one-rank ensembles below, which run the same plan, member and aggregate
+# code, keep it.
+mpi=(mpirun)
+[ -n "${ASAN_OPTIONS:-}" ] && mpi=(env "ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0" mpirun)
 if ! command -v mpirun > /dev/null; then
   echo "test_ensemble: mpirun not found (.ci/install-deps installs openmpi-bin)"
   exit 1
@@ -78,7 +85,7 @@ grep -q "6 members (2 points x 3 seeds), 6 to run, 1 rank x" one.out && ok || ba
 [ "$(grep -c '^member .* ok on rank 0' one.out)" = 6 ] && ok || bad "one rank: six members ok: $(cat one.out)"
 [ "$(wc -l < one/ensemble.csv)" = 7 ] && ok || bad "ensemble.csv: a header and six rows"
 [ -z "$(ls one/members | grep -v '^0000[0-5]$')" ] && ok || bad "members left under temporary names: $(ls one/members)"
-timeout 300 mpirun -np 2 "$exe" ensemble plan.ini -o two > two.out 2>&1 && ok || bad "mpirun -np 2: $(tail -5 two.out)"
+timeout 300 "${mpi[@]}" -np 2 "$exe" ensemble plan.ini -o two > two.out 2>&1 && ok || bad "mpirun -np 2: $(tail -5 two.out)"
 grep -q "6 to run, 2 ranks x 1 thread" two.out && ok || bad "two ranks: header: $(grep members two.out)"
 grep -q "ok on rank 1" two.out && ok || bad "rank 1 ran no member: $(cat two.out)"
 for f in ensemble.csv ensemble.json; do
@@ -118,7 +125,7 @@ PY
 
 # 4. SIGKILL mid-way, rerun with the same command: the same aggregate
 killed() { # killed DIR HOW: start mpirun, kill once member 00001 is done
-  setsid mpirun -np 2 "$exe" ensemble plan.ini -o "$1" > "$1.out" 2>&1 &
+  setsid "${mpi[@]}" -np 2 "$exe" ensemble plan.ini -o "$1" > "$1.out" 2>&1 &
   local pid=$!
   for _ in $(seq 600); do [ -d "$1/members/00001" ] && break; sleep 0.05; done
   sleep 0.3
@@ -132,7 +139,7 @@ for how in group all; do
   killed "k_$how" "$how"
   [ ! -e "k_$how/ensemble.csv" ] && [ -d "k_$how/members/00001" ] && ok ||
     bad "$how: killed mid-way: $(ls k_$how/members | tr '\n' ' ')"
-  timeout 300 mpirun -np 2 "$exe" ensemble plan.ini -o "k_$how" > "k_$how.rerun" 2>&1 && ok ||
+  timeout 300 "${mpi[@]}" -np 2 "$exe" ensemble plan.ini -o "k_$how" > "k_$how.rerun" 2>&1 && ok ||
     bad "$how: rerun: $(tail -3 k_$how.rerun)"
   grep -q "6 members (2 points x 3 seeds), [0-4] to run" "k_$how.rerun" && ok ||
     bad "$how: the rerun ran finished members again: $(head -1 k_$how.rerun)"

@@ -147,12 +147,13 @@ static void schedule(const hs_ensemble *e, const hs_plan *p, const size_t *todo,
         }
         int flag = 0;
         MPI_Status status;
+        double msg[3]; /* the member it ran (-1: none yet), its outcome, its wall time */
         if (size > 1 &&
             MPI_Iprobe(MPI_ANY_SOURCE, TAG_REPORT, MPI_COMM_WORLD, &flag, &status) == MPI_SUCCESS &&
-            flag) {
-            double msg[3]; /* the member it ran (-1: none yet), its outcome, its wall time */
+            flag)
             MPI_Recv(msg, 3, MPI_DOUBLE, status.MPI_SOURCE, TAG_REPORT, MPI_COMM_WORLD,
                      MPI_STATUS_IGNORE);
+        if (flag) {
             if (msg[0] >= 0) {
                 char why[HS_ERROR_MSG];
                 member_error(e, (size_t)msg[0], why, sizeof why);
@@ -198,8 +199,8 @@ static void work(const hs_ensemble *e, const hs_plan *p, long threads)
 {
     double msg[3] = {-1.0, 0.0, 0.0};
     for (;;) {
-        MPI_Send(msg, 3, MPI_DOUBLE, 0, TAG_REPORT, MPI_COMM_WORLD);
         long m;
+        MPI_Send(msg, 3, MPI_DOUBLE, 0, TAG_REPORT, MPI_COMM_WORLD);
         MPI_Recv(&m, 1, MPI_LONG, 0, TAG_ASSIGN, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         if (m < 0)
             return;
@@ -221,6 +222,13 @@ static int gather(const char *dir)
            "finished\n",
            dir, dir, done, failed, missing);
     return 0;
+}
+
+static void finish_mpi(bool mpi)
+{
+    if (mpi) {
+        MPI_Finalize();
+    }
 }
 
 /* Was this process started by mpirun (OpenMPI's or any PMIx launcher)? */
@@ -310,8 +318,7 @@ int hs_cmd_ensemble(int argc, char **argv)
     if (code == 0 && hs_plan_read(plan_path, &p, &err) != HS_OK)
         code = rank == 0 ? hs_cli_fail("ensemble", &err) : 2;
     if (code != 0) {
-        if (mpi)
-            MPI_Finalize();
+        finish_mpi(mpi);
         return code;
     }
     const long threads = member_threads(&p, local);
@@ -387,14 +394,14 @@ int hs_cmd_ensemble(int argc, char **argv)
             fflush(stdout);
         }
     }
-    if (mpi)
+    if (mpi) {
         MPI_Bcast(&ok, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    }
     if (!ok) {
         if (lock >= 0)
             close(lock);
         hs_plan_free(&p);
-        if (mpi)
-            MPI_Finalize();
+        finish_mpi(mpi);
         return rank == 0 ? code : 2;
     }
     tally t = {0, 0, 0, 0, n_todo, hs_now()};
@@ -416,7 +423,6 @@ int hs_cmd_ensemble(int argc, char **argv)
     }
     if (lock >= 0)
         close(lock);
-    if (mpi)
-        MPI_Finalize();
+    finish_mpi(mpi);
     return code;
 }
