@@ -155,6 +155,7 @@ ensemble_src = files(
   'src/ensemble/member.c',
   'src/ensemble/aggregate.c',
   'src/ensemble/slurm.c',
+  'src/ensemble/figures.c',
 )
 reduce_src = files(
   'src/reduce/histogram.c',

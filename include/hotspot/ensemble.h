@@ -117,6 +117,13 @@ hs_status hs_member_run(const hs_ensemble *e, const hs_plan *p, size_t m, long t
 hs_status hs_ensemble_gather(const char *dir, size_t *done, size_t *failed, size_t *missing,
                              hs_error *err);
 
+/* The figures of an aggregated ensemble: per point, the temperature
+ * histograms' mean with a 95% envelope per bin (DIR/histograms-ci.png, or
+ * DIR/figures/histograms-ci-NNNNN.png for several points), and each
+ * headline metric against each numeric varied key
+ * (DIR/figures/METRIC-vs-KEY.png). *written counts them. */
+hs_status hs_ensemble_figures(const char *dir, size_t *written, hs_error *err);
+
 /* The Slurm job-array script DIR/ensemble.sbatch: one array task per
  * member, each `hotspot ensemble PLAN -o DIR --member $SLURM_ARRAY_TASK_ID`. */
 hs_status hs_ensemble_write_slurm(const hs_ensemble *e, const hs_plan *p, const char *plan_path,

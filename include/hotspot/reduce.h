@@ -206,6 +206,8 @@ hs_status hs_write_hotspots_csv(const char *path, const hs_hotspots *h, hs_error
  * spots may be NULL (no "hotspots" key). Non-finite numbers become null. */
 cJSON *hs_metrics_json(const hs_metrics *m, const hs_hotspots *spots, const hs_reduce_options *o);
 hs_status hs_write_json(const char *path, const cJSON *json, hs_error *err);
+/* A JSON file parsed (cJSON_Delete it), NULL when it cannot be read or parsed. */
+cJSON *hs_read_json(const char *path);
 /* One part's sums (resolved or sub-grid) as a JSON object. */
 cJSON *hs_part_json(const hs_metrics *m, size_t n_spots);
 

@@ -221,6 +221,11 @@ static int gather(const char *dir)
     printf("aggregate: %s/ensemble.csv, %s/ensemble.json: %zu done, %zu failed, %zu not "
            "finished\n",
            dir, dir, done, failed, missing);
+    size_t figures;
+    if (hs_ensemble_figures(dir, &figures, &err) != HS_OK)
+        return hs_cli_fail("ensemble", &err);
+    if (figures)
+        printf("figures: %zu (%s/histograms-ci.png or %s/figures/)\n", figures, dir, dir);
     return 0;
 }
 
@@ -386,10 +391,11 @@ int hs_cmd_ensemble(int argc, char **argv)
             code = hs_cli_fail("ensemble", &err);
             ok = 0;
         } else {
-            printf("hotspot ensemble: %s, job %s, %zu members (%zu points x %zu seeds), %zu to "
-                   "run, %d rank%s x %ld thread%s\n",
+            printf("hotspot ensemble: %s, job %s, %zu members (%zu point%s x %zu seed%s), %zu "
+                   "to run, %d rank%s x %ld thread%s\n",
                    plan_path, hs_job_name(p.job), p.n_members, p.n_points,
-                   p.n_seeds ? p.n_seeds : 1, n_todo, size, size > 1 ? "s" : "", threads,
+                   p.n_points == 1 ? "" : "s", p.n_seeds ? p.n_seeds : 1,
+                   p.n_seeds > 1 ? "s" : "", n_todo, size, size > 1 ? "s" : "", threads,
                    threads > 1 ? "s" : "");
             fflush(stdout);
         }

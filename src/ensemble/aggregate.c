@@ -22,26 +22,6 @@
 #include "hotspot/io/outputs.h"
 #include "hotspot/reduce.h"
 
-static cJSON *read_json(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    char *text = NULL;
-    long n = -1;
-    if (fseek(f, 0, SEEK_END) == 0 && (n = ftell(f)) >= 0 && fseek(f, 0, SEEK_SET) == 0 &&
-        (text = malloc((size_t)n + 1)) && fread(text, 1, (size_t)n, f) == (size_t)n)
-        text[n] = '\0';
-    else {
-        free(text);
-        text = NULL;
-    }
-    fclose(f);
-    cJSON *j = text ? cJSON_Parse(text) : NULL;
-    free(text);
-    return j;
-}
-
 /* A CSV field: quoted when it holds a comma, a quote or a newline. */
 static void csv_field(FILE *f, const char *s)
 {
@@ -243,7 +223,7 @@ hs_status hs_ensemble_gather(const char *dir, size_t *done, size_t *failed, size
 {
     char path[HS_PATH_MAX + 32];
     snprintf(path, sizeof path, "%s/plan.json", dir);
-    cJSON *plan = read_json(path);
+    cJSON *plan = hs_read_json(path);
     const cJSON *members = cJSON_GetObjectItem(plan, "members");
     if (!cJSON_IsArray(members) || cJSON_GetArraySize(members) < 1) {
         cJSON_Delete(plan);
@@ -257,7 +237,7 @@ hs_status hs_ensemble_gather(const char *dir, size_t *done, size_t *failed, size
     }
     for (size_t m = 0; m < n; ++m) {
         snprintf(path, sizeof path, "%s/members/%05zu/member.json", dir, m);
-        cJSON *r = read_json(path);
+        cJSON *r = hs_read_json(path);
         /* a record of another configuration than the plan's is not this member's */
         const cJSON *h = cJSON_GetObjectItem(r, "hash"),
                     *want = cJSON_GetObjectItem(cJSON_GetArrayItem(members, (int)m), "hash");

@@ -326,14 +326,6 @@ static void last_error(const char *log, char *out, size_t size)
     free(text);
 }
 
-static cJSON *read_json(const char *path)
-{
-    char *text = read_file(path);
-    cJSON *j = text ? cJSON_Parse(text) : NULL;
-    free(text);
-    return j;
-}
-
 static void add_number(cJSON *out, const char *prefix, const char *name, const cJSON *v)
 {
     char key[128];
@@ -380,7 +372,7 @@ static cJSON *member_metrics(const hs_plan *p, const char *out, hs_error *err)
     cJSON *m = cJSON_CreateObject();
     if (p->job == HS_JOB_SLAB) {
         snprintf(path, sizeof path, "%s/compare.json", out);
-        cJSON *c = read_json(path);
+        cJSON *c = hs_read_json(path);
         const cJSON *runs = cJSON_GetObjectItem(c, "runs");
         const cJSON *a = cJSON_GetObjectItem(runs, "Hydro"), *b = cJSON_GetObjectItem(runs, "SGL");
         if (!a || !b) {
@@ -419,7 +411,7 @@ static cJSON *member_metrics(const hs_plan *p, const char *out, hs_error *err)
     }
     if (p->job == HS_JOB_RUN) {
         snprintf(path, sizeof path, "%s/reduce/metrics.json", out);
-        cJSON *r = read_json(path);
+        cJSON *r = hs_read_json(path);
         if (!cJSON_GetObjectItem(r, "potency_K_m2")) {
             cJSON_Delete(r);
             cJSON_Delete(m);
