@@ -85,6 +85,9 @@ grep -q "6 members (2 points x 3 seeds), 6 to run, 1 rank x" one.out && ok || ba
 [ "$(grep -c '^member .* ok on rank 0' one.out)" = 6 ] && ok || bad "one rank: six members ok: $(cat one.out)"
 [ "$(wc -l < one/ensemble.csv)" = 7 ] && ok || bad "ensemble.csv: a header and six rows"
 [ -z "$(ls one/members | grep -v '^0000[0-5]$')" ] && ok || bad "members left under temporary names: $(ls one/members)"
+for f in histograms-ci-00000.png histograms-ci-00001.png potency_ratio-vs-impact.up.png; do
+  [ -s "one/figures/$f" ] && ok || bad "figure $f"
+done
 timeout 300 "${mpi[@]}" -np 2 "$exe" ensemble plan.ini -o two > two.out 2>&1 && ok || bad "mpirun -np 2: $(tail -5 two.out)"
 grep -q "6 to run, 2 ranks x 1 thread" two.out && ok || bad "two ranks: header: $(grep members two.out)"
 grep -q "ok on rank 1" two.out && ok || bad "rank 1 ran no member: $(cat two.out)"

@@ -127,7 +127,7 @@ static hs_status plot_point(const char *dir, const char *job, const size_t *m, s
         snprintf(label[n_s], sizeof label[n_s], "%s, 95%% CI of the mean", subs[q]);
         s[n_s] = (hs_plot_series){e[q].n_bins, e[q].T, e[q].lo, colour[q], 2, label[n_s], 0};
         ++n_s;
-        s[n_s] = (hs_plot_series){e[q].n_bins, e[q].T, e[q].hi, colour[q], 2, "", 0};
+        s[n_s] = (hs_plot_series){e[q].n_bins, e[q].T, e[q].hi, colour[q], 2, NULL, 0};
         ++n_s;
     }
     char title[256];
@@ -247,7 +247,18 @@ hs_status hs_ensemble_figures(const char *dir, size_t *written, hs_error *err)
             char title[200];
             snprintf(title, sizeof title, "%s against %s, %zu members", headline[h],
                      key->valuestring, k);
-            const hs_plot_axes axes = {key->valuestring, headline[h], title, 0, 0};
+            /* the axis in the unit the plan wrote its values in */
+            char x_label[128], unit[32] = "";
+            const cJSON *v0 = cJSON_GetObjectItem(
+                cJSON_GetObjectItem(cJSON_GetArrayItem(members, 0), "values"), key->valuestring);
+            char *end;
+            if (v0) {
+                strtod(v0->valuestring, &end);
+                sscanf(end, " %31s", unit);
+            }
+            snprintf(x_label, sizeof x_label, "%s%s%s%s", key->valuestring, unit[0] ? " (" : "",
+                     unit, unit[0] ? ")" : "");
+            const hs_plot_axes axes = {x_label, headline[h], title, 0, 0};
             const hs_plot_series s = {k, x, y, HS_PLOT_BLACK, 1, "one member", 4};
             if ((st = hs_plot_lines(path, &axes, &s, 1, err)) == HS_OK)
                 ++*written;

@@ -167,6 +167,15 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
         y1 = y0 + 1.0;
     if (!isfinite(x0) || !isfinite(y0))
         return hs_fail(err, HS_ERUN, "%s: nothing to plot", path);
+    /* markers at the ends of the data stay inside the frame */
+    bool markers = false;
+    for (size_t s = 0; s < n_series; ++s)
+        markers = markers || series[s].marker > 0;
+    if (markers) {
+        const double dx = 0.05 * (x1 - x0);
+        x0 -= dx;
+        x1 += dx;
+    }
     const double pad = 0.05 * (y1 - y0);
     hs_status st = begin(path, 1000, 700, err);
     if (st != HS_OK)
@@ -175,6 +184,7 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
           (axes->log_x ? 10 : 0) + (axes->log_y ? 20 : 0));
     double *xs = NULL, *ys = NULL;
     size_t cap = 0;
+    size_t row = 0; /* of the legend */
     for (size_t s = 0; s < n_series; ++s) {
         if (series[s].n > cap) {
             cap = series[s].n;
@@ -205,9 +215,15 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
                 plline((PLINT)n, xs, ys);
             n = 0;
         }
-        /* legend entry: a short line and the label, top right, one per row */
+        /* legend entry: a short line and the label, top right, one per row
+         * (none for a series without a label: a second line of the same kind) */
+        if (!series[s].label) {
+            pllsty(1);
+            plwidth(1.0);
+            continue;
+        }
         const double lx0 = x0 + 0.62 * (x1 - x0), lx1 = x0 + 0.68 * (x1 - x0);
-        const double ly = y1 + 2.5 * pad - (double)s * 0.045 * (y1 - y0 + 3.0 * pad);
+        const double ly = y1 + 2.5 * pad - (double)row++ * 0.045 * (y1 - y0 + 3.0 * pad);
         const double lx[2] = {lx0, lx1}, lyy[2] = {ly, ly};
         if (series[s].marker > 0)
             plpoin(1, &lx[1], &lyy[1], series[s].marker);
@@ -217,7 +233,7 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
         plwidth(1.0);
         plcol0(15);
         plschr(0.0, 0.8);
-        plptex(lx1 + 0.01 * (x1 - x0), ly, 1.0, 0.0, 0.0, series[s].label ? series[s].label : "");
+        plptex(lx1 + 0.01 * (x1 - x0), ly, 1.0, 0.0, 0.0, series[s].label);
         plschr(0.0, 1.0);
     }
     free(xs);

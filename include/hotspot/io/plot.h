@@ -23,7 +23,7 @@ typedef struct {
     size_t n;
     const double *x, *y;
     int colour, style;
-    const char *label;
+    const char *label; /* NULL: no legend entry */
     int marker; /* 0: a line; else points with this PLplot symbol (2 +, 4 circle, 5 x, 6 square) */
 } hs_plot_series;
 typedef struct {
