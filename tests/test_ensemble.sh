@@ -22,6 +22,9 @@ EXPECT_TIMEOUT=120
 # CI runs as root, on 2 cores: OpenMPI needs both to be allowed
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_rmaps_base_oversubscribe=1
+# shared-memory single copy (CMA) needs ptrace rights that containers often
+# withhold; the ranks' messages are a few bytes
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
 # Under the sanitizer tier, OpenMPI's own start-up leaks (in plugins that
 # it has unloaded by exit, so that no suppression can name them): the
 # ranks of mpirun, and their members, run without the leak check; the
