@@ -217,6 +217,12 @@ grep -q '^4,1,0.7 km/s,2,ok,' slurm/ensemble.csv && grep -q '^0,0,0.5 km/s,1,mis
 "$exe" ensemble plan.ini -o slurm --slurm > /dev/null 2>&1 && grep -q '^#SBATCH --array=0-3,5$' slurm/ensemble.sbatch && ok ||
   bad "a second --slurm leaves out the finished: $(grep array slurm/ensemble.sbatch)"
 expect 2 "--member 6: the plan has members 0..5" -- "$exe" ensemble plan.ini -o slurm --member 6
+# a member running in one process is not run by another at the same time
+"$exe" ensemble plan.ini -o lockt --member 0 > lock1.out 2>&1 &
+first=$!
+for _ in $(seq 400); do [ -e lockt/members/00000.tmp/config.hash ] && break; sleep 0.02; done
+expect 1 "the member is still running in another process" -- "$exe" ensemble plan.ini -o lockt --member 0
+wait "$first" && grep -q "member 00000 ok" lock1.out && ok || bad "the first --member 0: $(cat lock1.out)"
 expect 2 "not an ensemble's folder" -- "$exe" ensemble "$work" --gather
 
 check_report test_ensemble

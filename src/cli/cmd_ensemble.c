@@ -333,8 +333,10 @@ int hs_cmd_ensemble(int argc, char **argv)
         if (hs_ensemble_write_slurm(&e, &p, plan_path, script, sizeof script, &err) != HS_OK)
             code = hs_cli_fail("ensemble", &err);
         else
-            printf("wrote %s: submit with `sbatch %s`; then `hotspot ensemble %s --gather`\n",
-                   script, script, dir);
+            printf("wrote %s; submit it with a gather after its tasks:\n"
+                   "  jid=$(sbatch --parsable %s) && sbatch --dependency=afterany:$jid "
+                   "--wrap '%s ensemble %s --gather'\n",
+                   script, script, e.exe, dir);
         hs_plan_free(&p);
         return code;
     }
