@@ -34,6 +34,11 @@ test('ensemble', find_program('test_ensemble.sh'),
   depends : hotspot_exe,
   suite : 'fast', timeout : 600, workdir : meson.current_build_dir())
 
+test('study_map', find_program('test_study_map.sh'),
+  args : [hotspot_exe.full_path(), meson.project_source_root()],
+  depends : hotspot_exe,
+  suite : 'fast', timeout : 600, workdir : meson.current_build_dir())
+
 # The fine tier: `meson test -C build --suite fine` (not in CI).
 test('noh-fine', test_exes['noh'],
   args : ['fine'], suite : 'fine', timeout : 1200, workdir : meson.current_build_dir())

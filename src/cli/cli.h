@@ -22,6 +22,7 @@ int hs_study_collapse_cmd(int argc, char **argv);
 int hs_study_convergence_cmd(int argc, char **argv);
 int hs_study_stability_cmd(int argc, char **argv);
 int hs_study_subgrid_cmd(int argc, char **argv);
+int hs_study_map_cmd(int argc, char **argv);
 /* The sub-grid table's diameters: n log-spaced from d_lo (NaN: the
  * distribution's smallest) to d_hi (NaN: [mesh] resolve x cell). */
 hs_status hs_cli_subgrid_grid(const hs_config *cfg, size_t n, double d_lo, double d_hi, double *d,

@@ -311,3 +311,114 @@ hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const 
     free(store), free(vstore), free(cols), free(vcols);
     return done;
 }
+
+hs_status hs_plot_rate_map(const char *path, const hs_plot_rate_map_data *m, hs_error *err)
+{
+    const size_t nx = m->n_d, ny = m->n_p;
+    PLFLT **z = NULL;
+    plAlloc2dGrid(&z, (PLINT)nx, (PLINT)ny);
+    double *xg = malloc(nx * sizeof *xg), *yg = malloc(ny * sizeof *yg);
+    if (!z || !xg || !yg) {
+        if (z)
+            plFree2dGrid(z, (PLINT)nx, (PLINT)ny);
+        free(xg), free(yg);
+        return hs_fail(err, HS_ERUN, "%s: out of memory", path);
+    }
+    double z_lo = INFINITY, z_hi = -INFINITY;
+    for (size_t i = 0; i < nx; ++i)
+        for (size_t j = 0; j < ny; ++j) {
+            const double v = m->rate[j * nx + i];
+            z[i][j] = isfinite(v) ? v : 0.0; /* no collapse measured: rate 0 */
+            z_lo = fmin(z_lo, z[i][j]);
+            z_hi = fmax(z_hi, z[i][j]);
+        }
+    if (!(z_hi > z_lo))
+        z_hi = z_lo + 1.0;
+    for (size_t i = 0; i < nx; ++i)
+        xg[i] = log10(m->d[i] * 1e6);
+    for (size_t j = 0; j < ny; ++j)
+        yg[j] = m->p[j] * 1e-9;
+    hs_status st = begin(path, 1000, 1000, err);
+    if (st != HS_OK) {
+        plFree2dGrid(z, (PLINT)nx, (PLINT)ny);
+        free(xg), free(yg);
+        return st;
+    }
+    /* blue (slow, viscoplastic) - green - yellow - red (fast, hydrodynamic) */
+    const double pos[4] = {0.0, 0.35, 0.65, 1.0}, r[4] = {0.1, 0.2, 0.95, 0.8},
+                 g[4] = {0.2, 0.7, 0.85, 0.1}, b[4] = {0.8, 0.3, 0.2, 0.1};
+    plscmap1l(1, 4, pos, r, g, b, NULL);
+    const double x0 = xg[0], x1 = xg[nx - 1], y0 = yg[0], y1 = yg[ny - 1];
+    /* top: the map */
+    pladv(0);
+    plvpor(0.12, 0.82, 0.42, 0.92);
+    plwind(x0, x1, y0, y1);
+    enum { LEVELS = 21 };
+    PLFLT clevel[LEVELS];
+    for (int k = 0; k < LEVELS; ++k)
+        clevel[k] = z_lo + (z_hi - z_lo) * k / (LEVELS - 1);
+    PLcGrid grid = {xg, yg, NULL, (PLINT)nx, (PLINT)ny, 0};
+    plshades((const PLFLT *const *)z, (PLINT)nx, (PLINT)ny, NULL, x0, x1, y0, y1, clevel, LEVELS,
+             0.0, 0, 0.0, plfill, 1, pltr1, &grid);
+    /* the lines Re = 1 for each viscosity */
+    for (size_t l = 0; l < m->n_lines; ++l) {
+        double *lx = malloc(ny * sizeof *lx);
+        if (!lx)
+            continue;
+        for (size_t j = 0; j < ny; ++j)
+            lx[j] = log10(m->line_d[l * ny + j] * 1e6);
+        plcol0(15);
+        plwidth(2.0);
+        pllsty((PLINT)(1 + l));
+        plline((PLINT)ny, lx, yg);
+        /* its label beside its lowest point inside the frame, where the
+         * lines lie furthest apart */
+        for (size_t j = 0; j < ny; ++j)
+            if (lx[j] > x0 && lx[j] < x1) {
+                plschr(0.0, 0.7);
+                plptex(lx[j] + 0.02 * (x1 - x0), yg[j] + 0.03 * (y1 - y0), 1.0, 0.0, 0.0,
+                       m->line_label[l]);
+                plschr(0.0, 1.0);
+                break;
+            }
+        pllsty(1);
+        plwidth(1.0);
+        free(lx);
+    }
+    plcol0(15);
+    plbox("bclst", 0.0, 0, "bcnstv", 0.0, 0);
+    pllab("", "shock pressure (GPa)", m->title);
+    /* its colour bar */
+    PLINT opt[1] = {PL_COLORBAR_SHADE | PL_COLORBAR_SHADE_LABEL};
+    PLINT n_values[1] = {LEVELS};
+    const PLFLT *values[1] = {clevel};
+    const char *labels[1] = {m->rate_label};
+    const char *axis_opts[1] = {"bcvtm"};
+    PLFLT axis_ticks[1] = {0.0};
+    PLINT axis_subticks[1] = {0};
+    PLFLT cw, ch;
+    plcolorbar(&cw, &ch, PL_COLORBAR_SHADE | PL_COLORBAR_LABEL_RIGHT, PL_POSITION_RIGHT, 0.02, 0.0,
+               0.04, 0.9, 0, 1, 1, 0.0, 0.0, 0, 0.0, 1, opt, labels, 1, axis_opts, axis_ticks,
+               axis_subticks, n_values, values);
+    (void)opt;
+    /* below, on the same axis: the pore-size distribution */
+    plvpor(0.12, 0.82, 0.1, 0.34);
+    double share_hi = 0.0;
+    for (size_t k = 0; k < m->n_bins; ++k)
+        share_hi = fmax(share_hi, m->share[k]);
+    plwind(x0, x1, 0.0, share_hi > 0.0 ? 1.1 * share_hi : 1.0);
+    plcol0(9);
+    for (size_t k = 0; k < m->n_bins; ++k) {
+        const double a = log10(m->bin_lo[k] * 1e6), c = log10(m->bin_hi[k] * 1e6);
+        const double bx[4] = {a, a, c, c}, by[4] = {0.0, m->share[k], m->share[k], 0.0};
+        if (m->share[k] > 0.0)
+            plfill(4, bx, by);
+    }
+    plcol0(15);
+    plbox("bcnstl", 0.0, 0, "bcnstv", 0.0, 0);
+    pllab("pore diameter (#gmm)", "pores per bin", m->dist_label);
+    const hs_status done = finish(path, err);
+    plFree2dGrid(z, (PLINT)nx, (PLINT)ny);
+    free(xg), free(yg);
+    return done;
+}

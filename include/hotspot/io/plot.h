@@ -42,4 +42,21 @@ typedef struct {
 hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const hs_plot_map *maps,
                        size_t n_maps, double T_lo, double T_hi, hs_error *err);
 
+/* A rate over pore diameter (log axis) x shock pressure, shaded with a
+ * colour bar, lines drawn over it (one diameter per pressure each: e.g.
+ * Re = 1 for a viscosity), and below it on the same axis a pore-size
+ * distribution as bars (the paper's Fig. 4). rate is [n_p][n_d]; a NaN
+ * (no collapse measured) is drawn as 0. */
+typedef struct {
+    size_t n_d, n_p;
+    const double *d, *p, *rate; /* m, Pa */
+    const char *rate_label, *title, *dist_label;
+    size_t n_lines;
+    const double *line_d; /* [n_lines][n_p], m */
+    const char *const *line_label;
+    size_t n_bins;
+    const double *bin_lo, *bin_hi, *share; /* m, m, fraction of pores */
+} hs_plot_rate_map_data;
+hs_status hs_plot_rate_map(const char *path, const hs_plot_rate_map_data *m, hs_error *err);
+
 #endif
