@@ -39,10 +39,10 @@ static void usage(FILE *out)
             "usage: hotspot study map [CONFIG.ini] [-o DIR] [--diameters N] [--d-range LO,HI]\n"
             "                         [--ups LIST] [--cells N] [--fine] [section.key=value ...]\n"
             "  The paper's Fig. 4: SGL's collapse rate -dA/d(t/tau) over pore diameter (N\n"
-            "  log-spaced, default 7 over 10 nm..10 um, in m: --d-range 1e-8,1e-5) x piston\n"
-            "  velocity (m/s, default 250,400,600,900,1300,2000) on the training geometry\n"
-            "  scaled to each pore, N cells across it (default 20); --fine: 13 diameters,\n"
-            "  10 velocities, 40 cells (a cluster's job). Default scene\n"
+            "  log-spaced, default 13 over 10 nm..10 um, in m: --d-range 1e-8,1e-5) x piston\n"
+            "  velocity (m/s, default 11 from 250 to 2000) on the training geometry scaled\n"
+            "  to each pore, N cells across it (default 20); --fine: 25 diameters, 16\n"
+            "  velocities, 40 cells (a cluster's job). Default scene\n"
             "  examples/single-pore.ini. Writes DIR/map.csv, map.png, convergence.csv and\n"
             "  map.json (the transition diameters and the shock viscosity; DIR: map).\n");
 }
@@ -138,8 +138,9 @@ static double transition(const map_run *row, size_t n, double noise)
 int hs_study_map_cmd(int argc, char **argv)
 {
     hs_error err = {HS_OK, ""};
-    double d_range[2] = {1e-8, 1e-5}, ups[MAX_UP] = {250, 400, 600, 900, 1300, 2000};
-    size_t n_d = 7, n_up = 6, n_range;
+    double d_range[2] = {1e-8, 1e-5},
+           ups[MAX_UP] = {250, 325, 400, 500, 600, 750, 900, 1100, 1300, 1600, 2000};
+    size_t n_d = 13, n_up = 11, n_range;
     double cells = 20;
     bool fine = false, set_d = false, set_up = false, set_cells = false;
     char **rest = calloc((size_t)argc + 1, sizeof *rest);
@@ -179,13 +180,14 @@ int hs_study_map_cmd(int argc, char **argv)
     }
     if (fine) {
         if (!set_d)
-            n_d = 13;
+            n_d = 25;
         if (!set_cells)
             cells = 40;
         if (!set_up) {
-            static const double f[10] = {200, 300, 400, 500, 650, 800, 1000, 1300, 1600, 2000};
+            static const double f[16] = {250,  300,  350,  400,  450,  500,  600,  700,
+                                         800,  900,  1000, 1200, 1400, 1600, 1800, 2000};
             memcpy(ups, f, sizeof f);
-            n_up = 10;
+            n_up = 16;
         }
     }
     const char *config, *dir;

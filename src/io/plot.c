@@ -336,8 +336,8 @@ hs_status hs_plot_rate_map(const char *path, const hs_plot_rate_map_data *m, hs_
         z_hi = z_lo + 1.0;
     for (size_t i = 0; i < nx; ++i)
         xg[i] = log10(m->d[i] * 1e6);
-    for (size_t j = 0; j < ny; ++j)
-        yg[j] = m->p[j] * 1e-9;
+    for (size_t j = 0; j < ny; ++j) /* log pressure: the weak shocks, where size matters, apart */
+        yg[j] = log10(m->p[j] * 1e-9);
     hs_status st = begin(path, 1000, 1000, err);
     if (st != HS_OK) {
         plFree2dGrid(z, (PLINT)nx, (PLINT)ny);
@@ -386,7 +386,7 @@ hs_status hs_plot_rate_map(const char *path, const hs_plot_rate_map_data *m, hs_
         free(lx);
     }
     plcol0(15);
-    plbox("bclst", 0.0, 0, "bcnstv", 0.0, 0);
+    plbox("bclst", 0.0, 0, "bcnstvl", 0.0, 0);
     pllab("", "shock pressure (GPa)", m->title);
     /* its colour bar */
     PLINT opt[1] = {PL_COLORBAR_SHADE | PL_COLORBAR_SHADE_LABEL};
