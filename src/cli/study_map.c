@@ -42,7 +42,7 @@ static void usage(FILE *out)
             "  log-spaced, default 13 over 10 nm..10 um, in m: --d-range 1e-8,1e-5) x piston\n"
             "  velocity (m/s, default 11 from 250 to 2000) on the training geometry scaled\n"
             "  to each pore, N cells across it (default 20); --fine: 25 diameters, 16\n"
-            "  velocities, 40 cells (about 20 minutes on 2 cores). Default scene\n"
+            "  velocities, 40 cells (about half an hour on 2 cores). Default scene\n"
             "  examples/single-pore.ini. Writes DIR/map.csv, map.png, convergence.csv and\n"
             "  map.json (the transition diameters and the shock viscosity; DIR: map).\n");
 }
