@@ -12,6 +12,7 @@
  * the cores its rank may use (its CPU binding, or the node's cores shared
  * among the node's ranks). */
 #define _GNU_SOURCE
+#include <cjson/cJSON.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <mpi.h>
@@ -30,6 +31,7 @@
 #include "cli.h"
 #include "hotspot/clock.h"
 #include "hotspot/ensemble.h"
+#include "hotspot/reduce.h"
 
 enum { TAG_REPORT = 1, TAG_ASSIGN = 2 };
 
@@ -91,21 +93,15 @@ static void report(tally *t, size_t m, int outcome, int rank, double wall, const
     fflush(stdout);
 }
 
-/* The member's error as its record says, for the progress line. */
+/* The member's error as its record (member.json) says, for the progress line. */
 static void member_error(const hs_ensemble *e, size_t m, char *out, size_t size)
 {
     char path[HS_PATH_MAX + 32];
-    snprintf(path, sizeof path, "%s/members/%05zu/log.txt", e->dir, m);
-    out[0] = '\0';
-    FILE *f = fopen(path, "r");
-    char line[HS_ERROR_MSG];
-    while (f && fgets(line, sizeof line, f))
-        if (strncmp(line, "hotspot ", 8) == 0) {
-            line[strcspn(line, "\n")] = '\0';
-            snprintf(out, size, "%s", line);
-        }
-    if (f)
-        fclose(f);
+    snprintf(path, sizeof path, "%s/members/%05zu/member.json", e->dir, m);
+    cJSON *rec = hs_read_json(path);
+    const char *why = cJSON_GetStringValue(cJSON_GetObjectItem(rec, "error"));
+    snprintf(out, size, "%s", why ? why : "");
+    cJSON_Delete(rec);
 }
 
 /* Run one member on this rank, start to end: its outcome, or -1 when it
@@ -396,9 +392,8 @@ int hs_cmd_ensemble(int argc, char **argv)
             printf("hotspot ensemble: %s, job %s, %zu members (%zu point%s x %zu seed%s), %zu "
                    "to run, %d rank%s x %ld thread%s\n",
                    plan_path, hs_job_name(p.job), p.n_members, p.n_points,
-                   p.n_points == 1 ? "" : "s", p.n_seeds ? p.n_seeds : 1,
-                   p.n_seeds > 1 ? "s" : "", n_todo, size, size > 1 ? "s" : "", threads,
-                   threads > 1 ? "s" : "");
+                   p.n_points == 1 ? "" : "s", p.n_seeds ? p.n_seeds : 1, p.n_seeds > 1 ? "s" : "",
+                   n_todo, size, size > 1 ? "s" : "", threads, threads > 1 ? "s" : "");
             fflush(stdout);
         }
     }

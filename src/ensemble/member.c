@@ -430,12 +430,10 @@ static cJSON *member_metrics(const hs_plan *p, const char *out, hs_error *err)
     if (f && fgets(line, sizeof line, f))
         while (fgets(line, sizeof line, f)) {
             char model[32];
-            double up, us, tau, d, slope, half;
-            if (sscanf(line, "%31[^,],%lf,%lf,%lf,%lf,%lf,%lf", model, &up, &us, &tau, &d, &slope,
-                       &half) != 7)
+            double slope, half; /* after the velocity, Us, tau and the diameter */
+            if (sscanf(line, "%31[^,],%*f,%*f,%*f,%*f,%lf,%lf", model, &slope, &half) != 3)
                 continue;
             char name[96];
-            (void)up;
             snprintf(name, sizeof name, "%s_slope", model);
             cJSON_AddNumberToObject(m, name, slope);
             snprintf(name, sizeof name, "%s_t_half_over_tau", model);
