@@ -145,10 +145,13 @@ for how in group all; do
   killed "k_$how" "$how"
   [ ! -e "k_$how/ensemble.csv" ] && [ -d "k_$how/members/00001" ] && ok ||
     bad "$how: killed mid-way: $(ls k_$how/members | tr '\n' ' ')"
+  # the rerun runs exactly the members that had not finished when killed
+  # (which ones depends on timing: under sanitizers member 00000 may not be)
+  left=$((6 - $(find "k_$how/members" -maxdepth 1 -name '0000?' -type d | wc -l)))
   timeout 300 "${mpi[@]}" -np 2 "$exe" ensemble plan.ini -o "k_$how" > "k_$how.rerun" 2>&1 && ok ||
     bad "$how: rerun: $(tail -3 k_$how.rerun)"
-  grep -q "6 members (2 points x 3 seeds), [0-4] to run" "k_$how.rerun" && ok ||
-    bad "$how: the rerun ran finished members again: $(head -1 k_$how.rerun)"
+  [ "$left" -le 5 ] && grep -q "6 members (2 points x 3 seeds), $left to run" "k_$how.rerun" && ok ||
+    bad "$how: the rerun should run $left members: $(head -1 k_$how.rerun)"
   for f in ensemble.csv ensemble.json; do
     cmp -s one/$f "k_$how/$f" && ok || bad "$how: killed and resumed: $f differs from one run's"
   done
