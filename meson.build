@@ -147,6 +147,7 @@ run_src = files(
 )
 study_src = files(
   'src/study/collapse.c',
+  'src/study/map.c',
   'src/study/scene.c',
   'src/study/subgrid.c',
 )

@@ -164,6 +164,44 @@ int main(void)
     expect_error("[material]\nc0 = -1 km/s\n", "[material] c0", "out of range");
     expect_error("[material]\ns = -0.5\n", "[material] s", "s >= 0");
 
+    /* [scale] diameter: the single-pore scene (0.4 x 0.6 um, a 0.1 um pore
+     * at (0.2, 0.25) um) scaled to a 2 um pore at 10 cells across; scaling
+     * the scaled scene again (its echo read back) changes no bit */
+    {
+        const char *scene = "[slab]\nwidth = 0.4 um\nheight = 0.6 um\n[pores]\ndistribution = "
+                            "none\n[mesh]\ncell = 5 nm\n[scale]\ndiameter = 2 um\ncells_across "
+                            "= 10\n[region.pore]\nshape = circle\ncx = 0.2 um\ncy = 0.25 "
+                            "um\nr = 0.05 um\nmaterial = void\n";
+        hs_config sc, again;
+        CHECK_OK(hs_config_init(&sc, &err), err);
+        CHECK_OK(hs_config_load(&sc, write_ini("scale.ini", scene), &err), err);
+        CHECK_OK(hs_config_validate(&sc, &err), err);
+        CHECK(fabs(sc.slab.width - 8e-6) < 1e-18 && fabs(sc.slab.height - 12e-6) < 1e-18 &&
+                  sc.regions[0].r == 1e-6 && fabs(sc.regions[0].cx - 4e-6) < 1e-18 &&
+                  fabs(sc.regions[0].cy - 5e-6) < 1e-18 && sc.mesh.cell == 2e-6 / 10,
+              "scaled scene: %g x %g m, pore r %g at (%g, %g), cell %g", sc.slab.width,
+              sc.slab.height, sc.regions[0].r, sc.regions[0].cx, sc.regions[0].cy, sc.mesh.cell);
+        char *e1 = hs_config_echo(&sc);
+        CHECK_OK(hs_config_init(&again, &err), err);
+        CHECK_OK(hs_config_load(&again, write_ini("scale2.ini", e1), &err), err);
+        CHECK_OK(hs_config_validate(&again, &err), err);
+        CHECK_OK(hs_config_validate(&again, &err), err);
+        char *e2 = hs_config_echo(&again);
+        CHECK(e1 && e2 && strcmp(e1, e2) == 0, "scaling a scaled scene changed it:\n%s\nvs\n%s",
+              e1, e2);
+        free(e1);
+        free(e2);
+        unlink("scale.ini");
+        unlink("scale2.ini");
+    }
+    expect_error("[scale]\ndiameter = 1 um\n", "[scale] diameter",
+                 "needs a [region.*] circle of material = void");
+    expect_error("[slab]\nwidth = 0.4 um\nheight = 0.6 um\n[pores]\ndistribution = none\n"
+                 "[scale]\ndiameter = 1 um\ncells_across = 7.3\n[region.p]\nshape = circle\n"
+                 "cx = 0.2 um\ncy = 0.3 um\nr = 0.05 um\nmaterial = void\n",
+                 "[scale] cells_across", "not a whole number of cells");
+    expect_error("[scale]\ncells_across = 2\n", "[scale] cells_across", "out of range");
+
     hs_config missing;
     CHECK_OK(hs_config_init(&missing, &err), err);
     CHECK(hs_config_load(&missing, "no-such-file.ini", &err) == HS_EINPUT &&

@@ -58,6 +58,10 @@ typedef struct {
         double resolve;   /* a pore is resolved at >= this many cells across */
         long supersample; /* level-set samples per cell edge */
     } mesh;
+    struct {
+        double diameter;     /* m: scale the scene so its pore has this diameter; NaN: as written */
+        double cells_across; /* with diameter: the cell is diameter / cells_across */
+    } scale;
     hs_material_config material;
     struct {
         double up; /* m/s: the material starts at -up toward the bottom wall */

@@ -40,7 +40,6 @@ long hs_study_pore(const hs_config *cfg, size_t *count);
  * void there). */
 double hs_study_void_below(const hs_solver *s, double y_top);
 
-#endif
 
 /* ---- convergence and cost (issue 6) ------------------------------------ */
 
@@ -78,3 +77,55 @@ typedef struct {
 hs_status hs_study_scene(const hs_config *cfg, const hs_variant *v, size_t nx,
                          const double *void0, hs_scene_run *out, hs_error *err);
 void hs_scene_run_free(hs_scene_run *r);
+
+/* ---- the collapse-rate map (the paper's Fig. 4, issue 16) --------------- */
+
+enum { HS_MAP_MAX_D = 64, HS_MAP_MAX_UP = 64 };
+
+/* n values from lo to hi, evenly spaced in log (the ends exactly lo, hi). */
+void hs_log_spaced(double lo, double hi, size_t n, double *out);
+
+/* One point of the map: a collapse run of SGL at pore diameter d. */
+typedef struct {
+    double d, up, us;  /* m, m/s, m/s */
+    double p, rho;     /* the Hugoniot jump from rest: rho0 Us up, rho0 Us / (Us - up) */
+    double rate;       /* -dA/d(t/tau) (NaN: the area never fell through 0.2..0.8) */
+    double t_half;     /* t/tau at A = 0.5 */
+    bool closed;
+    long steps;
+    double wall;       /* s (NaN: not recorded) */
+} hs_map_point;
+
+hs_map_point hs_map_point_of(double rho0, double d, double up, double us, double slope,
+                             double t_half, bool closed, long steps, double wall);
+
+/* A map: n_up x n_d points (diameter fastest) at cells across the pore,
+ * and convergence pairs, the same (d, up) at coarse_cells and fine_cells. */
+typedef struct {
+    size_t n_d, n_up;
+    const double *d, *up; /* increasing */
+    double cells;
+    const hs_map_point *points;
+    size_t n_conv;
+    const hs_map_point *coarse, *fine;
+    double coarse_cells, fine_cells;
+    bool with_wall; /* map.csv carries each run's wall time */
+} hs_map;
+
+/* What the map says: per velocity the transition diameter (the rate
+ * halfway between its extremes over the diameters, log-interpolated; NaN
+ * when the rise is under 5 times the convergence pairs' largest rate
+ * change) and the viscosity mu = a0 sqrt(rho P) (a0 = D / 2) whose Re = 1
+ * line passes through it; their geometric mean. */
+typedef struct {
+    double d_t[HS_MAP_MAX_UP], mu[HS_MAP_MAX_UP];
+    double mu_fit, worst;
+} hs_map_result;
+
+void hs_map_analyse(const hs_map *m, hs_map_result *r);
+/* DIR/map.csv, convergence.csv, map.json and map.png, all or nothing. */
+hs_status hs_map_write(const char *dir, const hs_map *m, const hs_map_result *r, hs_error *err);
+/* The transition table and the viscosity, as the study prints them. */
+void hs_map_print(FILE *out, const hs_map *m, const hs_map_result *r);
+
+#endif

@@ -76,6 +76,12 @@ static const hs_key config_keys[] = {
      "cells across a pore for it to count as resolved"},
     {"mesh", "supersample", HS_KEY_INT, HS_DIM_NONE, "4", 1, 16, 0, NULL, OFF(mesh.supersample),
      "level-set samples per cell edge in voxelization"},
+    {"scale", "diameter", HS_KEY_REAL, HS_DIM_LENGTH, "", 0, INFINITY, HS_KEY_MIN_OPEN, NULL,
+     OFF(scale.diameter),
+     "scale the slab and its regions so that the scene's pore (its first void circle) has this "
+     "diameter (unset: as written)"},
+    {"scale", "cells_across", HS_KEY_REAL, HS_DIM_NONE, "20", 4, 400, 0, NULL,
+     OFF(scale.cells_across), "with diameter: the cell is diameter / cells_across"},
     {"material", "name", HS_KEY_CHOICE, HS_DIM_NONE, "hns", NAN, NAN, 0, material_choices,
      OFF(material.name), "the material (with void); unset values below are its built-in ones"},
     MAT(rho0, HS_DIM_DENSITY, 0, HS_KEY_MIN_OPEN, "reference density"),
@@ -182,7 +188,7 @@ static hs_status region_hook(hs_keyset *ks, const char *section, const char *nam
     if (strncmp(section, "region.", 7) != 0 || section[7] == '\0')
         return hs_fail(err, HS_EINPUT,
                        "%s: [%s]: unknown section; known: [slab], [pores], [mesh], [material], "
-                       "[impact], [run], [region.NAME]",
+                       "[scale], [impact], [run], [region.NAME]",
                        where, section);
     size_t r = 0;
     while (r < cfg->n_regions && strcmp(cfg->region_sections[r], section) != 0)
@@ -456,10 +462,51 @@ static hs_status check_region(const hs_config *cfg, size_t r, hs_error *err)
     return HS_OK;
 }
 
+/* [scale] diameter: the slab, every region and the cell scaled so that
+ * the first void circle (a single-pore scene's pore) has the diameter, with
+ * cells_across cells across it (the paper's training geometry at any pore
+ * size, for study map and collapse ensembles). Applying it to a scene it
+ * has already scaled changes nothing, bit for bit: the pore's radius is
+ * set to diameter / 2 exactly, so the factor is then exactly 1. */
+static hs_status apply_scale(hs_config *cfg, hs_error *err)
+{
+    const double d = cfg->scale.diameter;
+    if (isnan(d))
+        return HS_OK;
+    const hs_keyset *ks = &cfg->keys;
+    long k = -1;
+    for (size_t r = 0; r < cfg->n_regions && k < 0; ++r)
+        if (cfg->regions[r].material == HS_MATERIAL_VOID &&
+            cfg->regions[r].shape == HS_SHAPE_CIRCLE && cfg->regions[r].r > 0.0)
+            k = (long)r;
+    if (k < 0)
+        return hs_keyset_fail(ks, hs_config_key(cfg, "scale", "diameter"), err,
+                              "needs a [region.*] circle of material = void (the pore to scale)");
+    const double f = d / (2.0 * cfg->regions[k].r);
+    cfg->slab.width *= f;
+    cfg->slab.height *= f;
+    for (size_t r = 0; r < cfg->n_regions; ++r) {
+        hs_region *g = &cfg->regions[r];
+        g->x0 *= f, g->x1 *= f, g->y0 *= f, g->y1 *= f, g->cx *= f, g->cy *= f;
+        g->r = (long)r == k ? 0.5 * d : g->r * f;
+    }
+    cfg->mesh.cell = d / cfg->scale.cells_across;
+    const double nx = cfg->slab.width / cfg->mesh.cell, ny = cfg->slab.height / cfg->mesh.cell;
+    if (fabs(nx - round(nx)) > 1e-6 * nx || fabs(ny - round(ny)) > 1e-6 * ny)
+        return hs_keyset_fail(ks, hs_config_key(cfg, "scale", "cells_across"), err,
+                              "%g: the scene (%.6g x %.6g pore diameters) is not a whole number "
+                              "of cells at this many cells across the pore",
+                              cfg->scale.cells_across, cfg->slab.width / d, cfg->slab.height / d);
+    return HS_OK;
+}
+
 hs_status hs_config_validate(hs_config *cfg, hs_error *err)
 {
     const hs_keyset *ks = &cfg->keys;
     fill_material(&cfg->material);
+    hs_status scaled = apply_scale(cfg, err);
+    if (scaled != HS_OK)
+        return scaled;
     const int end_key = hs_config_key(cfg, "run", "end");
     if (strcmp(cfg->run.end, "shock") == 0) {
         cfg->run.end_time = NAN;
