@@ -157,6 +157,7 @@ ensemble_src = files(
   'src/ensemble/aggregate.c',
   'src/ensemble/slurm.c',
   'src/ensemble/figures.c',
+  'src/ensemble/map.c',
 )
 reduce_src = files(
   'src/reduce/histogram.c',

@@ -73,6 +73,16 @@ badplan cross "cross.ini:4: [vary] mesh.cell = 2 um: [mesh] cell: 2e-06 m is lar
   "[ensemble]\nbase = small.ini\n[vary]\nmesh.cell = 20 nm, 2 um\n"
 badplan too_many "104000 members" \
   "[ensemble]\nbase = small.ini\nseeds = 1..4000\n[vary]\nimpact.up = 1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,25,26 km/s\n"
+badplan spaced "spaced.ini:4: [vary] scale.diameter = 1e-5..1e-8 m log 3: needs LO < HI" \
+  "[ensemble]\nbase = small.ini\n[vary]\nscale.diameter = 1e-5..1e-8 m log 3\n"
+badplan spaced_n "expected V1, V2, ... [unit] or LO..HI [unit] log N or lin N" \
+  "[ensemble]\nbase = small.ini\n[vary]\nimpact.up = 0.4..0.8 km/s log 1\n"
+badplan models "[ensemble] models: only for job = collapse" \
+  "[ensemble]\nbase = small.ini\nmodels = sgl\n"
+badplan models_name "[ensemble] models = sgl,elastic: 'elastic' is not one of none|hydro|sgl" \
+  "[ensemble]\nbase = small.ini\njob = collapse\nmodels = sgl,elastic\n"
+badplan scale "[scale] diameter: needs a [region.*] circle of material = void" \
+  "[ensemble]\nbase = small.ini\njob = collapse\n[vary]\nscale.diameter = 0.1, 1 um\n"
 
 # 2. the same members and aggregate on one rank and on two
 cat > plan.ini <<INI
@@ -227,5 +237,50 @@ for _ in $(seq 400); do [ -e lockt/members/00000.tmp/config.hash ] && break; sle
 expect 1 "the member is still running in another process" -- "$exe" ensemble plan.ini -o lockt --member 0
 wait "$first" && grep -q "member 00000 ok" lock1.out && ok || bad "the first --member 0: $(cat lock1.out)"
 expect 2 "not an ensemble's folder" -- "$exe" ensemble "$work" --gather
+
+# 9. the paper's Fig. 4 as an ensemble: [scale] diameter x [impact] up
+# (log-spaced diameters) x [scale] cells_across, SGL only, on two ranks; its
+# map is drawn at 16 cells across with all six 8 -> 16 pairs as its
+# convergence, and its rates are bitwise those of hotspot study map (one
+# process: the same 8-cell map, and 16-cell convergence runs at 400 m/s)
+cat > mapplan.ini <<INI
+[ensemble]
+base = $src/examples/map.ini
+job = collapse
+models = sgl
+threads = 1
+[vary]
+scale.diameter = 1e-8..1e-5 m log 3
+impact.up = 400, 2000 m/s
+scale.cells_across = 8, 16
+INI
+timeout 300 "${mpi[@]}" -np 2 "$exe" ensemble mapplan.ini -o emap > emap.out 2>&1 && ok ||
+  bad "map ensemble: $(tail -3 emap.out)"
+grep -q "map: emap/map.png, map.csv, convergence.csv, map.json (3 diameters x 2 velocities, 16 cells across)" emap.out &&
+  grep -q "convergence 8 -> 16 cells across (6 points)" emap.out && ok || bad "map ensemble: its summary: $(grep -A4 '^map' emap.out)"
+timeout 300 "$exe" study map -o smap --diameters 3 --ups 400,2000 --cells 8 run.threads=1 > smap.out 2>&1 && ok ||
+  bad "study map: $(tail -3 smap.out)"
+[ "$(grep ',400,' emap/convergence.csv)" = "$(tail -n +2 smap/convergence.csv)" ] && ok ||
+  bad "map ensemble: the 8 and 16 cell rates at 400 m/s differ from study map's: $(cat emap/convergence.csv smap/convergence.csv)"
+python3 - emap/map.csv emap/convergence.csv emap/map.json smap/map.csv <<'PY' && ok || bad "map ensemble: map.csv and map.json"
+import csv, json, math, sys
+em = list(csv.DictReader(open(sys.argv[1]))); conv = list(csv.DictReader(open(sys.argv[2])))
+j = json.load(open(sys.argv[3])); sm = list(csv.DictReader(open(sys.argv[4])))
+assert len(em) == 6 and "wall_s" not in em[0] and all(r["cells_across"] == "16" for r in em), em[0]
+# the 8-cell rates of the ensemble are study map's, digit for digit
+coarse = {(c["diameter_m"], c["up_m_s"]): c["rate_8_cells"] for c in conv}
+assert len(coarse) == 6
+for r in sm:
+    assert coarse[(r["diameter_m"], r["up_m_s"])] == r["rate"], (r, coarse)
+# the 16-cell map is the convergence file's fine column
+for r in em:
+    assert next(c for c in conv if (c["diameter_m"], c["up_m_s"]) == (r["diameter_m"], r["up_m_s"]))["rate_16_cells"] == r["rate"]
+worst = max(abs(float(c["difference"])) for c in conv)
+assert abs(j["convergence_max_rate_difference"] - worst) <= 1e-7 and j["convergence_points"] == 6, j
+PY
+"$exe" ensemble mapplan.ini -o pmap --slurm > /dev/null 2>&1 && "$exe" ensemble mapplan.ini -o pmap --member 0 > pmap.out 2>&1 &&
+  "$exe" ensemble pmap --gather > pgather.out 2>&1 &&
+  grep -q "map: not drawn: 11 of its 12 members have not finished, or failed" pgather.out &&
+  [ ! -e pmap/map.csv ] && ok || bad "a map ensemble's partial gather: $(cat pgather.out)"
 
 check_report test_ensemble

@@ -15,6 +15,7 @@
 
 #include "hotspot/config.h"
 #include "hotspot/error.h"
+#include "hotspot/study.h"
 
 typedef enum { HS_JOB_SLAB, HS_JOB_RUN, HS_JOB_COLLAPSE } hs_job;
 
@@ -36,6 +37,7 @@ typedef struct {
     char base[HS_PATH_MAX];    /* its base configuration, resolved; "" for the built-in */
     int job;                   /* hs_job */
     char subgrid[HS_PATH_MAX]; /* slab only: "", "off" or a table's path */
+    char models[64];           /* collapse only: --models, "" for the study's default */
     long threads;              /* per member; 0: the rank's share of its node */
     size_t n_seeds;            /* 0: the base's own seed */
     long *seeds;               /* malloc'd */
@@ -123,6 +125,24 @@ hs_status hs_ensemble_gather(const char *dir, size_t *done, size_t *failed, size
  * headline metric against each numeric varied key
  * (DIR/figures/METRIC-vs-KEY.png). *written counts them. */
 hs_status hs_ensemble_figures(const char *dir, size_t *written, hs_error *err);
+
+/* The map of a collapse ensemble that varies [scale] diameter and [impact]
+ * up (the paper's Fig. 4 over ranks; examples/map-fine.ini): its points
+ * the finished members' SGL rows at the largest [scale] cells_across, its
+ * convergence pairs those at the next smaller one. */
+typedef struct {
+    double d[HS_MAP_MAX_D], up[HS_MAP_MAX_UP];
+    hs_map_point points[HS_MAP_MAX_D * HS_MAP_MAX_UP], coarse_at[HS_MAP_MAX_D * HS_MAP_MAX_UP];
+    hs_map_point coarse[HS_MAP_MAX_D * HS_MAP_MAX_UP], fine[HS_MAP_MAX_D * HS_MAP_MAX_UP];
+    size_t n_conv;
+    hs_map map;
+} hs_map_summary;
+
+/* Write DIR/map.csv, convergence.csv, map.json and map.png (src/study/map.c)
+ * when DIR's plan is a map and all its points have finished (*drawn);
+ * otherwise why says what is missing ("" when the plan is not a map). */
+hs_status hs_ensemble_map(const char *dir, bool *drawn, char *why, size_t why_size,
+                          hs_map_result *res, hs_map_summary *sum, hs_error *err);
 
 /* The Slurm job-array script DIR/ensemble.sbatch: one array task per
  * member, each `hotspot ensemble PLAN -o DIR --member $SLURM_ARRAY_TASK_ID`. */

@@ -222,6 +222,23 @@ static int gather(const char *dir)
         return hs_cli_fail("ensemble", &err);
     if (figures)
         printf("figures: %zu (%s/histograms-ci.png or %s/figures/)\n", figures, dir, dir);
+    hs_map_summary *sum = malloc(sizeof *sum);
+    hs_map_result res;
+    bool drawn = false;
+    char why[256];
+    if (!sum || hs_ensemble_map(dir, &drawn, why, sizeof why, &res, sum, &err) != HS_OK) {
+        free(sum);
+        return hs_cli_fail("ensemble", sum ? &err : &(hs_error){HS_ERUN, "out of memory"});
+    }
+    if (drawn) {
+        printf("map: %s/map.png, map.csv, convergence.csv, map.json (%zu diameters x %zu "
+               "velocities, %.0f cells across)\n",
+               dir, sum->map.n_d, sum->map.n_up, sum->map.cells);
+        hs_map_print(stdout, &sum->map, &res);
+    }
+    else if (why[0])
+        printf("map: not drawn: %s\n", why);
+    free(sum);
     return 0;
 }
 
@@ -359,8 +376,8 @@ int hs_cmd_ensemble(int argc, char **argv)
         const int o = run_here(&e, &p, (size_t)member, threads, &wall);
         char why[HS_ERROR_MSG];
         member_error(&e, (size_t)member, why, sizeof why);
-        printf("member %05ld %s (%.1f s, %ld threads)%s%s\n", member, outcome_name(o), wall,
-               threads, o == HS_MEMBER_FAILED && why[0] ? ": " : "",
+        printf("member %05ld %s (%.1f s, %ld thread%s)%s%s\n", member, outcome_name(o), wall,
+               threads, threads == 1 ? "" : "s", o == HS_MEMBER_FAILED && why[0] ? ": " : "",
                o == HS_MEMBER_FAILED ? why : "");
         hs_plan_free(&p);
         return o < 0 ? 1 : o == HS_MEMBER_INTERRUPTED ? 3 : 0;

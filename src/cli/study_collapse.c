@@ -96,7 +96,7 @@ static hs_status write_outputs(const char *dir, hs_collapse_run *runs, size_t n_
             for (size_t k = 0; k < c->n; ++k)
                 fprintf(curves, "%s,%.17g,%.9g,%.9g\n", MODEL_NAMES[c->model], c->up,
                         c->t_over_tau[k], c->area[k]);
-            fprintf(slopes, "%s,%.17g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%ld,%.3f\n",
+            fprintf(slopes, "%s,%.17g,%.17g,%.9g,%.17g,%.17g,%.17g,%d,%ld,%.3f\n",
                     MODEL_NAMES[c->model], c->up, c->us, c->tau, c->diameter, c->slope, c->t_half,
                     c->closed ? 1 : 0, c->steps, c->wall_s);
         }

@@ -82,6 +82,16 @@ static hs_status member_text(const hs_plan *p, size_t m, char **text, char hash[
         return st;
     if (!(*text = hs_config_echo(&c)))
         return hs_fail(err, HS_ERUN, "out of memory");
+    if (p->models[0]) { /* what the member runs besides its configuration: in its hash */
+        const size_t n = strlen(*text);
+        char *t = realloc(*text, n + sizeof p->models + 64);
+        if (!t) {
+            free(*text);
+            return hs_fail(err, HS_ERUN, "out of memory");
+        }
+        snprintf(t + n, sizeof p->models + 64, "; [ensemble] models = %s\n", p->models);
+        *text = t;
+    }
     snprintf(hash, 20, "%016" PRIx64, hs_config_text_hash(*text));
     return HS_OK;
 }
@@ -270,6 +280,10 @@ hs_status hs_member_start(const hs_ensemble *e, const hs_plan *p, size_t m, long
         argv[n++] = cfg;
         argv[n++] = "--up";
         argv[n++] = up;
+        if (p->models[0]) {
+            argv[n++] = "--models";
+            argv[n++] = p->models;
+        }
         argv[n++] = "-o";
         argv[n++] = out;
         argv[n++] = thr;

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "hotspot/keys.h"
+#include "hotspot/study.h"
 #include "hotspot/textfile.h"
 
 /* The [ensemble] section's values as read. */
@@ -27,6 +28,7 @@ typedef struct {
     char sample[HS_TEXT_MAX];
     long threads;
     char subgrid[HS_TEXT_MAX];
+    char models[HS_TEXT_MAX];
 } plan_section;
 
 #define OFF(field) offsetof(plan_section, field)
@@ -48,6 +50,8 @@ static const hs_key plan_keys[] = {
      "OpenMP threads per member; 0: the cores of the rank's node shared among its ranks"},
     {"ensemble", "subgrid", HS_KEY_TEXT, HS_DIM_NONE, "", NAN, NAN, 0, NULL, OFF(subgrid),
      "slab only: --subgrid for every member (off, or a table's path); empty: slab's default"},
+    {"ensemble", "models", HS_KEY_TEXT, HS_DIM_NONE, "", NAN, NAN, 0, NULL, OFF(models),
+     "collapse only: the strength models each member runs, e.g. sgl; empty: none,hydro,sgl"},
 };
 
 void hs_plan_describe(FILE *out)
@@ -55,6 +59,7 @@ void hs_plan_describe(FILE *out)
     hs_keyset_describe(plan_keys, sizeof plan_keys / sizeof plan_keys[0], out);
     fprintf(out,
             "  [vary]  KEY = V1, V2, ... [unit]   any configuration key: members = product\n"
+            "          KEY = LO..HI [unit] log N  N values, log-spaced (lin N: linearly)\n"
             "  [range] KEY = LO..HI [unit]        any numeric key: sampled by [ensemble] sample\n");
 }
 
@@ -90,6 +95,61 @@ typedef struct {
     hs_plan *p;
     const char *path;
 } hook_data;
+
+/* A value as text that reads back as exactly v: the shortest of %.15g,
+ * %.16g and %.17g that does. */
+static void exact_text(double v, const char *unit, char *out, size_t size)
+{
+    for (int digits = 15; digits <= 17; ++digits) {
+        snprintf(out, size, "%.*g%s%s", digits, v, unit[0] ? " " : "", unit);
+        if (strtod(out, NULL) == v)
+            return;
+    }
+}
+
+/* [vary] KEY = LO..HI [unit] log N (or lin N): N values from LO to HI,
+ * evenly spaced in log (lin: linearly), both ends included exactly, in the
+ * unit as written (the ends' units must agree). */
+static hs_status spaced_list(hs_plan_key *k, char *buf, const char *path, int line,
+                             const char *name, const char *value, hs_error *err)
+{
+    char *dots = strstr(buf, ".."), *sp = NULL;
+    for (char *q = buf; (q = strpbrk(q, " \t")); ++q)
+        if (strncmp(q + 1, "log ", 4) == 0 || strncmp(q + 1, "lin ", 4) == 0)
+            sp = q;
+    double lo, hi;
+    char ulo[32], uhi[32], extra;
+    long n = 0;
+    bool ok = sp && sp > dots && sscanf(sp + 5, "%ld %c", &n, &extra) == 1 && n >= 2 &&
+              n <= HS_ENSEMBLE_MAX_VALUES;
+    const bool log_spaced = ok && sp[1] == 'l' && sp[2] == 'o';
+    if (ok) {
+        *dots = '\0';
+        *sp = '\0';
+        ok = number_unit(buf, &lo, ulo, sizeof ulo) && number_unit(dots + 2, &hi, uhi, sizeof uhi);
+    }
+    if (!ok)
+        return hs_fail(err, HS_EINPUT,
+                       "%s:%d: [vary] %s = %s: expected V1, V2, ... [unit] or LO..HI [unit] "
+                       "log N or lin N (2 <= N <= %d)",
+                       path, line, name, value, HS_ENSEMBLE_MAX_VALUES);
+    if (ulo[0] && uhi[0] && strcmp(ulo, uhi) != 0)
+        return hs_fail(err, HS_EINPUT, "%s:%d: [vary] %s = %s: the ends' units differ", path,
+                       line, name, value);
+    if (!(hi > lo) || (log_spaced && !(lo > 0.0)))
+        return hs_fail(err, HS_EINPUT, "%s:%d: [vary] %s = %s: needs LO < HI%s", path, line,
+                       name, value, log_spaced ? " and LO > 0 (log spacing)" : "");
+    double v[HS_ENSEMBLE_MAX_VALUES];
+    if (log_spaced)
+        hs_log_spaced(lo, hi, (size_t)n, v);
+    else
+        for (long i = 0; i < n; ++i)
+            v[i] = i == 0 ? lo : i == n - 1 ? hi : lo + (hi - lo) * (double)i / (double)(n - 1);
+    for (long i = 0; i < n; ++i)
+        exact_text(v[i], uhi[0] ? uhi : ulo, k->values[i], sizeof k->values[i]);
+    k->n = (size_t)n;
+    return HS_OK;
+}
 
 /* [vary] and [range] entries: stored as read, checked once the whole plan
  * is in (hs_plan_read). */
@@ -149,6 +209,10 @@ static hs_status vary_hook(hs_keyset *ks, const char *section, const char *name,
         k->lo = lo;
         k->hi = hi;
         snprintf(k->unit, sizeof k->unit, "%s", uhi[0] ? uhi : ulo);
+    } else if (strstr(buf, "..")) {
+        hs_status st = spaced_list(k, buf, h->path, line, name, value, err);
+        if (st != HS_OK)
+            return st;
     } else {
         /* V1, V2, ..., VN [unit]: a unit after the last value applies to
          * the bare numbers before it */
@@ -388,6 +452,23 @@ static hs_status check_plan(hs_plan *p, const plan_section *s, hs_error *err)
                        s->sample);
     if (s->subgrid[0] && !slab)
         return hs_fail(err, HS_EINPUT, "%s: [ensemble] subgrid: only for job = slab", p->path);
+    if (s->models[0]) {
+        if (p->job != HS_JOB_COLLAPSE)
+            return hs_fail(err, HS_EINPUT, "%s: [ensemble] models: only for job = collapse",
+                           p->path);
+        char buf[HS_TEXT_MAX];
+        snprintf(buf, sizeof buf, "%s", s->models);
+        size_t n = 0;
+        for (char *t = strtok(buf, ","); t; t = strtok(NULL, ","), ++n) {
+            t = trim(t);
+            if (strcmp(t, "none") != 0 && strcmp(t, "hydro") != 0 && strcmp(t, "sgl") != 0)
+                return hs_fail(err, HS_EINPUT,
+                               "%s: [ensemble] models = %s: '%s' is not one of none|hydro|sgl",
+                               p->path, s->models, t);
+            snprintf(p->models + strlen(p->models), sizeof p->models - strlen(p->models), "%s%s",
+                     n ? "," : "", t);
+        }
+    }
     /* the count, before anything is allocated for it */
     double points = p->n_sample ? (double)p->n_sample : 1.0;
     for (size_t k = 0; k < p->n_keys; ++k)
