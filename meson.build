@@ -209,7 +209,13 @@ cli_src = files(
   'src/cli/cmd_ensemble.c',
   'src/cli/options.c',
 )
-hotspot_exe = executable('hotspot', cli_src,
+# hotspot --version: the source revision (git describe at build time)
+revision_h = vcs_tag(command : ['git', '-C', meson.current_source_dir(), 'describe', '--always',
+                                '--dirty', '--abbrev=12'],
+                     input : 'src/cli/revision.h.in', output : 'revision.h',
+                     fallback : 'unknown: not built from git')
+hotspot_exe = executable('hotspot', cli_src + [revision_h],
+  c_args : ['-DHOTSPOT_INIH_VERSION="' + inih_dep.version() + '"'],
   dependencies : [hotspot_dep, mpi_dep],
   link_language : 'cpp',
   install : true)

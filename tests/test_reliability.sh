@@ -208,4 +208,17 @@ expect 2 "would replace X.config.ini" -- "$exe" pack X.config.ini -o X.h5
 cmp -s X.config.ini m.config.ini && ok || bad "the input was overwritten"
 [ ! -e X.h5 ] && ok || bad "X.h5 written"
 
+# --version: the version, the revision and each library, the ones with a
+# pkg-config file at the version pkg-config reports
+"$exe" --version > version.out 2>&1 && head -1 version.out | grep -Eq '^hotspot [0-9]+\.[0-9]+\.[0-9]+ \(revision [^)]+\), built for ' &&
+  ok || bad "--version: $(cat version.out)"
+for lib in GSL HDF5 CGAL OpenVDB inih PLplot cJSON OpenMP "Open MPI"; do
+  grep -q "$lib [r0-9v]" version.out && ok || bad "--version lacks $lib: $(cat version.out)"
+done
+for pair in "GSL gsl" "PLplot plplot" "cJSON libcjson" "inih inih"; do
+  set -- $pair
+  v=$(pkg-config --modversion "$2" 2> /dev/null) || continue
+  grep -Eq "$1 r?$v[,) ]" version.out && ok || bad "--version: $1 is not pkg-config's $v: $(cat version.out)"
+done
+
 check_report reliability

@@ -30,6 +30,7 @@
 #include <CGAL/Triangulation_data_structure_2.h>
 #include <CGAL/Triangulation_face_base_2.h>
 #include <CGAL/hilbert_sort.h>
+#include <CGAL/version_macros.h>
 
 #include <algorithm>
 #include <cmath>
@@ -396,4 +397,9 @@ extern "C" hs_status hs_apollonius_gaps(const double *xyr, size_t n, double widt
     } catch (...) {
         return hs_fail(err, HS_ERUN, "apollonius: CGAL failed: %s", "unknown exception");
     }
+}
+
+extern "C" const char *hs_cgal_version(void)
+{
+    return CGAL_VERSION_STR;
 }

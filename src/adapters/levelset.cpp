@@ -133,3 +133,8 @@ extern "C" void hs_levelset_free(hs_levelset *ls)
 {
     delete ls;
 }
+
+extern "C" const char *hs_openvdb_version(void)
+{
+    return openvdb::getLibraryVersionString();
+}

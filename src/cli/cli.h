@@ -12,6 +12,9 @@
 #include "hotspot/microstructure.h"
 
 int hs_cmd_sample(int argc, char **argv);
+/* The MPI library's version line (cmd_ensemble.c, the one file that uses
+ * MPI), for hotspot --version. */
+void hs_cli_mpi_version(char *out, size_t size);
 int hs_cmd_pack(int argc, char **argv);
 int hs_cmd_slab(int argc, char **argv);
 int hs_cmd_bench(int argc, char **argv);

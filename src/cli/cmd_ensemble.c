@@ -242,6 +242,17 @@ static int gather(const char *dir)
     return 0;
 }
 
+void hs_cli_mpi_version(char *out, size_t size)
+{
+    char v[MPI_MAX_LIBRARY_VERSION_STRING];
+    int n = 0;
+    /* callable before MPI_Init; the first line is the library's name and version */
+    if (MPI_Get_library_version(v, &n) != MPI_SUCCESS)
+        snprintf(v, sizeof v, "unknown");
+    v[strcspn(v, ",\n")] = '\0';
+    snprintf(out, size, "%s (MPI %d.%d)", v, MPI_VERSION, MPI_SUBVERSION);
+}
+
 static void finish_mpi(bool mpi)
 {
     if (mpi) {

@@ -4,10 +4,18 @@
 #include <string.h>
 #include <unistd.h>
 
+#include <cjson/cJSON.h>
+#include <gsl/gsl_version.h>
+#include <hdf5.h>
+#include <plplot.h>
+
 #include "cli.h"
+#include "hotspot/adapters/apollonius.h"
+#include "hotspot/adapters/levelset.h"
 #include "hotspot/gsl_errors.h"
 #include "hotspot/io/h5.h"
 #include "hotspot/io/outputs.h"
+#include "revision.h"
 
 typedef struct {
     const char *name;
@@ -35,6 +43,23 @@ static void usage(FILE *out)
             HOTSPOT_VERSION);
     for (size_t k = 0; k < sizeof commands / sizeof commands[0]; ++k)
         fprintf(out, "  %-8s %s\n", commands[k].name, commands[k].summary);
+}
+
+/* The version, the source revision and the libraries: those with a
+ * run-time query as linked, the others as built against. */
+static void print_version(void)
+{
+    unsigned h5[3] = {0, 0, 0};
+    H5get_libversion(&h5[0], &h5[1], &h5[2]);
+    char pl[80] = "", mpi[256];
+    plgver(pl);
+    hs_cli_mpi_version(mpi, sizeof mpi);
+    printf("hotspot %s (revision %s), built for %s\n", HOTSPOT_VERSION, HOTSPOT_REVISION,
+           HOTSPOT_ISA);
+    printf("  GSL %s, HDF5 %u.%u.%u, CGAL %s, OpenVDB %s, inih r%s, PLplot %s, cJSON %s,\n"
+           "  OpenMP %d, %s\n",
+           gsl_version, h5[0], h5[1], h5[2], hs_cgal_version(), hs_openvdb_version(),
+           HOTSPOT_INIH_VERSION, pl, cJSON_Version(), _OPENMP, mpi);
 }
 
 /* A build for x86-64-v3 (meson option isa) on a CPU without AVX2 would
@@ -69,7 +94,7 @@ int main(int argc, char **argv)
         return 0;
     }
     if (strcmp(argv[1], "--version") == 0) {
-        printf("hotspot %s (%s)\n", HOTSPOT_VERSION, HOTSPOT_ISA);
+        print_version();
         return 0;
     }
     for (size_t k = 0; k < sizeof commands / sizeof commands[0]; ++k)

@@ -15,6 +15,9 @@
 extern "C" {
 #endif
 
+/* The CGAL version built against (for hotspot --version). */
+const char *hs_cgal_version(void);
+
 typedef struct {
     size_t n_pores;     /* disks analysed */
     size_t n_images;    /* periodic image disks added */

@@ -14,6 +14,9 @@
 extern "C" {
 #endif
 
+/* The OpenVDB library's version (for hotspot --version). */
+const char *hs_openvdb_version(void);
+
 typedef struct hs_levelset hs_levelset;
 
 /* xyr: n rows (x, y, r) in metres, every r >= 1.5 voxel. Voxel (i, j, 0) sits
