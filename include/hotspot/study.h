@@ -114,11 +114,12 @@ typedef struct {
 
 /* What the map says: per velocity the transition diameter (the rate
  * halfway between its extremes over the diameters, log-interpolated; NaN
- * when the rise is under 5 times the convergence pairs' largest rate
- * change) and the viscosity mu = a0 sqrt(rho P) (a0 = D / 2) whose Re = 1
- * line passes through it; their geometric mean. */
+ * when the rise is under 5 times the noise: the largest rate change of
+ * the velocity's own convergence pairs, or of all pairs where it has none)
+ * and the viscosity mu = a0 sqrt(rho P) (a0 = D / 2) whose Re = 1 line
+ * passes through it; their geometric mean; worst: the largest change. */
 typedef struct {
-    double d_t[HS_MAP_MAX_UP], mu[HS_MAP_MAX_UP];
+    double d_t[HS_MAP_MAX_UP], mu[HS_MAP_MAX_UP], noise[HS_MAP_MAX_UP];
     double mu_fit, worst;
 } hs_map_result;
 

@@ -45,7 +45,9 @@ static void usage(FILE *out)
             "  to each pore, N cells across it (default 20); --fine: 25 diameters, 16\n"
             "  velocities, 40 cells (about half an hour on 2 cores). Default scene\n"
             "  examples/single-pore.ini. Writes DIR/map.csv, map.png, convergence.csv and\n"
-            "  map.json (the transition diameters and the shock viscosity; DIR: map).\n");
+            "  map.json (the transition diameters and the shock viscosity; DIR: map).\n"
+            "  The same map spread over MPI ranks or a Slurm array: an ensemble plan,\n"
+            "  examples/map-fine.ini (hotspot ensemble --help).\n");
 }
 
 static hs_status parse_list(const char *opt, const char *text, double *v, size_t max, size_t *n,

@@ -372,12 +372,14 @@ hs_status hs_plot_rate_map(const char *path, const hs_plot_rate_map_data *m, hs_
         pllsty((PLINT)(1 + l));
         plline((PLINT)ny, lx, yg);
         /* its label beside its lowest point inside the frame, where the
-         * lines lie furthest apart */
+         * lines lie furthest apart: left of the line (right-justified)
+         * where the frame has room for it there, else right of it */
         for (size_t j = 0; j < ny; ++j)
             if (lx[j] > x0 && lx[j] < x1) {
+                const bool left = lx[j] > x0 + 0.35 * (x1 - x0);
                 plschr(0.0, 0.7);
-                plptex(lx[j] + 0.02 * (x1 - x0), yg[j] + 0.03 * (y1 - y0), 1.0, 0.0, 0.0,
-                       m->line_label[l]);
+                plptex(lx[j] + (left ? -0.02 : 0.02) * (x1 - x0), yg[j] + 0.03 * (y1 - y0), 1.0,
+                       0.0, left ? 1.0 : 0.0, m->line_label[l]);
                 plschr(0.0, 1.0);
                 break;
             }
@@ -385,6 +387,16 @@ hs_status hs_plot_rate_map(const char *path, const hs_plot_rate_map_data *m, hs_
         plwidth(1.0);
         free(lx);
     }
+    /* the marked diameters (the transition), circles */
+    if (m->mark_d)
+        for (size_t j = 0; j < ny; ++j)
+            if (isfinite(m->mark_d[j]) && m->mark_d[j] > 0.0) {
+                PLFLT mx = log10(m->mark_d[j] * 1e6), my = yg[j];
+                plcol0(15);
+                plssym(0.0, 0.8);
+                plpoin(1, &mx, &my, 4);
+                plssym(0.0, 1.0);
+            }
     plcol0(15);
     plbox("bclst", 0.0, 0, "bcnstvl", 0.0, 0);
     pllab("", "shock pressure (GPa)", m->title);

@@ -38,7 +38,7 @@ hs_map_point hs_map_point_of(double rho0, double d, double up, double us, double
 /* Where the rate along one velocity crosses halfway between its extremes
  * (log-interpolated in diameter); NaN when the rise is not above noise:
  * under 5 times the largest change the convergence pairs measured (the
- * discretisation's own uncertainty in a rate). A rate that is not finite
+ * discretisation's own uncertainty in a rate; hs_map_analyse picks it). A rate that is not finite
  * (the pore did not collapse within the run) counts as 0. */
 static double transition(const hs_map_point *row, size_t n, double noise)
 {
@@ -71,7 +71,14 @@ void hs_map_analyse(const hs_map *m, hs_map_result *r)
     size_t n_mu = 0;
     for (size_t j = 0; j < m->n_up; ++j) {
         const hs_map_point *row = &m->points[j * m->n_d];
-        r->d_t[j] = transition(row, m->n_d, r->worst);
+        /* the noise a row's rise is held against: its own pairs' largest
+         * change where it has pairs, else the largest of all */
+        double own = -1.0;
+        for (size_t q = 0; q < m->n_conv; ++q)
+            if (m->coarse[q].up == m->up[j])
+                own = fmax(own, fabs(m->fine[q].rate - m->coarse[q].rate));
+        r->noise[j] = own >= 0.0 ? own : r->worst;
+        r->d_t[j] = transition(row, m->n_d, r->noise[j]);
         r->mu[j] = isfinite(r->d_t[j]) ? 0.5 * r->d_t[j] * sqrt(row->rho * row->p) : NAN;
         if (isfinite(r->mu[j])) {
             log_mu += log(r->mu[j]);
@@ -121,6 +128,7 @@ static hs_status write_summary(const char *path, const hs_map *m, const hs_map_r
         cJSON *e = cJSON_CreateObject();
         cJSON_AddNumberToObject(e, "up_m_s", m->up[q]);
         cJSON_AddNumberToObject(e, "pressure_Pa", m->points[q * m->n_d].p);
+        cJSON_AddNumberToObject(e, "convergence_rate_change", r->noise[q]);
         if (isfinite(r->d_t[q])) {
             cJSON_AddNumberToObject(e, "diameter_m", r->d_t[q]);
             cJSON_AddNumberToObject(e, "viscosity_Pa_s", r->mu[q]);
@@ -181,13 +189,14 @@ static hs_status write_figure(const char *path, const hs_map *m, const hs_map_re
     for (size_t q = 0; q < m->n_d * m->n_up; ++q)
         rate[q] = m->points[q].rate;
     char title[200], dist_label[200];
-    snprintf(title, sizeof title, "SGL collapse rate, %.0f cells across (transition #gm %.2g Pa s)",
-             m->cells, r->mu_fit);
+    snprintf(title, sizeof title,
+             "SGL collapse rate, %.0f cells across (o: transition, #gm %.2g Pa s)", m->cells,
+             r->mu_fit);
     snprintf(dist_label, sizeof dist_label, "HNS pore sizes (%s)",
              dist_ok ? "distributions/hns-damm.ini" : "not found");
     const hs_plot_rate_map_data md = {m->n_d,  m->n_up,    m->d,   pres,   rate,
                                       "-dA/d(t/#gt)", title, dist_label, 3, line_d,
-                                      mu_labels, BINS, bin_lo, bin_hi, share};
+                                      mu_labels, BINS, bin_lo, bin_hi, share,  r->d_t};
     const hs_status st = hs_plot_rate_map(path, &md, err);
     free(rate);
     return st;

@@ -56,6 +56,8 @@ typedef struct {
     const char *const *line_label;
     size_t n_bins;
     const double *bin_lo, *bin_hi, *share; /* m, m, fraction of pores */
+    const double *mark_d; /* [n_p], m: a marked diameter per pressure (the
+                             transition; NaN: none), NULL for none */
 } hs_plot_rate_map_data;
 hs_status hs_plot_rate_map(const char *path, const hs_plot_rate_map_data *m, hs_error *err);
 
