@@ -277,6 +277,10 @@ for r in em:
     assert next(c for c in conv if (c["diameter_m"], c["up_m_s"]) == (r["diameter_m"], r["up_m_s"]))["rate_16_cells"] == r["rate"]
 worst = max(abs(float(c["difference"])) for c in conv)
 assert abs(j["convergence_max_rate_difference"] - worst) <= 1e-7 and j["convergence_points"] == 6, j
+# each velocity's rise is held against its own pairs' largest change
+for t in j["transition"]:
+    own = max(abs(float(c["difference"])) for c in conv if float(c["up_m_s"]) == t["up_m_s"])
+    assert abs(t["convergence_rate_change"] - own) <= 1e-7, (t, own)
 PY
 "$exe" ensemble mapplan.ini -o pmap --slurm > /dev/null 2>&1 && "$exe" ensemble mapplan.ini -o pmap --member 0 > pmap.out 2>&1 &&
   "$exe" ensemble pmap --gather > pgather.out 2>&1 &&
