@@ -201,6 +201,9 @@ int main(void)
                  "cx = 0.2 um\ncy = 0.3 um\nr = 0.05 um\nmaterial = void\n",
                  "[scale] cells_across", "not a whole number of cells");
     expect_error("[scale]\ncells_across = 2\n", "[scale] cells_across", "out of range");
+    expect_error("[pores]\ndistribution = none\n[scale]\ndiameter = 1e300 m\n[region.p]\n"
+                 "shape = circle\ncx = 7 um\ncy = 9 um\nr = 1e-300 m\nmaterial = void\n",
+                 "[scale] diameter", "gives a inf x inf m slab");
 
     hs_config missing;
     CHECK_OK(hs_config_init(&missing, &err), err);

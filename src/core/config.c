@@ -491,6 +491,11 @@ static hs_status apply_scale(hs_config *cfg, hs_error *err)
         g->r = (long)r == k ? 0.5 * d : g->r * f;
     }
     cfg->mesh.cell = d / cfg->scale.cells_across;
+    if (!(isfinite(cfg->slab.width) && isfinite(cfg->slab.height) && cfg->slab.width > 0.0 &&
+          cfg->slab.height > 0.0 && cfg->mesh.cell > 0.0))
+        return hs_keyset_fail(ks, hs_config_key(cfg, "scale", "diameter"), err,
+                              "%g m: scaling the scene by %g gives a %g x %g m slab", d, f,
+                              cfg->slab.width, cfg->slab.height);
     const double nx = cfg->slab.width / cfg->mesh.cell, ny = cfg->slab.height / cfg->mesh.cell;
     if (fabs(nx - round(nx)) > 1e-6 * nx || fabs(ny - round(ny)) > 1e-6 * ny)
         return hs_keyset_fail(ks, hs_config_key(cfg, "scale", "cells_across"), err,
