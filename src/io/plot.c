@@ -302,10 +302,13 @@ hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const 
         plcont(vcols, (PLINT)nx, (PLINT)ny, 1, (PLINT)nx, 1, (PLINT)ny, &level, 1, cell_centre, &gm);
         plwidth(1.0);
         plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
-        char title[160];
-        snprintf(title, sizeof title, "%s: T %.0f-%.0f K", maps[m].label ? maps[m].label : "",
+        char title[200];
+        snprintf(title, sizeof title, "%s; T %.0f-%.0f K", maps[m].label ? maps[m].label : "",
                  T_lo, T_hi);
-        pllab("x (#gmm)", "y (#gmm)", title);
+        pllab("x (#gmm)", "y (#gmm)", "");
+        plschr(0.0, 0.8);
+        plmtex("t", 2.0, 0.5, 0.5, title);
+        plschr(0.0, 1.0);
     }
     const hs_status done = finish(path, err);
     free(store), free(vstore), free(cols), free(vcols);

@@ -135,8 +135,19 @@ hs_status hs_compare_write(const hs_reduced_run *a, const char *la, const hs_red
     if (st == HS_OK)
         st = histograms(tmp[2], a, la, b, lb, 1, err);
     if (st == HS_OK) {
-        const hs_plot_map maps[2] = {{a->view.temperature, a->view.void_fraction, la},
-                                     {b->view.temperature, b->view.void_fraction, lb}};
+        /* each map's title: its model, cell, time and packing */
+        char title[2][160];
+        const hs_reduced_run *r[2] = {a, b};
+        const char *lab[2] = {la, lb};
+        for (int q = 0; q < 2; ++q) {
+            char seed[32] = "";
+            if (r[q]->snap.config)
+                hs_config_text_value(r[q]->snap.config, "pores", "seed", seed, sizeof seed);
+            snprintf(title[q], sizeof title[q], "%s, %.3g nm, %.3g ns%s%s", lab[q],
+                     1e9 * r[q]->view.dx, 1e9 * r[q]->snap.time, seed[0] ? ", seed " : "", seed);
+        }
+        const hs_plot_map maps[2] = {{a->view.temperature, a->view.void_fraction, title[0]},
+                                     {b->view.temperature, b->view.void_fraction, title[1]}};
         const double t_lo = fmin(a->metrics.bulk_T, b->metrics.bulk_T) - 150.0;
         st = hs_plot_maps(tmp[3], a->view.nx, a->view.ny, a->view.dx, maps, 2,
                           isfinite(t_lo) ? fmax(t_lo, 0.0) : 250.0,
