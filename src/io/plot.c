@@ -259,7 +259,9 @@ hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const 
 {
     const double w_um = (double)nx * dx * 1e6, h_um = (double)ny * dx * 1e6;
     const int height_px = 1000;
-    const int width_px = (int)fmax(600.0, round((double)n_maps * height_px * w_um / h_um * 1.15));
+    /* the maps share 86% of the width, the colour bar takes the rest */
+    const int width_px =
+        (int)fmax(700.0, round((double)n_maps * height_px * w_um / h_um * 1.15 / 0.86));
     double *store = malloc(nx * ny * sizeof *store), *vstore = malloc(nx * ny * sizeof *vstore);
     const double **cols = malloc(nx * sizeof *cols), **vcols = malloc(nx * sizeof *vcols);
     if (!store || !vstore || !cols || !vcols) {
@@ -276,8 +278,9 @@ hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const 
     const double r[5] = {0.05, 0.15, 0.95, 0.85, 1.0}, g[5] = {0.05, 0.25, 0.85, 0.15, 1.0},
                  b[5] = {0.05, 0.65, 0.20, 0.05, 1.0};
     plscmap1l(1, 5, pos, r, g, b, NULL);
-    plssub((PLINT)n_maps, 1);
     grid_map gm = {dx * 1e6};
+    const double pw = 0.86 / (double)n_maps; /* each map's share of the page */
+    pladv(0);
     for (size_t m = 0; m < n_maps; ++m) {
         for (size_t i = 0; i < nx; ++i) {
             for (size_t j = 0; j < ny; ++j) {
@@ -291,8 +294,9 @@ hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const 
             cols[i] = &store[i * ny];
             vcols[i] = &vstore[i * ny];
         }
-        pladv(0);
-        plvpas(0.2, 0.95, 0.12, 0.9, h_um / w_um); /* y length over x length */
+        /* y length over x length */
+        plvpas((double)m * pw + 0.2 * pw, (double)(m + 1) * pw - 0.03 * pw, 0.14, 0.9,
+               h_um / w_um);
         plwind(0.0, w_um, 0.0, h_um);
         plimage(cols, (PLINT)nx, (PLINT)ny, 0.0, w_um, 0.0, h_um, T_lo - 1e-3 * (T_hi - T_lo),
                 T_hi, 0.0, w_um, 0.0, h_um);
@@ -310,6 +314,19 @@ hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const 
         plmtex("t", 2.0, 0.5, 0.5, title);
         plschr(0.0, 1.0);
     }
+    /* one colour bar for all: the maps share their scale */
+    enum { BAR = 256 };
+    PLFLT bar[2][BAR];
+    const PLFLT *bar_cols[2] = {bar[0], bar[1]};
+    for (int k = 0; k < BAR; ++k)
+        bar[0][k] = bar[1][k] = T_lo + (T_hi - T_lo) * (k + 0.5) / BAR;
+    plvpor(0.885, 0.905, 0.14, 0.9);
+    plwind(0.0, 1.0, T_lo, T_hi);
+    plimage(bar_cols, 2, BAR, 0.0, 1.0, T_lo, T_hi, T_lo - 1e-3 * (T_hi - T_lo), T_hi, 0.0, 1.0,
+            T_lo, T_hi);
+    plcol0(15);
+    plbox("bc", 0.0, 0, "bcmstv", 0.0, 0);
+    plmtex("r", 4.2, 0.5, 0.5, "T (K)");
     const hs_status done = finish(path, err);
     free(store), free(vstore), free(cols), free(vcols);
     return done;
