@@ -123,7 +123,7 @@ static hs_status write_outputs(const char *dir, hs_collapse_run *runs, size_t n_
                                          colours[runs[r].model], 1 + 2 * (int)u, labels[r], 0};
         }
         const hs_plot_axes axes = {"t / #gt (#gt = D / U#ds#u)", "A / A#d0#u",
-                                   "single-pore collapse (black none, red hydro, blue sgl)", 0, 0};
+                                   "single-pore collapse (black none, red hydro, blue sgl)", 0, 0, 0};
         st = hs_plot_lines(tmp[2], &axes, series, n_runs, err);
     }
     if (st == HS_OK)

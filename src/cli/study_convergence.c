@@ -246,7 +246,7 @@ int hs_study_convergence_cmd(int argc, char **argv)
             const hs_plot_axes axes = {"wall time (s)",
                                        fig == 0 ? "potency error (relative to the finest)"
                                                 : "1-Wasserstein distance to the finest (K)",
-                                       "error against cost, one curve per method", 1, 1};
+                                       "error against cost, one curve per method", 1, 1, 0};
             st = hs_plot_lines(tmp[2 + fig], &axes, s, n_variants, &err);
         }
         if (st == HS_OK)

@@ -134,14 +134,15 @@ int hs_study_stability_cmd(int argc, char **argv)
             if (fclose(csv) != 0)
                 st = hs_fail(&err, HS_ERUN, "%s: write failed", p[0]);
         }
-        /* the map: CFL against Up (km/s), each model nudged in Up, marker by class */
+        /* the map: CFL against Up (km/s, log axis), each model nudged in Up
+         * (5% apart), marker by class, the legend beside it */
         double x[3][3][35], y[3][3][35];
         size_t cnt[3][3] = {{0}};
         for (size_t k = 0; k < 105; ++k) {
             const job *jb = &jobs[k];
             size_t *c = &cnt[jb->model][jb->cls];
             x[jb->model][jb->cls][*c] = jb->cfl;
-            y[jb->model][jb->cls][*c] = 1e-3 * jb->up + 0.08 * (jb->model - 1);
+            y[jb->model][jb->cls][*c] = 1e-3 * jb->up * (1.0 + 0.05 * (jb->model - 1));
             ++*c;
         }
         hs_plot_series s[9];
@@ -159,7 +160,7 @@ int hs_study_stability_cmd(int argc, char **argv)
                 }
         const hs_plot_axes axes = {"CFL number", "piston velocity (km/s; models side by side)",
                                    "stability map (o stable, x guard, square silently wrong)", 0,
-                                   0};
+                                   1, 1};
         if (st == HS_OK)
             st = hs_plot_lines(tmp1, &axes, s, ns, &err);
         if (st == HS_OK)

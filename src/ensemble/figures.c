@@ -132,7 +132,7 @@ static hs_status plot_point(const char *dir, const char *job, const size_t *m, s
     }
     char title[256];
     snprintf(title, sizeof title, "shocked HNS at the shock's arrival, %s", what);
-    const hs_plot_axes axes = {"temperature (K)", "area per kelvin (um^2/K)", title, 0, 1};
+    const hs_plot_axes axes = {"temperature (K)", "area per kelvin (um^2/K)", title, 0, 1, 0};
     const hs_status st = hs_plot_lines(path, &axes, s, n_s, err);
     free(e);
     return st;
@@ -258,7 +258,7 @@ hs_status hs_ensemble_figures(const char *dir, size_t *written, hs_error *err)
             }
             snprintf(x_label, sizeof x_label, "%s%s%s%s", key->valuestring, unit[0] ? " (" : "",
                      unit, unit[0] ? ")" : "");
-            const hs_plot_axes axes = {x_label, headline[h], title, 0, 0};
+            const hs_plot_axes axes = {x_label, headline[h], title, 0, 0, 0};
             const hs_plot_series s = {k, x, y, HS_PLOT_BLACK, 1, "one member", 4};
             if ((st = hs_plot_lines(path, &axes, &s, 1, err)) == HS_OK)
                 ++*written;

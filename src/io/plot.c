@@ -180,8 +180,17 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
     hs_status st = begin(path, 1000, 700, err);
     if (st != HS_OK)
         return st;
-    plenv(x0, x1, axes->log_y ? y0 - pad : fmin(0.0, y0), y1 + 3.0 * pad, 0,
-          (axes->log_x ? 10 : 0) + (axes->log_y ? 20 : 0));
+    const double wy0 = axes->log_y ? y0 - pad : fmin(0.0, y0), wy1 = y1 + 3.0 * pad;
+    if (axes->legend_right) { /* the frame on the left, the legend in the margin */
+        pladv(0);
+        plvpor(0.1, 0.74, 0.12, 0.9);
+        plwind(x0, x1, wy0, wy1);
+        plcol0(15);
+        plbox(axes->log_x ? "bcnstl" : "bcnst", 0.0, 0, axes->log_y ? "bcnstvl" : "bcnstv", 0.0,
+              0);
+    }
+    else
+        plenv(x0, x1, wy0, wy1, 0, (axes->log_x ? 10 : 0) + (axes->log_y ? 20 : 0));
     double *xs = NULL, *ys = NULL;
     size_t cap = 0;
     size_t row = 0; /* of the legend */
@@ -217,7 +226,7 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
         }
         /* legend entry: a short line and the label, top right, one per row
          * (none for a series without a label: a second line of the same kind) */
-        if (!series[s].label) {
+        if (!series[s].label || axes->legend_right) {
             pllsty(1);
             plwidth(1.0);
             continue;
@@ -240,6 +249,30 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
     free(ys);
     plcol0(15);
     pllab(axes->x_label, axes->y_label, axes->title);
+    if (axes->legend_right) { /* one entry per labelled series, top down */
+        plvpor(0.76, 0.99, 0.12, 0.9);
+        plwind(0.0, 1.0, 0.0, 1.0);
+        row = 0;
+        for (size_t s = 0; s < n_series; ++s) {
+            if (!series[s].label)
+                continue;
+            const double ly = 0.97 - (double)row++ * 0.06;
+            const double lx[2] = {0.02, 0.12}, lyy[2] = {ly, ly};
+            plcol0(series[s].colour);
+            pllsty(series[s].style >= 1 && series[s].style <= 8 ? series[s].style : 1);
+            plwidth(2.0);
+            if (series[s].marker > 0)
+                plpoin(1, &lx[1], &lyy[1], series[s].marker);
+            else
+                plline(2, lx, lyy);
+            pllsty(1);
+            plwidth(1.0);
+            plcol0(15);
+            plschr(0.0, 0.8);
+            plptex(0.17, ly, 1.0, 0.0, 0.0, series[s].label);
+            plschr(0.0, 1.0);
+        }
+    }
     return finish(path, err);
 }
 

@@ -87,7 +87,7 @@ static hs_status histograms(const char *path, const hs_reduced_run *a, const cha
         char title[160];
         snprintf(title, sizeof title, "shocked HNS, %.1f K bins (%s axis)", a->hist.bin_width,
                  log_y ? "log" : "linear");
-        const hs_plot_axes axes = {"temperature (K)", "area per bin (#gmm#u2#d)", title, 0, log_y};
+        const hs_plot_axes axes = {"temperature (K)", "area per bin (#gmm#u2#d)", title, 0, log_y, 0};
         st = hs_plot_lines(path, &axes, s, 2, err);
     }
     free(xa), free(ya), free(xb), free(yb);
@@ -107,7 +107,7 @@ static hs_status sizes(const char *path, const hs_reduced_run *a, const char *la
     const hs_plot_series s[2] = {{HS_HOTSPOT_SIZE_BINS, xa, ya, HS_PLOT_RED, 1, la, 0},
                                  {HS_HOTSPOT_SIZE_BINS, xb, yb, HS_PLOT_BLUE, 1, lb, 0}};
     const hs_plot_axes axes = {"hot-spot equivalent diameter (nm)", "hot spots per bin",
-                               "hot-spot sizes (10 bins per decade)", 1, 0};
+                               "hot-spot sizes (10 bins per decade)", 1, 0, 0};
     return hs_plot_lines(path, &axes, s, 2, err);
 }
 

@@ -29,6 +29,7 @@ typedef struct {
 typedef struct {
     const char *x_label, *y_label, *title;
     int log_x, log_y; /* logarithmic axes: values <= 0 are left out */
+    int legend_right; /* the legend beside the frame, never over the data */
 } hs_plot_axes;
 hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plot_series *series,
                         size_t n_series, hs_error *err);
