@@ -149,6 +149,26 @@ static double axis_value(double v, int log_axis)
     return log_axis ? (v > 0.0 ? log10(v) : NAN) : v;
 }
 
+/* One legend entry at height ly: the series' line from lx0 to lx1 (or its
+ * marker at lx1), its label from text_x, in world coordinates. */
+static void legend_entry(const hs_plot_series *s, double lx0, double lx1, double ly, double text_x)
+{
+    const double lx[2] = {lx0, lx1}, lyy[2] = {ly, ly};
+    plcol0(s->colour);
+    pllsty(s->style >= 1 && s->style <= 8 ? s->style : 1);
+    plwidth(2.0);
+    if (s->marker > 0)
+        plpoin(1, &lx[1], &lyy[1], s->marker);
+    else
+        plline(2, lx, lyy);
+    pllsty(1);
+    plwidth(1.0);
+    plcol0(15);
+    plschr(0.0, 0.8);
+    plptex(text_x, ly, 1.0, 0.0, 0.0, s->label);
+    plschr(0.0, 1.0);
+}
+
 hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plot_series *series,
                         size_t n_series, hs_error *err)
 {
@@ -231,19 +251,9 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
             plwidth(1.0);
             continue;
         }
-        const double lx0 = x0 + 0.62 * (x1 - x0), lx1 = x0 + 0.68 * (x1 - x0);
-        const double ly = y1 + 2.5 * pad - (double)row++ * 0.045 * (y1 - y0 + 3.0 * pad);
-        const double lx[2] = {lx0, lx1}, lyy[2] = {ly, ly};
-        if (series[s].marker > 0)
-            plpoin(1, &lx[1], &lyy[1], series[s].marker);
-        else
-            plline(2, lx, lyy);
-        pllsty(1);
-        plwidth(1.0);
-        plcol0(15);
-        plschr(0.0, 0.8);
-        plptex(lx1 + 0.01 * (x1 - x0), ly, 1.0, 0.0, 0.0, series[s].label);
-        plschr(0.0, 1.0);
+        legend_entry(&series[s], x0 + 0.62 * (x1 - x0), x0 + 0.68 * (x1 - x0),
+                     y1 + 2.5 * pad - (double)row++ * 0.045 * (y1 - y0 + 3.0 * pad),
+                     x0 + 0.69 * (x1 - x0));
     }
     free(xs);
     free(ys);
@@ -256,21 +266,7 @@ hs_status hs_plot_lines(const char *path, const hs_plot_axes *axes, const hs_plo
         for (size_t s = 0; s < n_series; ++s) {
             if (!series[s].label)
                 continue;
-            const double ly = 0.97 - (double)row++ * 0.06;
-            const double lx[2] = {0.02, 0.12}, lyy[2] = {ly, ly};
-            plcol0(series[s].colour);
-            pllsty(series[s].style >= 1 && series[s].style <= 8 ? series[s].style : 1);
-            plwidth(2.0);
-            if (series[s].marker > 0)
-                plpoin(1, &lx[1], &lyy[1], series[s].marker);
-            else
-                plline(2, lx, lyy);
-            pllsty(1);
-            plwidth(1.0);
-            plcol0(15);
-            plschr(0.0, 0.8);
-            plptex(0.17, ly, 1.0, 0.0, 0.0, series[s].label);
-            plschr(0.0, 1.0);
+            legend_entry(&series[s], 0.02, 0.12, 0.97 - (double)row++ * 0.06, 0.17);
         }
     }
     return finish(path, err);
