@@ -24,8 +24,9 @@ typedef struct {
 static bool varies(const cJSON *plan, const char *key)
 {
     const cJSON *v;
-    cJSON_ArrayForEach(v, cJSON_GetObjectItem(plan, "varied")) if (
-        cJSON_IsString(v) && strcmp(v->valuestring, key) == 0) return true;
+    cJSON_ArrayForEach(v, cJSON_GetObjectItem(plan, "varied")) if (cJSON_IsString(v) &&
+                                                                   strcmp(v->valuestring, key) ==
+                                                                       0) return true;
     return false;
 }
 
@@ -37,8 +38,8 @@ static int read_member(const char *dir, size_t m, const cJSON *want_hash, map_me
     snprintf(path, sizeof path, "%s/members/%05zu/member.json", dir, m);
     cJSON *r = hs_read_json(path);
     const cJSON *st = cJSON_GetObjectItem(r, "status"), *h = cJSON_GetObjectItem(r, "hash");
-    const bool ok = cJSON_IsString(st) && strcmp(st->valuestring, "ok") == 0 &&
-                    cJSON_IsString(h) && cJSON_IsString(want_hash) &&
+    const bool ok = cJSON_IsString(st) && strcmp(st->valuestring, "ok") == 0 && cJSON_IsString(h) &&
+                    cJSON_IsString(want_hash) &&
                     strcmp(h->valuestring, want_hash->valuestring) == 0;
     cJSON_Delete(r);
     if (!ok)
@@ -58,12 +59,11 @@ static int read_member(const char *dir, size_t m, const cJSON *want_hash, map_me
             double us, slope, half;
             int closed;
             long steps;
-            if (strncmp(line, "sgl,", 4) == 0 &&
-                sscanf(line + 4, "%*f,%lf,%*f,%*f,%lf,%lf,%d,%ld", &us, &slope, &half, &closed,
-                       &steps) == 5) {
+            if (strncmp(line, "sgl,", 4) == 0 && sscanf(line + 4, "%*f,%lf,%*f,%*f,%lf,%lf,%d,%ld",
+                                                        &us, &slope, &half, &closed, &steps) == 5) {
                 out->cells = c.scale.cells_across;
-                out->pt = hs_map_point_of(c.material.rho0, c.scale.diameter, c.impact.up, us,
-                                          slope, half, closed != 0, steps, NAN);
+                out->pt = hs_map_point_of(c.material.rho0, c.scale.diameter, c.impact.up, us, slope,
+                                          half, closed != 0, steps, NAN);
                 found = 1;
             }
         }
@@ -115,8 +115,7 @@ hs_status hs_ensemble_map(const char *dir, bool *drawn, char *why, size_t why_si
     const cJSON *job = cJSON_GetObjectItem(plan, "job"),
                 *members = cJSON_GetObjectItem(plan, "members");
     if (!cJSON_IsString(job) || strcmp(job->valuestring, "collapse") != 0 ||
-        !varies(plan, "scale.diameter") || !varies(plan, "impact.up") ||
-        !cJSON_IsArray(members)) {
+        !varies(plan, "scale.diameter") || !varies(plan, "impact.up") || !cJSON_IsArray(members)) {
         cJSON_Delete(plan); /* not a map */
         return HS_OK;
     }
@@ -126,9 +125,8 @@ hs_status hs_ensemble_map(const char *dir, bool *drawn, char *why, size_t why_si
     hs_status st = mm && x ? HS_OK : hs_fail(err, HS_ERUN, "out of memory");
     size_t got = 0, no_sgl = 0;
     for (size_t m = 0; st == HS_OK && m < n; ++m) {
-        const int r = read_member(dir, m, cJSON_GetObjectItem(cJSON_GetArrayItem(members, (int)m),
-                                                             "hash"),
-                                  &mm[got]);
+        const int r = read_member(
+            dir, m, cJSON_GetObjectItem(cJSON_GetArrayItem(members, (int)m), "hash"), &mm[got]);
         got += r > 0;
         no_sgl += r < 0;
     }
@@ -146,8 +144,7 @@ hs_status hs_ensemble_map(const char *dir, bool *drawn, char *why, size_t why_si
     if (st == HS_OK && no_sgl)
         snprintf(why, why_size, "its members run no SGL (set [ensemble] models = sgl)");
     if (st == HS_OK && !why[0] && got < n)
-        snprintf(why, why_size, "%zu of its %zu members have not finished, or failed", n - got,
-                 n);
+        snprintf(why, why_size, "%zu of its %zu members have not finished, or failed", n - got, n);
     if (st == HS_OK && !why[0] && n_cells > 8)
         snprintf(why, why_size, "more than 8 values of [scale] cells_across");
     if (st == HS_OK && !why[0]) {
@@ -169,8 +166,8 @@ hs_status hs_ensemble_map(const char *dir, bool *drawn, char *why, size_t why_si
             st = hs_fail(err, HS_ERUN, "out of memory");
         size_t n_fine = 0;
         for (size_t i = 0; st == HS_OK && i < got && !why[0]; ++i) {
-            const size_t q = index_of(sum->up, n_up, mm[i].pt.up) * n_d +
-                             index_of(sum->d, n_d, mm[i].pt.d);
+            const size_t q =
+                index_of(sum->up, n_up, mm[i].pt.up) * n_d + index_of(sum->d, n_d, mm[i].pt.d);
             bool *slot = mm[i].cells == fine ? have : mm[i].cells == coarse ? have_c : NULL;
             if (slot && slot[q])
                 snprintf(why, why_size,
@@ -181,8 +178,7 @@ hs_status hs_ensemble_map(const char *dir, bool *drawn, char *why, size_t why_si
                 sum->points[q] = mm[i].pt;
                 have[q] = true;
                 ++n_fine;
-            }
-            else if (slot) {
+            } else if (slot) {
                 sum->coarse_at[q] = mm[i].pt;
                 have_c[q] = true;
             }
@@ -200,9 +196,8 @@ hs_status hs_ensemble_map(const char *dir, bool *drawn, char *why, size_t why_si
         free(have_c);
     }
     if (st == HS_OK && !why[0]) {
-        sum->map = (hs_map){n_d,           n_up,          sum->d,       sum->up,
-                            fine,          sum->points,   sum->n_conv,  sum->coarse,
-                            sum->fine,     coarse,        fine,         false};
+        sum->map = (hs_map){n_d,         n_up,        sum->d,    sum->up, fine, sum->points,
+                            sum->n_conv, sum->coarse, sum->fine, coarse,  fine, false};
         hs_map_analyse(&sum->map, res);
         st = hs_map_write(dir, &sum->map, res, err);
         *drawn = st == HS_OK;

@@ -22,16 +22,15 @@
 void hs_log_spaced(double lo, double hi, size_t n, double *out)
 {
     for (size_t i = 0; i < n; ++i)
-        out[i] = i == 0 ? lo
-                 : i + 1 == n
-                     ? hi
-                     : exp(log(lo) + (log(hi) - log(lo)) * (double)i / (double)(n - 1));
+        out[i] = i == 0       ? lo
+                 : i + 1 == n ? hi
+                              : exp(log(lo) + (log(hi) - log(lo)) * (double)i / (double)(n - 1));
 }
 
 hs_map_point hs_map_point_of(double rho0, double d, double up, double us, double slope,
                              double t_half, bool closed, long steps, double wall)
 {
-    return (hs_map_point){d,     up,     us,     rho0 * us * up, rho0 * us / (us - up),
+    return (hs_map_point){d,      up,     us,     rho0 * us * up, rho0 * us / (us - up),
                           -slope, t_half, closed, steps,          wall};
 }
 
@@ -93,8 +92,9 @@ static hs_status write_tables(const char *csv, const char *conv, const hs_map *m
     FILE *f = fopen(csv, "w"), *g = fopen(conv, "w");
     hs_status st = f && g ? HS_OK : hs_fail(err, HS_ERUN, "%s: cannot write", f ? conv : csv);
     if (st == HS_OK) {
-        fprintf(f, "diameter_m,up_m_s,us_m_s,pressure_Pa,density_kg_m3,cells_across,rate,"
-                   "t_half_over_tau,closed,steps,Re_mu_1Pas%s\n",
+        fprintf(f,
+                "diameter_m,up_m_s,us_m_s,pressure_Pa,density_kg_m3,cells_across,rate,"
+                "t_half_over_tau,closed,steps,Re_mu_1Pas%s\n",
                 m->with_wall ? ",wall_s" : "");
         for (size_t q = 0; q < m->n_d * m->n_up; ++q) {
             const hs_map_point *r = &m->points[q];
@@ -132,8 +132,7 @@ static hs_status write_summary(const char *path, const hs_map *m, const hs_map_r
         if (isfinite(r->d_t[q])) {
             cJSON_AddNumberToObject(e, "diameter_m", r->d_t[q]);
             cJSON_AddNumberToObject(e, "viscosity_Pa_s", r->mu[q]);
-        }
-        else {
+        } else {
             cJSON_AddNullToObject(e, "diameter_m");
             cJSON_AddNullToObject(e, "viscosity_Pa_s");
         }
@@ -147,8 +146,7 @@ static hs_status write_summary(const char *path, const hs_map *m, const hs_map_r
         cJSON_AddNumberToObject(j, "convergence_cells_across", m->coarse_cells);
         cJSON_AddNumberToObject(j, "convergence_points", (double)m->n_conv);
         cJSON_AddNumberToObject(j, "convergence_max_rate_difference", r->worst);
-    }
-    else /* no pairs: the transition is not screened against discretisation noise */
+    } else /* no pairs: the transition is not screened against discretisation noise */
         cJSON_AddNullToObject(j, "convergence_max_rate_difference");
     const hs_status st = hs_write_json(path, j, err);
     cJSON_Delete(j);
@@ -181,7 +179,8 @@ static hs_status write_figure(const char *path, const hs_map *m, const hs_map_re
     for (size_t q = 0; q < m->n_up; ++q)
         pres[q] = m->points[q * m->n_d].p;
     for (int l = 0; l < 3; ++l)
-        for (size_t q = 0; q < m->n_up; ++q) /* Re = a0 sqrt(rho P) / mu = 1: D = 2 mu / sqrt(rho P) */
+        for (size_t q = 0; q < m->n_up;
+             ++q) /* Re = a0 sqrt(rho P) / mu = 1: D = 2 mu / sqrt(rho P) */
             line_d[l * m->n_up + q] = 2.0 * mus[l] / sqrt(m->points[q * m->n_d].rho * pres[q]);
     double *rate = malloc(m->n_d * m->n_up * sizeof *rate);
     if (!rate)
@@ -194,9 +193,9 @@ static hs_status write_figure(const char *path, const hs_map *m, const hs_map_re
              r->mu_fit);
     snprintf(dist_label, sizeof dist_label, "HNS pore sizes (%s)",
              dist_ok ? "distributions/hns-damm.ini" : "not found");
-    const hs_plot_rate_map_data md = {m->n_d,  m->n_up,    m->d,   pres,   rate,
-                                      "-dA/d(t/#gt)", title, dist_label, 3, line_d,
-                                      mu_labels, BINS, bin_lo, bin_hi, share,  r->d_t};
+    const hs_plot_rate_map_data md = {m->n_d, m->n_up,    m->d,  pres,   rate,      "-dA/d(t/#gt)",
+                                      title,  dist_label, 3,     line_d, mu_labels, BINS,
+                                      bin_lo, bin_hi,     share, r->d_t};
     const hs_status st = hs_plot_rate_map(path, &md, err);
     free(rate);
     return st;
@@ -205,8 +204,9 @@ static hs_status write_figure(const char *path, const hs_map *m, const hs_map_re
 hs_status hs_map_write(const char *dir, const hs_map *m, const hs_map_result *r, hs_error *err)
 {
     if (m->n_up > HS_MAP_MAX_UP || m->n_d > HS_MAP_MAX_D || m->n_d < 2)
-        return hs_fail(err, HS_EINPUT, "map: %zu diameters x %zu velocities; accepted 2..%d x 1..%d",
-                       m->n_d, m->n_up, HS_MAP_MAX_D, HS_MAP_MAX_UP);
+        return hs_fail(err, HS_EINPUT,
+                       "map: %zu diameters x %zu velocities; accepted 2..%d x 1..%d", m->n_d,
+                       m->n_up, HS_MAP_MAX_D, HS_MAP_MAX_UP);
     if (mkdir(dir, 0777) != 0 && errno != EEXIST)
         return hs_fail(err, HS_ERUN, "%s: cannot create folder: %s", dir, strerror(errno));
     hs_outputs o;
