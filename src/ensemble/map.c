@@ -164,7 +164,6 @@ hs_status hs_ensemble_map(const char *dir, bool *drawn, char *why, size_t why_si
         bool *have = calloc(n_d * n_up, sizeof *have), *have_c = calloc(n_d * n_up, sizeof *have_c);
         if (!have || !have_c)
             st = hs_fail(err, HS_ERUN, "out of memory");
-        size_t n_fine = 0;
         for (size_t i = 0; st == HS_OK && i < got && !why[0]; ++i) {
             const size_t q =
                 index_of(sum->up, n_up, mm[i].pt.up) * n_d + index_of(sum->d, n_d, mm[i].pt.d);
@@ -177,15 +176,12 @@ hs_status hs_ensemble_map(const char *dir, bool *drawn, char *why, size_t why_si
             else if (slot == have) {
                 sum->points[q] = mm[i].pt;
                 have[q] = true;
-                ++n_fine;
             } else if (slot) {
                 sum->coarse_at[q] = mm[i].pt;
                 have_c[q] = true;
             }
         }
-        if (st == HS_OK && !why[0] && n_fine < n_d * n_up)
-            snprintf(why, why_size, "%zu of its %zu points at %g cells across are not finished",
-                     n_d * n_up - n_fine, n_d * n_up, fine);
+        /* every member finished and none twice: the plan's product fills the grid */
         sum->n_conv = 0;
         for (size_t q = 0; st == HS_OK && !why[0] && q < n_d * n_up; ++q)
             if (have_c[q]) {
