@@ -82,6 +82,10 @@ printf '[distribution]\ntype = mixture\nparts = %s, %s\nweights = 0.3, 0.7\n' \
 $T "$exe" sample atom.ini -n 2000 --seed 2 > atom.csv 2> atom.err && ok || bad "sample an atom mixture: $(cat atom.err)"
 n_atom=$(grep -c '^1.0000000000000001e-07$\|^1e-07$' atom.csv)
 [ "$n_atom" -gt 500 ] && [ "$n_atom" -lt 700 ] && ok || bad "atom drawn $n_atom of 2000 (expected ~600): $(head -3 atom.csv)"
+# a weight with trailing junk is refused, naming the key
+printf '[distribution]\ntype = mixture\nparts = %s, %s\nweights = 0.3, 0.7x\n' \
+  "$src/distributions/monodisperse-100nm.ini" "$src/distributions/parts/fine-50nm.ini" > wjunk.ini
+expect 2 "wjunk.ini:4: [distribution] weights" -- "$exe" sample wjunk.ini -n 2
 
 # 4. Outputs are all or nothing.
 # a file-size limit (SIGXFSZ ignored: writes fail with EFBIG): exit 1, nothing

@@ -243,9 +243,14 @@ static hs_status load_mixture(hs_distribution *dist, const dist_spec *spec, cons
         tok[strcspn(tok, " \t")] = '\0';
         char *end = NULL;
         const double w = wtok ? strtod(wtok, &end) : NAN;
-        if (!wtok || end == wtok || !(w > 0.0))
+        if (end)
+            while (isspace((unsigned char)*end))
+                ++end;
+        if (!wtok || end == wtok || *end != '\0' || !(w > 0.0) || !isfinite(w))
             return hs_keyset_fail(ks, hs_keyset_find(ks, "distribution", "weights"), err,
-                                  "needs one weight > 0 per part (%zu parts)", n);
+                                  "needs one finite weight > 0 per part, a plain number "
+                                  "(%zu part%s)",
+                                  n, n == 1 ? "" : "s");
         char part_path[HS_PATH_MAX];
         hs_resolve_path(dir, tok, part_path, sizeof part_path);
         dist->n_parts = k + 1;
@@ -257,7 +262,7 @@ static hs_status load_mixture(hs_distribution *dist, const dist_spec *spec, cons
     }
     if (wtok)
         return hs_keyset_fail(ks, hs_keyset_find(ks, "distribution", "weights"), err,
-                              "more weights than parts (%zu parts)", n);
+                              "more weights than parts (%zu part%s)", n, n == 1 ? "" : "s");
     for (size_t q = 0; q < dist->n_parts; ++q)
         dist->weights[q] /= total;
     return HS_OK;
