@@ -183,7 +183,8 @@ void hs_cli_print_micro(const hs_micro *m, const hs_config *cfg)
            m->height * 1e6, bc_name(cfg->slab.bc_x), m->mesh.nx, m->mesh.ny, m->mesh.dx * 1e9);
     if (m->dist.source[0])
         printf("  distribution    %s (%s), d in [%.4g, %.4g] nm\n", hs_dist_type_name(m->dist.type),
-               m->dist.source, m->dist.lo * 1e9, m->dist.hi * 1e9);
+               m->dist.source, hs_dist_quantile(&m->dist, 0.0) * 1e9,
+               hs_dist_quantile(&m->dist, 1.0) * 1e9); /* the support as truncated */
     else
         printf("  pores from      %s\n", cfg->pores.list);
     printf("  porosity        target %.6f  packed %.6f  (target met to within %.3g m^2, one "

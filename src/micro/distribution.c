@@ -140,8 +140,11 @@ static double raw_quantile(const hs_distribution *d, double p)
     case HS_DIST_MONODISPERSE:
         return d->a;
     case HS_DIST_TABULATED: {
-        /* gsl_histogram_pdf_sample is the table's inverse CDF on [0, 1). */
-        const double u = fmin(p, 1.0 - 1e-16);
+        /* gsl_histogram_pdf_sample is the table's inverse CDF on [0, S),
+         * S its cumulative total: 1 after normalisation, or just under it
+         * by round-off, where a u of 1 - 1e-16 fails */
+        const gsl_histogram_pdf *t = d->table;
+        const double u = fmin(p, nextafter(t->sum[t->n], 0.0));
         return gsl_histogram_pdf_sample(d->table, u);
     }
     case HS_DIST_MIXTURE:
