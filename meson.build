@@ -203,6 +203,7 @@ cli_src = files(
   'src/cli/study_convergence.c',
   'src/cli/study_stability.c',
   'src/cli/study_subgrid.c',
+  'src/cli/progress.c',
   'src/cli/study_map.c',
   'src/cli/cmd_reduce.c',
   'src/cli/cmd_run.c',

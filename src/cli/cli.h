@@ -89,4 +89,20 @@ void hs_cli_print_subgrid(const hs_reduced_run *r);
 /* The pack report on stdout. */
 void hs_cli_print_micro(const hs_micro *m, const hs_config *cfg);
 
+/* A study's progress on a terminal (progress.c): "hotspot LABEL: run K of
+ * N, ETA T s" on stderr, rewritten in place, when stderr is a terminal;
+ * nothing otherwise. hs_cli_progress_clear wipes the line before a line
+ * of stdout, hs_cli_progress_end ends it. */
+typedef struct {
+    bool on;
+    const char *label;
+    size_t total;
+    double t0;
+} hs_cli_progress;
+
+hs_cli_progress hs_cli_progress_start(const char *label, size_t total);
+void hs_cli_progress_step(const hs_cli_progress *p, size_t done);
+void hs_cli_progress_clear(const hs_cli_progress *p);
+void hs_cli_progress_end(const hs_cli_progress *p);
+
 #endif

@@ -145,6 +145,8 @@ int hs_study_convergence_cmd(int argc, char **argv)
            n_variants);
     printf("%-15s %6s %9s %7s %13s %9s %9s %12s %10s %12s\n", "variant", "nx", "cell (nm)",
            "steps", "cells x steps", "wall (s)", "grind", "potency", "collapse", "drift");
+    const hs_cli_progress bar = hs_cli_progress_start("study convergence", n_ladder * n_variants);
+    size_t done = 0;
     for (size_t a = 0; a < n_ladder && st == HS_OK; ++a) {
         hs_micro mic;
         bool have_micro = false;
@@ -157,10 +159,13 @@ int hs_study_convergence_cmd(int argc, char **argv)
         }
         for (size_t v = 0; v < n_variants && st == HS_OK; ++v) {
             hs_scene_run *r = &runs[v * n_ladder + a];
+            hs_cli_progress_step(&bar, done);
             st = hs_study_scene(&cfg, &variants[v], ladder[a], have_micro ? mic.void_fraction : NULL,
                                 r, &err);
+            hs_cli_progress_clear(&bar);
             if (st != HS_OK)
                 break;
+            ++done;
             printf("%-15s %6zu %9.3f %7ld %13.4g %9.2f %6.0f ns %12.5g %7.2f ps %12.2e%s\n",
                    r->variant.name, r->nx, 1e9 * r->cell, r->steps,
                    r->cell_steps, r->wall_s, r->grind_ns,

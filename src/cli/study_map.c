@@ -183,10 +183,13 @@ int hs_study_map_cmd(int argc, char **argv)
            "across\n",
            config, n_d, 1e6 * d[0], 1e6 * d[n_d - 1], n_up, cells);
     printf("   D (um)  Up (m/s)  P (GPa)  rate -dA/d(t/tau)  t_half/tau  closed  steps  wall (s)\n");
+    const hs_cli_progress bar = hs_cli_progress_start("study map", n_d * n_up + 3);
     for (size_t j = 0; j < n_up && st == HS_OK; ++j)
         for (size_t i = 0; i < n_d && st == HS_OK; ++i) {
             hs_map_point *r = &runs[j * n_d + i];
+            hs_cli_progress_step(&bar, j * n_d + i);
             st = one(&scene, d[i], ups[j], cells, r, &err);
+            hs_cli_progress_clear(&bar);
             if (st == HS_OK)
                 printf("%9.4g  %8.0f  %7.3f  %17.4f  %10.3f  %6s  %5ld  %8.2f\n", 1e6 * r->d,
                        r->up, 1e-9 * r->p, r->rate, r->t_half, r->closed ? "yes" : "no",
@@ -198,8 +201,10 @@ int hs_study_map_cmd(int argc, char **argv)
     const size_t pick[3] = {0, n_d / 2, n_d - 1};
     for (int q = 0; q < 3 && st == HS_OK; ++q) {
         coarse[q] = runs[pick[q]];
+        hs_cli_progress_step(&bar, n_d * n_up + (size_t)q);
         st = one(&scene, d[pick[q]], ups[0], 2 * cells, &finer[q], &err);
     }
+    hs_cli_progress_end(&bar);
     const hs_map m = {n_d, n_up, d, ups, cells, runs, 3, coarse, finer, cells, 2 * cells, true};
     hs_map_result res;
     if (st == HS_OK) {

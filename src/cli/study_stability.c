@@ -91,7 +91,9 @@ int hs_study_stability_cmd(int argc, char **argv)
         }
     printf("hotspot study stability: %s, %zu runs\n", config, n);
     size_t counts[3] = {0, 0, 0};
+    const hs_cli_progress bar = hs_cli_progress_start("study stability", n);
     for (size_t k = 0; k < n && st == HS_OK; ++k) {
+        hs_cli_progress_step(&bar, k);
         job *jb = &jobs[k];
         hs_config c = cfg;
         c.run.cfl = jb->cfl; /* the sweep goes past the accepted range on purpose */
@@ -105,6 +107,7 @@ int hs_study_stability_cmd(int argc, char **argv)
         jb->cls = classify(&jb->run);
         ++counts[jb->cls];
     }
+    hs_cli_progress_end(&bar);
     if (st == HS_OK && mkdir(dir, 0777) != 0 && errno != EEXIST)
         st = hs_fail(&err, HS_ERUN, "%s: cannot create folder: %s", dir, strerror(errno));
     if (st == HS_OK) {
