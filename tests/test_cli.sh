@@ -159,7 +159,7 @@ assert abs(area / m["shocked_area_m2"] - 1) < 1e-12, (area, m["shocked_area_m2"]
 assert 400 < m["bulk_temperature_K"] < 460, m["bulk_temperature_K"]
 PY
 "$exe" compare pore.h5 pore.h5 -o self --labels x,y > self.out && ok || bad "compare ran: $(cat self.out)"
-for f in compare.json histograms.png histograms-log.png temperature-maps.png hotspot-sizes.png x/metrics.json y/metrics.json; do
+for f in compare.json histograms.png histograms-log.png temperature-maps.png hotspot-sizes.png histograms-maps.png x/metrics.json y/metrics.json; do
   [ -s "self/$f" ] && ok || bad "compare wrote $f"
 done
 python3 -c "
@@ -186,7 +186,7 @@ expect 2 "junk.h5" -- "$exe" compare pore.h5 junk.h5 -o out/c1
 # The main job on a small slab: every stage's outputs and the summary.
 "$exe" slab -o small_slab slab.width=1.2um slab.height=1.6um > slab.out && ok || bad "slab ran: $(cat slab.out)"
 for f in micro.h5 hydro.h5 sgl.h5 hydro.xdmf sgl.xdmf Hydro/metrics.json SGL/histogram.csv SGL/hotspots.csv \
-         compare.json histograms.png histograms-log.png temperature-maps.png hotspot-sizes.png; do
+         compare.json histograms.png histograms-log.png temperature-maps.png hotspot-sizes.png histograms-maps.png; do
   [ -s "small_slab/$f" ] && ok || bad "slab wrote $f"
 done
 for needle in "stage 1/4 microstructure" "stage 2/4 hydro" "stage 3/4 sgl" "potency ratio SGL/Hydro" "bulk T (K)" "wall time:"; do

@@ -17,7 +17,10 @@ void hs_compare(const hs_reduced_run *a, const hs_reduced_run *b, hs_comparison 
 cJSON *hs_compare_json(const hs_reduced_run *a, const char *label_a, const hs_reduced_run *b,
                        const char *label_b, const hs_comparison *c, const hs_reduce_options *o);
 /* DIR/compare.json, histograms.png (linear), histograms-log.png,
- * temperature-maps.png (side by side, pore outlines), hotspot-sizes.png. */
+ * temperature-maps.png (side by side, pore outlines), hotspot-sizes.png
+ * and histograms-maps.png (the paper's Fig. 7: the log histograms with
+ * the maps as insets), all or nothing. Each figure's title names the
+ * models, cell, times and seed. */
 hs_status hs_compare_write(const hs_reduced_run *a, const char *label_a, const hs_reduced_run *b,
                            const char *label_b, const hs_comparison *c,
                            const hs_reduce_options *o, const char *dir, hs_error *err);

@@ -228,8 +228,9 @@ int hs_cmd_compare(int argc, char **argv)
                "  Both runs reduced (DIR/A/, DIR/B/), and DIR/compare.json (each run's\n"
                "  metrics, band-area differences, potency ratio b/a, 1-Wasserstein distance\n"
                "  of the histograms) with DIR/histograms.png, histograms-log.png,\n"
-               "  temperature-maps.png and hotspot-sizes.png (DIR: compare). --subgrid\n"
-               "  TABLE.h5|off as for hotspot reduce.\n");
+               "  temperature-maps.png, hotspot-sizes.png and histograms-maps.png (the\n"
+               "  paper's Fig. 7: both histograms, the maps as insets) (DIR: compare).\n"
+               "  --subgrid TABLE.h5|off as for hotspot reduce.\n");
         return 0;
     }
     if (st == HS_OK)

@@ -47,11 +47,16 @@ static void live_remove(const char *path)
 static volatile sig_atomic_t deferring, stop_signal;
 static struct timespec stop_time; /* when stop_signal came */
 
-static void die_of(int sig)
+void hs_outputs_remove_temporaries(void)
 {
     for (int k = 0; k < MAX_LIVE; ++k)
         if (live_used[k])
             unlink(live_path[k]);
+}
+
+static void die_of(int sig)
+{
+    hs_outputs_remove_temporaries();
     signal(sig, SIG_DFL);
     raise(sig);
 }

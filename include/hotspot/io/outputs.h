@@ -33,6 +33,10 @@ void hs_outputs_abort(hs_outputs *o);
  * signal. A set's add also removes FINAL.part<PID> files of processes that
  * no longer exist (left by SIGKILL or a crash). */
 void hs_outputs_install_signal_cleanup(void);
+/* Remove every temporary file of the sets not yet committed or aborted, for
+ * an exit that cannot return through them (a library that exits: PLplot's
+ * plexit, io/plot.c). Async-signal-safe. */
+void hs_outputs_remove_temporaries(void);
 
 /* Deferred stops (a run's time loop, run/simulate.c): while on, the first
  * SIGINT, SIGTERM or SIGHUP is only recorded, for the loop to stop at the

@@ -1,6 +1,10 @@
 /* PNG figures through PLplot's cairo driver, headless. PLplot exits the
- * process when it finds no driver, so every plot first checks that
- * pngcairo is there and fails with a status instead. */
+ * process when it finds no driver or cannot open its file, so every plot
+ * first checks both and fails with a status instead; an operation PLplot
+ * refuses (plabort) fails the figure with PLplot's message, and an error
+ * PLplot cannot go on from (plexit: out of memory) ends the program with
+ * one line, the unfinished outputs removed (hotspot/io/outputs.h). A
+ * title may hold one '\n': two lines, the second smaller. */
 #ifndef HOTSPOT_IO_PLOT_H
 #define HOTSPOT_IO_PLOT_H
 
@@ -42,6 +46,22 @@ typedef struct {
 } hs_plot_map;
 hs_status hs_plot_maps(const char *path, size_t nx, size_t ny, double dx, const hs_plot_map *maps,
                        size_t n_maps, double T_lo, double T_hi, hs_error *err);
+
+/* The paper's Fig. 7: line plots (as hs_plot_lines) with temperature maps
+ * (as hs_plot_maps, one colour bar) as insets in the frame's upper part,
+ * on the side where the lines are lower, the window raised until the
+ * lines pass under them. The legend is in the insets: map m's label
+ * follows a sample of series m's line (n_maps <= n_series). */
+typedef struct {
+    size_t nx, ny;
+    double dx;
+    const hs_plot_map *maps;
+    size_t n_maps;
+    double T_lo, T_hi;
+} hs_plot_map_set;
+hs_status hs_plot_lines_with_maps(const char *path, const hs_plot_axes *axes,
+                                  const hs_plot_series *series, size_t n_series,
+                                  const hs_plot_map_set *insets, hs_error *err);
 
 /* A rate over pore diameter (log axis) x shock pressure, shaded with a
  * colour bar, lines drawn over it (one diameter per pressure each: e.g.
