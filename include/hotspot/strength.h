@@ -53,6 +53,12 @@ typedef struct {
 hs_return hs_strength_return(const hs_strength *m, double q_trial, double G, double dt, double T,
                              double rho);
 
+/* hs_strength_return of n points with one G and dt, out[i] for point i:
+ * SGL's iterative returns are solved HS_VLANES at a time (strength.c), each
+ * bitwise what hs_strength_return gives for that point alone. */
+void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, double G, double dt,
+                         const double *T, const double *rho, hs_return *out);
+
 /* The elastic trial of one plane-strain step with shear modulus G0 (the
  * Jaumann rotation by the spin of the velocity gradient, as the
  * Hughes-Winget rotation of strength.c, then the increment 2 G0 dt d'), in

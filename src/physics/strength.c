@@ -43,6 +43,11 @@
 #include <stdbool.h>
 
 #include "hotspot/minmax.h"
+#include "hotspot/vmath.h"
+
+/* vmath.h's vectors are wider than an AVX2 register; GCC warns, where they
+ * are inlined, that passing one would change the ABI. None is passed. */
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 enum { SGL_MAX_ITER = 100 };
 static const double SGL_TOL = 1e-12;      /* on ln u or ln Y_T: relative in dep, Y_T */
@@ -122,34 +127,43 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, bool earl
     return it > SGL_MAX_ITER ? SGL_MAX_ITER : it;
 }
 
-/* ---- the return: (C) in v = ln u ------------------------------------------ */
-
-typedef struct {
-    double R, k, inv_y_p, ln_r_c1c2, c; /* c = ln(3 G dt / C2) */
-    double r_c1c2;                      /* R / (C1 C2) */
-    double u;                           /* at the last evaluation */
-} return_problem;
+/* ---- the return: (C) in v = ln u, SGL_BATCH points at a time --------------------- */
 
 /* Past this exponent e^d is taken in log form (softplus). */
 static const double SGL_EXP_MAX = 600.0;
 
-static sgl_residual return_residual(void *ctx, double v)
+/* The residual (C) and its slope (C') at v, lane by lane; *u_out = e^v. The
+ * arithmetic is the scalar derivation's, lane by lane, with vmath.h's exp,
+ * log and log1p, so a lane's result is independent of the others. */
+typedef struct {
+    hs_vd R, k, ln_r_c1c2, c, r_c1c2; /* c = ln(3 G dt / C2), r_c1c2 = R/(C1 C2) */
+    double inv_y_p;
+} return_problem;
+
+__attribute__((always_inline)) static inline void
+return_residual(const return_problem *p, hs_vd v, hs_vd *f, hs_vd *df, hs_vd *u_out)
 {
-    return_problem *p = ctx;
-    const double u = exp(v), s = u / (1.0 + u);
-    const double y = p->R / (1.0 + u) * p->inv_y_p, om = 1.0 - y, kom2 = p->k * om * om;
+    const hs_vd u = hs_v_exp(v), s = u / (1.0 + u);
+    const hs_vd y = p->R / (1.0 + u) * p->inv_y_p, om = 1.0 - y, kom2 = p->k * om * om;
     /* e^d = R/(C1 C2) e^{k om^2} / (1 + u) directly where it cannot
      * overflow: one exponential instead of a log and softplus's exponential */
-    const double ed = kom2 < SGL_EXP_MAX ? p->r_c1c2 * exp(kom2) / (1.0 + u) : INFINITY;
-    double w, sp;
-    if (ed < 1e300) {
-        sp = log1p(ed);
-        w = ed / (1.0 + ed);
-    } else {
-        sp = softplus(kom2 + p->ln_r_c1c2 - log1p(u), &w); /* (L) */
+    const hs_vi small = kom2 < SGL_EXP_MAX;
+    const hs_vd ed = hs_v_sel(small, p->r_c1c2 * hs_v_exp(kom2) / (1.0 + u),
+                                hs_v_set1(__builtin_inf()));
+    const hs_vi direct = ed < 1e300;
+    hs_vd sp = hs_v_log1p(ed), w = ed / (1.0 + ed);
+    if (hs_v_any(~direct)) {
+        /* (L): sp(d) = max(d, 0) + ln(1 + e^-|d|), w = e^d / (1 + e^d) */
+        const hs_vd d = kom2 + p->ln_r_c1c2 - hs_v_log1p(u);
+        const hs_vd e = hs_v_exp(-hs_v_abs(d));
+        const hs_vd w_l = hs_v_sel(d > 0.0, 1.0 / (1.0 + e), e / (1.0 + e));
+        const hs_vd sp_l = hs_v_sel(d > 0.0, d, hs_v_set1(0.0)) + hs_v_log1p(e);
+        sp = hs_v_sel(direct, sp, sp_l);
+        w = hs_v_sel(direct, w, w_l);
     }
-    p->u = u;
-    return (sgl_residual){v - p->c + sp, 1.0 + w * s * (2.0 * p->k * y * om - 1.0)}; /* (C), (C') */
+    *u_out = u;
+    *f = v - p->c + sp;                                 /* (C) */
+    *df = 1.0 + w * s * (2.0 * p->k * y * om - 1.0); /* (C') */
 }
 
 static inline hs_return plastic(double q, double dep, int iterations)
@@ -157,37 +171,134 @@ static inline hs_return plastic(double q, double dep, int iterations)
     return (hs_return){.dep = dep, .q = q, .work = q * dep, .iterations = iterations};
 }
 
-/* R = q_tr - Y_A > 0. */
-static hs_return sgl_return(const hs_strength *m, double R, double G, double dt, double T)
+/* One vector of returns in flight: the problem and the Newton state. */
+typedef struct {
+    return_problem p;
+    hs_vd x, lo, hi, dx, last_newton, u_last;
+    hs_vi active;
+    int iterations[HS_VLANES];
+} return_lanes;
+
+/* The problem and bracket of HS_VLANES returns past hs_strength_return's
+ * early exits (R = q_tr - Y_A > 0, 0 < 2 U_K / T < SGL_K_FROZEN, dt > 0,
+ * not saturated), with one G and dt; Newton starts at the bracket's top. */
+__attribute__((always_inline)) static inline void
+lanes_start(const hs_strength *m, double G, double dt, const double *R_in, const double *T_in,
+            return_lanes *z)
+{
+    const double g3 = 3.0 * G;
+    hs_vd R, T;
+    for (int l = 0; l < HS_VLANES; ++l) {
+        R[l] = R_in[l];
+        T[l] = T_in[l];
+        z->iterations[l] = SGL_MAX_ITER;
+    }
+    return_problem *p = &z->p;
+    *p = (return_problem){.R = R,
+                          .k = 2.0 * m->U_K / T,
+                          .inv_y_p = 1.0 / m->Y_P,
+                          .r_c1c2 = R / (m->C1 * m->C2),
+                          .c = hs_v_log(hs_v_set1(g3 * dt / m->C2))};
+    p->ln_r_c1c2 = hs_v_log(p->r_c1c2);
+    z->hi = p->c; /* drag alone: Y_T = R / (1 + 3 G dt / C2) */
+    /* lo: Y_T = Y_P where R > Y_P (F < 0 as not saturated), else from
+     * sp(d) <= max(d, 0) + ln 2 at the drag root */
+    const hs_vi above = R > m->Y_P;
+    const hs_vd lo_above = hs_v_log((R - m->Y_P) / m->Y_P);
+    const hs_vd om0 = 1.0 - R / (m->Y_P * (1.0 + g3 * dt / m->C2)); /* 1 - y at the drag root */
+    const hs_vd d0 = p->k * om0 * om0 + p->ln_r_c1c2;
+    const hs_vd lo_below = z->hi - hs_v_sel(d0 > 0.0, d0, hs_v_set1(0.0)) - 1.0;
+    z->lo = hs_v_sel(above, lo_above, lo_below);
+    z->x = z->hi;
+    z->dx = z->hi - z->lo;
+    z->last_newton = z->u_last = hs_v_set1(0.0);
+    z->active = z->x == z->x; /* every lane (none is NaN here) */
+}
+
+/* Iteration `it` of safeguarded Newton on (C) in each active lane's
+ * bracket: solve_bracketed's step and stops (early = true) as selects. */
+__attribute__((always_inline)) static inline void lanes_step(return_lanes *z, int it)
+{
+    const hs_vi active = z->active;
+    const hs_vd x = z->x, lo0 = z->lo, hi0 = z->hi;
+    hs_vd f, df, u;
+    return_residual(&z->p, x, &f, &df, &u);
+    z->u_last = hs_v_sel(active, u, z->u_last);
+    const hs_vi neg = f < 0.0, pos = f > 0.0, root = ~(neg | pos);
+    const hs_vd lo = hs_v_sel(active & neg, x, lo0), hi = hs_v_sel(active & pos, x, hi0);
+    const hs_vd newton = -f / df, dx_old = z->dx, xn = x + newton;
+    const hs_vi is_newton =
+        (hs_v_abs(newton) <= SGL_TOL) | /* converged, even where x + newton rounds to x */
+        ((xn > lo) & (xn < hi) & (hs_v_abs(2.0 * f) <= hs_v_abs(dx_old * df)));
+    const hs_vd step = hs_v_sel(is_newton, newton, lo + 0.5 * (hi - lo) - x);
+    const hs_vd adx = hs_v_abs(step), last = z->last_newton;
+    const hs_vi converged = (adx <= SGL_TOL) | (hi - lo <= SGL_TOL);
+    /* early: the error left after two Newton steps in a row is about
+     * C dx^2 with C = dx / dx_prev^2 (solve_bracketed) */
+    const hs_vd ratio = step / last;
+    const hs_vi early = is_newton & (last != 0.0) & (adx < hs_v_abs(last)) & (adx <= 1e-6) &
+                        (adx * ratio * ratio <= SGL_TOL);
+    const hs_vi moves = active & ~root;
+    z->lo = lo;
+    z->hi = hi;
+    z->dx = hs_v_sel(active & root, hs_v_set1(0.0), hs_v_sel(moves, step, dx_old));
+    z->x = hs_v_sel(moves, x + step, x);
+    z->last_newton = hs_v_sel(moves, hs_v_sel(is_newton, step, hs_v_set1(0.0)), last);
+    const hs_vi stops = active & (root | converged | early);
+    for (int l = 0; l < HS_VLANES; ++l)
+        if (stops[l])
+            z->iterations[l] = it;
+    z->active = active & ~stops;
+}
+
+/* The batch's returns: SGL_GROUPS vectors stepped together, so that the
+ * latency of one vector's chain of exponentials and logarithms (each
+ * evaluation waits on the one before) is filled by the other's work. */
+enum { SGL_GROUPS = 2, SGL_BATCH = SGL_GROUPS * HS_VLANES };
+
+static void sgl_return_batch(const hs_strength *m, double G, double dt, const double R[SGL_BATCH],
+                             const double T[SGL_BATCH], hs_return out[SGL_BATCH])
+{
+    return_lanes z[SGL_GROUPS];
+    for (int g = 0; g < SGL_GROUPS; ++g)
+        lanes_start(m, G, dt, R + g * HS_VLANES, T + g * HS_VLANES, &z[g]);
+    for (int it = 1; it <= SGL_MAX_ITER; ++it) {
+        int any = 0;
+        for (int g = 0; g < SGL_GROUPS; ++g) {
+            if (hs_v_any(z[g].active)) {
+                lanes_step(&z[g], it);
+                any = 1;
+            }
+        }
+        if (!any)
+            break;
+    }
+    for (int g = 0; g < SGL_GROUPS; ++g) {
+        /* e^x from the last evaluation and the step after it, |step| <= 1e-6 */
+        const hs_vd dx = z[g].dx, u = z[g].u_last * (1.0 + dx * (1.0 + 0.5 * dx));
+        const hs_vd y_t = z[g].p.R / (1.0 + u), dep = y_t * u / (3.0 * G);
+        for (int l = 0; l < HS_VLANES; ++l)
+            out[g * HS_VLANES + l] = plastic(m->Y_A + y_t[l], dep[l], z[g].iterations[l]);
+    }
+}
+
+/* R = q_tr - Y_A > 0: the return's early exits, or true (the Newton solve
+ * is needed). */
+static bool sgl_return_exits(const hs_strength *m, double R, double G, double dt, double T,
+                             hs_return *r)
 {
     const double g3 = 3.0 * G, k = T > 0.0 ? 2.0 * m->U_K / T : INFINITY;
     if (!(k < SGL_K_FROZEN) || !(dt > 0.0)) {
         /* T -> 0+ or dt -> 0: rate(Y_T < Y_P) -> 0, so plastic flow only at Y_P */
         const double y_t = hs_min(R, m->Y_P);
-        return plastic(m->Y_A + y_t, (R - y_t) / g3, 0);
+        *r = plastic(m->Y_A + y_t, (R - y_t) / g3, 0);
+        return false;
     }
-    if (R - m->Y_P >= g3 * dt * saturation_rate(m)) /* g(Y_P) >= 0: saturated */
-        return plastic(m->Y_A + m->Y_P, (R - m->Y_P) / g3, 0);
-
-    return_problem p = {.R = R,
-                        .k = k,
-                        .inv_y_p = 1.0 / m->Y_P,
-                        .ln_r_c1c2 = log(R / (m->C1 * m->C2)),
-                        .r_c1c2 = R / (m->C1 * m->C2),
-                        .c = log(g3 * dt / m->C2)};
-    const double hi = p.c; /* drag alone: Y_T = R / (1 + 3 G dt / C2) */
-    double lo;
-    if (R > m->Y_P) {
-        lo = log((R - m->Y_P) / m->Y_P); /* Y_T = Y_P, F < 0 as not saturated */
-    } else {
-        const double om = 1.0 - R / (m->Y_P * (1.0 + g3 * dt / m->C2)); /* 1 - y at the drag root */
-        lo = hi - hs_max(0.0, k * om * om + p.ln_r_c1c2) - 1.0;
+    if (R - m->Y_P >= g3 * dt * saturation_rate(m)) { /* g(Y_P) >= 0: saturated */
+        *r = plastic(m->Y_A + m->Y_P, (R - m->Y_P) / g3, 0);
+        return false;
     }
-    double v = hi, step;
-    const int it = solve_bracketed(return_residual, &p, lo, hi, true, &v, &step);
-    const double u = p.u * (1.0 + step * (1.0 + 0.5 * step)); /* exp(step), |step| <= 1e-6 */
-    const double y_t = R / (1.0 + u);
-    return plastic(m->Y_A + y_t, y_t * u / g3, it);
+    return true;
 }
 
 /* ---- the inverse: ln rate(Y_T) = ln rate in x = ln Y_T ----------------------- */
@@ -270,18 +381,71 @@ double hs_strength_flow_stress(const hs_strength *m, double rate, double T, doub
     return m->Y_A + hs_sgl_thermal_stress(m, rate, T); /* (Y) */
 }
 
+/* One point up to the SGL Newton solve: true (and *R = q_trial - Y_A) when
+ * it is needed, else false with the return in *r. */
+static bool return_exits(const hs_strength *m, double q_trial, double G, double dt, double T,
+                         double rho, hs_return *r, double *R)
+{
+    if (m->model == HS_STRENGTH_NONE) {
+        *r = (hs_return){0};
+        return false;
+    }
+    if (melted(m, T, rho)) { /* fluid: the whole trial deviator flows */
+        *r = (hs_return){.dep = q_trial / (3.0 * G)};
+        return false;
+    }
+    if (!(q_trial > m->Y_A)) {
+        *r = (hs_return){.q = q_trial}; /* elastic */
+        return false;
+    }
+    if (m->model == HS_STRENGTH_HYDRO) {
+        *r = plastic(m->Y_A, (q_trial - m->Y_A) / (3.0 * G), 0);
+        return false;
+    }
+    *R = q_trial - m->Y_A;
+    return sgl_return_exits(m, *R, G, dt, T, r);
+}
+
+/* The gathered points' returns, lanes past k repeating the first. */
+static void solve_gathered(const hs_strength *m, double G, double dt, int k, double *R, double *T,
+                           const long *at, hs_return *out)
+{
+    hs_return r[SGL_BATCH];
+    for (int l = k; l < SGL_BATCH; ++l) {
+        R[l] = R[0];
+        T[l] = T[0];
+    }
+    sgl_return_batch(m, G, dt, R, T, r);
+    for (int l = 0; l < k; ++l)
+        out[at[l]] = r[l];
+}
+
+void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, double G, double dt,
+                         const double *T, const double *rho, hs_return *out)
+{
+    double R[SGL_BATCH], T_l[SGL_BATCH];
+    long at[SGL_BATCH];
+    int k = 0;
+    for (long i = 0; i < n; ++i) {
+        if (!return_exits(m, q_trial[i], G, dt, T[i], rho[i], &out[i], &R[k]))
+            continue;
+        T_l[k] = T[i];
+        at[k++] = i;
+        if (k == SGL_BATCH) {
+            solve_gathered(m, G, dt, k, R, T_l, at, out);
+            k = 0;
+        }
+    }
+    if (k > 0)
+        solve_gathered(m, G, dt, k, R, T_l, at, out);
+}
+
 hs_return hs_strength_return(const hs_strength *m, double q_trial, double G, double dt, double T,
                              double rho)
 {
-    if (m->model == HS_STRENGTH_NONE)
-        return (hs_return){0};
-    if (melted(m, T, rho)) /* fluid: the whole trial deviator flows */
-        return (hs_return){.dep = q_trial / (3.0 * G)};
-    if (!(q_trial > m->Y_A))
-        return (hs_return){.q = q_trial}; /* elastic */
-    if (m->model == HS_STRENGTH_HYDRO)
-        return plastic(m->Y_A, (q_trial - m->Y_A) / (3.0 * G), 0);
-    return sgl_return(m, q_trial - m->Y_A, G, dt, T);
+    hs_return r;
+    hs_strength_returns(m, 1, &q_trial, G, dt, &T, &rho, &r);
+    return r;
 }
 
 hs_return hs_strength_update(const hs_strength *m, double S[3], double l_xx, double l_xy,

@@ -239,6 +239,82 @@ stress_rows(hs_solver *s, const stress_const *c, hs_eos_kind kind, bool hourglas
     return sum;
 }
 
+/* SGL row j in strips: each moving material cell's trial as stress_cell
+ * computes it, then the strip's returns together (hs_strength_returns,
+ * which solves the iterative ones four at a time), then each cell finished
+ * as stress_cell finishes it: bitwise stress_cell's result (test_stress).
+ * Returns the row's plastic work, summed in cell order. */
+enum { SGL_STRIP = 64 };
+
+static double stress_sgl_row(hs_solver *s, long j)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    const double h = 0.5 / f->mesh.dx, dt = s->dt, V = f->mesh.dx * f->mesh.dx;
+    const double *u0 = f->u_0, *v0 = f->v_0, *u1 = f->u_1, *v1 = f->v_1;
+    const bool hourglass = s->par.hourglass > 0.0;
+    double q_tr[SGL_STRIP], T[SGL_STRIP], rho_m[SGL_STRIP], w_e[SGL_STRIP], w_hg[SGL_STRIP];
+    double trial[SGL_STRIP][3];
+    long at[SGL_STRIP];
+    hs_return r[SGL_STRIP];
+    double sum = 0.0;
+    for (long i0 = 0; i0 < nx; i0 += SGL_STRIP) {
+        const long i1 = nx - i0 < SGL_STRIP ? nx : i0 + SGL_STRIP;
+        long n = 0;
+        for (long i = i0; i < i1; ++i) {
+            const size_t k = hs_c(f, i, j);
+            const double phi = f->vf_1[k];
+            if (phi <= HS_VF_MIN) {
+                f->sxx[k] = f->syy[k] = f->sxy[k] = 0.0;
+                continue;
+            }
+            const size_t n00 = hs_n(f, i, j);
+            const cell_motion g =
+                motion(h, (ptrdiff_t)f->snx, u0 + n00, v0 + n00, u1 + n00, v1 + n00);
+            const double rm = f->rho_1[k] / phi;
+            const double s0 = f->sxx[k], s1 = f->syy[k], s2 = f->sxy[k];
+            const double w_dev =
+                phi * dt * (s0 * g.l_xx + s1 * g.l_yy + s2 * (g.l_xy + g.l_yx)) / f->rho[k];
+            if (s0 == 0.0 && s1 == 0.0 && s2 == 0.0 && g.n_xx == 0.0 && g.n_xy == 0.0 &&
+                g.n_yx == 0.0 && g.n_yy == 0.0 && w_dev == 0.0)
+                continue; /* unstressed and undeformed */
+            double txx = s0, tyy = s1, txy = s2;
+            q_tr[n] =
+                hs_strength_trial(s->str.G0, dt, g.n_xx, g.n_xy, g.n_yx, g.n_yy, &txx, &tyy, &txy);
+            trial[n][0] = txx;
+            trial[n][1] = tyy;
+            trial[n][2] = txy;
+            T[n] = hs_eos_temperature(&s->eos, rm, f->e_1[k]);
+            rho_m[n] = rm;
+            w_hg[n] = hourglass ? 2.0 * (f->hg_u[k] * g.h_u + f->hg_v[k] * g.h_v) * dt /
+                                      (f->rho[k] * V)
+                                : 0.0;
+            w_e[n] = w_dev + w_hg[n];
+            at[n++] = i;
+        }
+        hs_strength_returns(&s->str, n, q_tr, s->str.G0, dt, T, rho_m, r);
+        for (long c = 0; c < n; ++c) {
+            const size_t k = hs_c(f, at[c], j);
+            double sxx = trial[c][0], syy = trial[c][1], sxy = trial[c][2];
+            if (r[c].q != q_tr[c]) { /* radial return, as hs_strength_update */
+                const double scale = q_tr[c] > 0.0 ? r[c].q / q_tr[c] : 0.0;
+                sxx *= scale;
+                syy *= scale;
+                sxy *= scale;
+            }
+            f->sxx[k] = sxx;
+            f->syy[k] = syy;
+            f->sxy[k] = sxy;
+            f->e_1[k] += w_e[c];
+            f->heat_visc[k] += w_hg[c];
+            f->heat_plastic[k] += r[c].work / rho_m[c];
+            f->eps_p[k] += r[c].dep;
+            sum += r[c].work * f->vf_1[k] * f->vol_1[k];
+        }
+    }
+    return sum;
+}
+
 void hs_stress(hs_solver *s)
 {
     if (s->par.strength == HS_STRENGTH_NONE)
@@ -246,7 +322,7 @@ void hs_stress(hs_solver *s)
     hs_fields *f = &s->f;
     const hs_strength *m = &s->str;
     const hs_eos *eos = &s->eos;
-    const long nx = (long)f->mesh.nx, ny = s->rows;
+    const long ny = s->rows;
     const bool hourglass = s->par.hourglass > 0.0; /* as in hs_accelerate */
     const bool sgl = s->par.strength == HS_STRENGTH_SGL;
     const bool gas = eos->kind == HS_EOS_IDEAL_GAS;
@@ -276,8 +352,7 @@ void hs_stress(hs_solver *s)
     for (long j = 0; j < ny; ++j) {
         double w = 0.0;
         if (sgl)
-            for (long i = 0; i < nx; ++i)
-                w += stress_cell(s, i, j);
+            w = stress_sgl_row(s, j);
         else if (gas)
             w = hourglass ? stress_rows(s, &c, HS_EOS_IDEAL_GAS, true, j)
                           : stress_rows(s, &c, HS_EOS_IDEAL_GAS, false, j);
