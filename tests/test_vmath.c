@@ -133,7 +133,7 @@ static void test_special(void)
               exp(x));
         CHECK(same(l, log(x)) || ulps(l, log(x)) <= 1.0 || (isnan(l) && isnan(log(x))),
               "log(%g) = %.17g, libm %.17g", x, l, log(x));
-        CHECK(same(l1, log1p(x)) || ulps(l1, log1p(x)) <= 2.0, "log1p(%g) = %.17g, libm %.17g", x,
+        CHECK(same(l1, log1p(x)) || ulps(l1, log1p(x)) <= 1.0, "log1p(%g) = %.17g, libm %.17g", x,
               l1, log1p(x));
     }
     CHECK(hs_v_exp(hs_v_set1(0.0))[0] == 1.0, "exp(0) is 1 exactly");
@@ -149,6 +149,6 @@ int main(void)
     sweep("log near 1", v_log, log, gen_near_one, 50000, 1.0);
     sweep("log on [1/4, 4)", v_log, log, gen_mid, 250000, 1.0);
     sweep("log1p, x >= 0", v_log1p, log1p, gen_log1p, 250000, 1.0);
-    sweep("log1p, -1 < x < 0", v_log1p, log1p, gen_log1p_negative, 100000, 2.0);
+    sweep("log1p, -1 < x < 0", v_log1p, log1p, gen_log1p_negative, 100000, 1.0);
     return check_report("vmath");
 }

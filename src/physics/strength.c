@@ -127,7 +127,7 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, bool earl
     return it > SGL_MAX_ITER ? SGL_MAX_ITER : it;
 }
 
-/* ---- the return: (C) in v = ln u, SGL_BATCH points at a time --------------------- */
+/* ---- the return: (C) in v = ln u, many points at a time --------------------- */
 
 /* Past this exponent e^d is taken in log form (softplus). */
 static const double SGL_EXP_MAX = 600.0;
@@ -171,53 +171,77 @@ static inline hs_return plastic(double q, double dep, int iterations)
     return (hs_return){.dep = dep, .q = q, .work = q * dep, .iterations = iterations};
 }
 
-/* One vector of returns in flight: the problem and the Newton state. */
-typedef struct {
-    return_problem p;
-    hs_vd x, lo, hi, dx, last_newton, u_last;
-    hs_vi active;
-    int iterations[HS_VLANES];
-} return_lanes;
+/* The points of one call past hs_strength_return's early exits (R = q_tr -
+ * Y_A > 0, 0 < 2 U_K / T < SGL_K_FROZEN, dt > 0, not saturated), with one
+ * G and dt: each point's problem and the bottom of its bracket (the top,
+ * c, is the drag-only root and the same for all). */
+enum { SGL_CHUNK = 256 };
 
-/* The problem and bracket of HS_VLANES returns past hs_strength_return's
- * early exits (R = q_tr - Y_A > 0, 0 < 2 U_K / T < SGL_K_FROZEN, dt > 0,
- * not saturated), with one G and dt; Newton starts at the bracket's top. */
-__attribute__((always_inline)) static inline void
-lanes_start(const hs_strength *m, double G, double dt, const double *R_in, const double *T_in,
-            return_lanes *z)
+typedef struct {
+    double c;
+    double R[SGL_CHUNK], k[SGL_CHUNK], r_c1c2[SGL_CHUNK], ln_r_c1c2[SGL_CHUNK], lo[SGL_CHUNK];
+} return_points;
+
+/* Points [i, i + HS_VLANES) of pts from their R and T (lanes past n
+ * repeat the last point, for the logs' sake). */
+static void points_setup(const hs_strength *m, double G, double dt, long i, long n,
+                         const double *T_in, return_points *pts)
 {
     const double g3 = 3.0 * G;
     hs_vd R, T;
     for (int l = 0; l < HS_VLANES; ++l) {
-        R[l] = R_in[l];
-        T[l] = T_in[l];
-        z->iterations[l] = SGL_MAX_ITER;
+        const long at = i + l < n ? i + l : n - 1;
+        R[l] = pts->R[at];
+        T[l] = T_in[at];
     }
-    return_problem *p = &z->p;
-    *p = (return_problem){.R = R,
-                          .k = 2.0 * m->U_K / T,
-                          .inv_y_p = 1.0 / m->Y_P,
-                          .r_c1c2 = R / (m->C1 * m->C2),
-                          .c = hs_v_log(hs_v_set1(g3 * dt / m->C2))};
-    p->ln_r_c1c2 = hs_v_log(p->r_c1c2);
-    z->hi = p->c; /* drag alone: Y_T = R / (1 + 3 G dt / C2) */
+    const hs_vd k = 2.0 * m->U_K / T, r_c1c2 = R / (m->C1 * m->C2);
+    const hs_vd ln_r_c1c2 = hs_v_log(r_c1c2);
     /* lo: Y_T = Y_P where R > Y_P (F < 0 as not saturated), else from
      * sp(d) <= max(d, 0) + ln 2 at the drag root */
     const hs_vi above = R > m->Y_P;
     const hs_vd lo_above = hs_v_log((R - m->Y_P) / m->Y_P);
     const hs_vd om0 = 1.0 - R / (m->Y_P * (1.0 + g3 * dt / m->C2)); /* 1 - y at the drag root */
-    const hs_vd d0 = p->k * om0 * om0 + p->ln_r_c1c2;
-    const hs_vd lo_below = z->hi - hs_v_sel(d0 > 0.0, d0, hs_v_set1(0.0)) - 1.0;
-    z->lo = hs_v_sel(above, lo_above, lo_below);
-    z->x = z->hi;
-    z->dx = z->hi - z->lo;
-    z->last_newton = z->u_last = hs_v_set1(0.0);
-    z->active = z->x == z->x; /* every lane (none is NaN here) */
+    const hs_vd d0 = k * om0 * om0 + ln_r_c1c2;
+    const hs_vd lo_below = pts->c - hs_v_sel(d0 > 0.0, d0, hs_v_set1(0.0)) - 1.0;
+    const hs_vd lo = hs_v_sel(above, lo_above, lo_below);
+    for (int l = 0; l < HS_VLANES && i + l < n; ++l) {
+        pts->k[i + l] = k[l];
+        pts->r_c1c2[i + l] = r_c1c2[l];
+        pts->ln_r_c1c2[i + l] = ln_r_c1c2[l];
+        pts->lo[i + l] = lo[l];
+    }
 }
 
-/* Iteration `it` of safeguarded Newton on (C) in each active lane's
- * bracket: solve_bracketed's step and stops (early = true) as selects. */
-__attribute__((always_inline)) static inline void lanes_step(return_lanes *z, int it)
+/* One vector of lanes in flight: each lane's point, problem and Newton
+ * state. A lane whose point has stopped takes the next point. */
+typedef struct {
+    return_problem p;
+    hs_vd x, lo, hi, dx, last_newton, u_last;
+    hs_vi active;
+    long at[HS_VLANES];
+    int it[HS_VLANES];
+} return_lanes;
+
+/* Lane l starts point i: Newton from the bracket's top. */
+static inline void lane_load(return_lanes *z, int l, const return_points *pts, long i)
+{
+    z->p.R[l] = pts->R[i];
+    z->p.k[l] = pts->k[i];
+    z->p.r_c1c2[l] = pts->r_c1c2[i];
+    z->p.ln_r_c1c2[l] = pts->ln_r_c1c2[i];
+    z->lo[l] = pts->lo[i];
+    z->hi[l] = z->x[l] = pts->c;
+    z->dx[l] = pts->c - pts->lo[i];
+    z->last_newton[l] = z->u_last[l] = 0.0;
+    z->active[l] = -1;
+    z->at[l] = i;
+    z->it[l] = 0;
+}
+
+/* One iteration of safeguarded Newton on (C) in each active lane's
+ * bracket: solve_bracketed's step and stops (early = true) as selects.
+ * Returns the lanes that stopped. */
+__attribute__((always_inline)) static inline hs_vi lanes_step(return_lanes *z)
 {
     const hs_vi active = z->active;
     const hs_vd x = z->x, lo0 = z->lo, hi0 = z->hi;
@@ -244,41 +268,65 @@ __attribute__((always_inline)) static inline void lanes_step(return_lanes *z, in
     z->dx = hs_v_sel(active & root, hs_v_set1(0.0), hs_v_sel(moves, step, dx_old));
     z->x = hs_v_sel(moves, x + step, x);
     z->last_newton = hs_v_sel(moves, hs_v_sel(is_newton, step, hs_v_set1(0.0)), last);
-    const hs_vi stops = active & (root | converged | early);
-    for (int l = 0; l < HS_VLANES; ++l)
-        if (stops[l])
-            z->iterations[l] = it;
-    z->active = active & ~stops;
+    return active & (root | converged | early);
 }
 
-/* The batch's returns: SGL_GROUPS vectors stepped together, so that the
- * latency of one vector's chain of exponentials and logarithms (each
- * evaluation waits on the one before) is filled by the other's work. */
-enum { SGL_GROUPS = 2, SGL_BATCH = SGL_GROUPS * HS_VLANES };
+/* Lane l's point has stopped: its return, from e^x at the last evaluation
+ * and the step after it (|step| <= 1e-6). */
+static inline hs_return lane_result(const hs_strength *m, double G, const return_lanes *z, int l)
+{
+    const double dx = z->dx[l], u = z->u_last[l] * (1.0 + dx * (1.0 + 0.5 * dx));
+    const double y_t = z->p.R[l] / (1.0 + u);
+    return plastic(m->Y_A + y_t, y_t * u / (3.0 * G), z->it[l]);
+}
 
-static void sgl_return_batch(const hs_strength *m, double G, double dt, const double R[SGL_BATCH],
-                             const double T[SGL_BATCH], hs_return out[SGL_BATCH])
+/* The returns of pts' n points: SGL_GROUPS vectors of lanes stepped
+ * together, so that the latency of one vector's chain of exponentials and
+ * logarithms (each evaluation waits on the one before) is filled by the
+ * other's work, and each lane refilled with the next point as soon as its
+ * own stops, so that no lane idles while another converges. A point's
+ * iterations and result are what it gets alone. */
+enum { SGL_GROUPS = 2 };
+
+static void solve_points(const hs_strength *m, double G, long n, const return_points *pts,
+                         hs_return *out)
 {
     return_lanes z[SGL_GROUPS];
-    for (int g = 0; g < SGL_GROUPS; ++g)
-        lanes_start(m, G, dt, R + g * HS_VLANES, T + g * HS_VLANES, &z[g]);
-    for (int it = 1; it <= SGL_MAX_ITER; ++it) {
-        int any = 0;
+    long next = 0;
+    for (int g = 0; g < SGL_GROUPS; ++g) {
+        z[g].p.c = hs_v_set1(pts->c);
+        z[g].p.inv_y_p = 1.0 / m->Y_P;
+        for (int l = 0; l < HS_VLANES; ++l) {
+            lane_load(&z[g], l, pts, next < n ? next : n - 1); /* idle lanes copy a point */
+            if (next < n)
+                ++next;
+            else
+                z[g].active[l] = 0;
+        }
+    }
+    for (;;) {
+        int busy = 0;
         for (int g = 0; g < SGL_GROUPS; ++g) {
-            if (hs_v_any(z[g].active)) {
-                lanes_step(&z[g], it);
-                any = 1;
+            if (!hs_v_any(z[g].active))
+                continue;
+            busy = 1;
+            const hs_vi stops = lanes_step(&z[g]);
+            for (int l = 0; l < HS_VLANES; ++l) {
+                if (!z[g].active[l])
+                    continue;
+                if (!stops[l] && ++z[g].it[l] < SGL_MAX_ITER)
+                    continue;
+                if (stops[l])
+                    ++z[g].it[l];
+                out[z[g].at[l]] = lane_result(m, G, &z[g], l);
+                if (next < n)
+                    lane_load(&z[g], l, pts, next++);
+                else
+                    z[g].active[l] = 0;
             }
         }
-        if (!any)
-            break;
-    }
-    for (int g = 0; g < SGL_GROUPS; ++g) {
-        /* e^x from the last evaluation and the step after it, |step| <= 1e-6 */
-        const hs_vd dx = z[g].dx, u = z[g].u_last * (1.0 + dx * (1.0 + 0.5 * dx));
-        const hs_vd y_t = z[g].p.R / (1.0 + u), dep = y_t * u / (3.0 * G);
-        for (int l = 0; l < HS_VLANES; ++l)
-            out[g * HS_VLANES + l] = plastic(m->Y_A + y_t[l], dep[l], z[g].iterations[l]);
+        if (!busy)
+            return;
     }
 }
 
@@ -406,38 +454,37 @@ static bool return_exits(const hs_strength *m, double q_trial, double G, double 
     return sgl_return_exits(m, *R, G, dt, T, r);
 }
 
-/* The gathered points' returns, lanes past k repeating the first. */
-static void solve_gathered(const hs_strength *m, double G, double dt, int k, double *R, double *T,
-                           const long *at, hs_return *out)
+/* The gathered points' returns: setup in vectors, then solve_points. */
+static void solve_gathered(const hs_strength *m, double G, double dt, long k, const double *T,
+                           return_points *pts, const long *at, hs_return *out)
 {
-    hs_return r[SGL_BATCH];
-    for (int l = k; l < SGL_BATCH; ++l) {
-        R[l] = R[0];
-        T[l] = T[0];
-    }
-    sgl_return_batch(m, G, dt, R, T, r);
-    for (int l = 0; l < k; ++l)
-        out[at[l]] = r[l];
+    hs_return r[SGL_CHUNK];
+    for (long i = 0; i < k; i += HS_VLANES)
+        points_setup(m, G, dt, i, k, T, pts);
+    solve_points(m, G, k, pts, r);
+    for (long i = 0; i < k; ++i)
+        out[at[i]] = r[i];
 }
 
 void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, double G, double dt,
                          const double *T, const double *rho, hs_return *out)
 {
-    double R[SGL_BATCH], T_l[SGL_BATCH];
-    long at[SGL_BATCH];
-    int k = 0;
+    return_points pts;
+    pts.c = log(3.0 * G * dt / m->C2);
+    double T_k[SGL_CHUNK];
+    long at[SGL_CHUNK], k = 0;
     for (long i = 0; i < n; ++i) {
-        if (!return_exits(m, q_trial[i], G, dt, T[i], rho[i], &out[i], &R[k]))
+        if (!return_exits(m, q_trial[i], G, dt, T[i], rho[i], &out[i], &pts.R[k]))
             continue;
-        T_l[k] = T[i];
+        T_k[k] = T[i];
         at[k++] = i;
-        if (k == SGL_BATCH) {
-            solve_gathered(m, G, dt, k, R, T_l, at, out);
+        if (k == SGL_CHUNK) {
+            solve_gathered(m, G, dt, k, T_k, &pts, at, out);
             k = 0;
         }
     }
     if (k > 0)
-        solve_gathered(m, G, dt, k, R, T_l, at, out);
+        solve_gathered(m, G, dt, k, T_k, &pts, at, out);
 }
 
 hs_return hs_strength_return(const hs_strength *m, double q_trial, double G, double dt, double T,

@@ -244,7 +244,7 @@ stress_rows(hs_solver *s, const stress_const *c, hs_eos_kind kind, bool hourglas
  * which solves the iterative ones four at a time), then each cell finished
  * as stress_cell finishes it: bitwise stress_cell's result (test_stress).
  * Returns the row's plastic work, summed in cell order. */
-enum { SGL_STRIP = 64 };
+enum { SGL_STRIP = 256 };
 
 static double stress_sgl_row(hs_solver *s, long j)
 {
