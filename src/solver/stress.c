@@ -239,65 +239,92 @@ stress_rows(hs_solver *s, const stress_const *c, hs_eos_kind kind, bool hourglas
     return sum;
 }
 
-/* SGL row j in strips: each moving material cell's trial as stress_cell
- * computes it, then the strip's returns together (hs_strength_returns,
- * which solves the iterative ones four at a time), then each cell finished
- * as stress_cell finishes it: bitwise stress_cell's result (test_stress).
- * Returns the row's plastic work, summed in cell order. */
+/* n cells of an SGL row from its first (arrays as in stress_row): each
+ * cell's elastic trial (t*, q_tr), material density, work terms and
+ * whether it is a material cell that moves or carries a deviator (moves),
+ * in stress_cell's expressions, branch-free so that the row vectorises
+ * (the trial's square root and divisions above all). */
+__attribute__((always_inline)) static inline void
+sgl_trial_row(long n, ptrdiff_t sn, const stress_const c, bool hourglass,
+              const double *restrict u0, const double *restrict v0, const double *restrict u1,
+              const double *restrict v1, const double *restrict vf_1, const double *restrict rho_1,
+              const double *restrict rho, const double *restrict hg_u,
+              const double *restrict hg_v, const double *restrict sxx,
+              const double *restrict syy, const double *restrict sxy, double *restrict txx,
+              double *restrict tyy, double *restrict txy, double *restrict q_tr,
+              double *restrict rho_m, double *restrict w_e, double *restrict w_hg,
+              unsigned char *restrict moves)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < n; ++i) {
+        const double phi = vf_1[i];
+        const cell_motion g = motion(c.h, sn, u0 + i, v0 + i, u1 + i, v1 + i);
+        const double s0 = sxx[i], s1 = syy[i], s2 = sxy[i];
+        const double w_dev =
+            phi * c.dt * (s0 * g.l_xx + s1 * g.l_yy + s2 * (g.l_xy + g.l_yx)) / rho[i];
+        const int still = (s0 == 0.0) & (s1 == 0.0) & (s2 == 0.0) & (g.n_xx == 0.0) &
+                          (g.n_xy == 0.0) & (g.n_yx == 0.0) & (g.n_yy == 0.0) & (w_dev == 0.0);
+        double a = s0, b = s1, d = s2;
+        q_tr[i] = hs_strength_trial(c.G0, c.dt, g.n_xx, g.n_xy, g.n_yx, g.n_yy, &a, &b, &d);
+        txx[i] = a;
+        tyy[i] = b;
+        txy[i] = d;
+        rho_m[i] = rho_1[i] / phi;
+        const double w_hg_all = 2.0 * (hg_u[i] * g.h_u + hg_v[i] * g.h_v) * c.dt / (rho[i] * c.V);
+        const double w = hourglass ? w_hg_all : 0.0;
+        w_hg[i] = w;
+        w_e[i] = w_dev + w;
+        moves[i] = (unsigned char)((phi > HS_VF_MIN) & (still ^ 1));
+    }
+}
+
+/* SGL row j in strips: every cell's trial (sgl_trial_row), then the
+ * temperatures of the cells that move and their returns together
+ * (hs_strength_returns, which solves the iterative ones many at a time),
+ * then each finished as stress_cell finishes it: bitwise stress_cell's
+ * result (test_stress). Returns the row's plastic work, in cell order. */
 enum { SGL_STRIP = 256 };
 
-static double stress_sgl_row(hs_solver *s, long j)
+__attribute__((always_inline)) static inline double
+stress_sgl_row(hs_solver *s, const stress_const *c, bool hourglass, long j)
 {
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx;
-    const double h = 0.5 / f->mesh.dx, dt = s->dt, V = f->mesh.dx * f->mesh.dx;
-    const double *u0 = f->u_0, *v0 = f->v_0, *u1 = f->u_1, *v1 = f->v_1;
-    const bool hourglass = s->par.hourglass > 0.0;
-    double q_tr[SGL_STRIP], T[SGL_STRIP], rho_m[SGL_STRIP], w_e[SGL_STRIP], w_hg[SGL_STRIP];
-    double trial[SGL_STRIP][3];
+    double txx[SGL_STRIP], tyy[SGL_STRIP], txy[SGL_STRIP], q_tr[SGL_STRIP], rho_m[SGL_STRIP];
+    double w_e[SGL_STRIP], w_hg[SGL_STRIP];
+    unsigned char moves[SGL_STRIP];
+    double q_m[SGL_STRIP], T_m[SGL_STRIP], rho_mm[SGL_STRIP];
     long at[SGL_STRIP];
     hs_return r[SGL_STRIP];
     double sum = 0.0;
     for (long i0 = 0; i0 < nx; i0 += SGL_STRIP) {
-        const long i1 = nx - i0 < SGL_STRIP ? nx : i0 + SGL_STRIP;
+        const long m = nx - i0 < SGL_STRIP ? nx - i0 : SGL_STRIP;
+        const size_t k0 = hs_c(f, i0, j), n0 = hs_n(f, i0, j);
+        sgl_trial_row(m, (ptrdiff_t)f->snx, *c, hourglass, f->u_0 + n0, f->v_0 + n0, f->u_1 + n0,
+                      f->v_1 + n0, f->vf_1 + k0, f->rho_1 + k0, f->rho + k0, f->hg_u + k0,
+                      f->hg_v + k0, f->sxx + k0, f->syy + k0, f->sxy + k0, txx, tyy, txy, q_tr,
+                      rho_m, w_e, w_hg, moves);
         long n = 0;
-        for (long i = i0; i < i1; ++i) {
-            const size_t k = hs_c(f, i, j);
-            const double phi = f->vf_1[k];
-            if (phi <= HS_VF_MIN) {
+        for (long i = 0; i < m; ++i) {
+            const size_t k = k0 + (size_t)i;
+            if (f->vf_1[k] <= HS_VF_MIN) {
                 f->sxx[k] = f->syy[k] = f->sxy[k] = 0.0;
                 continue;
             }
-            const size_t n00 = hs_n(f, i, j);
-            const cell_motion g =
-                motion(h, (ptrdiff_t)f->snx, u0 + n00, v0 + n00, u1 + n00, v1 + n00);
-            const double rm = f->rho_1[k] / phi;
-            const double s0 = f->sxx[k], s1 = f->syy[k], s2 = f->sxy[k];
-            const double w_dev =
-                phi * dt * (s0 * g.l_xx + s1 * g.l_yy + s2 * (g.l_xy + g.l_yx)) / f->rho[k];
-            if (s0 == 0.0 && s1 == 0.0 && s2 == 0.0 && g.n_xx == 0.0 && g.n_xy == 0.0 &&
-                g.n_yx == 0.0 && g.n_yy == 0.0 && w_dev == 0.0)
+            if (!moves[i])
                 continue; /* unstressed and undeformed */
-            double txx = s0, tyy = s1, txy = s2;
-            q_tr[n] =
-                hs_strength_trial(s->str.G0, dt, g.n_xx, g.n_xy, g.n_yx, g.n_yy, &txx, &tyy, &txy);
-            trial[n][0] = txx;
-            trial[n][1] = tyy;
-            trial[n][2] = txy;
-            T[n] = hs_eos_temperature(&s->eos, rm, f->e_1[k]);
-            rho_m[n] = rm;
-            w_hg[n] = hourglass ? 2.0 * (f->hg_u[k] * g.h_u + f->hg_v[k] * g.h_v) * dt /
-                                      (f->rho[k] * V)
-                                : 0.0;
-            w_e[n] = w_dev + w_hg[n];
+            q_m[n] = q_tr[i];
+            T_m[n] = hs_eos_temperature(&s->eos, rho_m[i], f->e_1[k]);
+            rho_mm[n] = rho_m[i];
             at[n++] = i;
         }
-        hs_strength_returns(&s->str, n, q_tr, s->str.G0, dt, T, rho_m, r);
-        for (long c = 0; c < n; ++c) {
-            const size_t k = hs_c(f, at[c], j);
-            double sxx = trial[c][0], syy = trial[c][1], sxy = trial[c][2];
-            if (r[c].q != q_tr[c]) { /* radial return, as hs_strength_update */
-                const double scale = q_tr[c] > 0.0 ? r[c].q / q_tr[c] : 0.0;
+        hs_strength_returns(&s->str, n, q_m, c->G0, c->dt, T_m, rho_mm, r);
+        for (long q = 0; q < n; ++q) {
+            const long i = at[q];
+            const size_t k = k0 + (size_t)i;
+            double sxx = txx[i], syy = tyy[i], sxy = txy[i];
+            if (r[q].q != q_tr[i]) { /* radial return, as hs_strength_update */
+                const double scale = q_tr[i] > 0.0 ? r[q].q / q_tr[i] : 0.0;
                 sxx *= scale;
                 syy *= scale;
                 sxy *= scale;
@@ -305,11 +332,11 @@ static double stress_sgl_row(hs_solver *s, long j)
             f->sxx[k] = sxx;
             f->syy[k] = syy;
             f->sxy[k] = sxy;
-            f->e_1[k] += w_e[c];
-            f->heat_visc[k] += w_hg[c];
-            f->heat_plastic[k] += r[c].work / rho_m[c];
-            f->eps_p[k] += r[c].dep;
-            sum += r[c].work * f->vf_1[k] * f->vol_1[k];
+            f->e_1[k] += w_e[i];
+            f->heat_visc[k] += w_hg[i];
+            f->heat_plastic[k] += r[q].work / rho_m[i];
+            f->eps_p[k] += r[q].dep;
+            sum += r[q].work * f->vf_1[k] * f->vol_1[k];
         }
     }
     return sum;
@@ -352,7 +379,7 @@ void hs_stress(hs_solver *s)
     for (long j = 0; j < ny; ++j) {
         double w = 0.0;
         if (sgl)
-            w = stress_sgl_row(s, j);
+            w = hourglass ? stress_sgl_row(s, &c, true, j) : stress_sgl_row(s, &c, false, j);
         else if (gas)
             w = hourglass ? stress_rows(s, &c, HS_EOS_IDEAL_GAS, true, j)
                           : stress_rows(s, &c, HS_EOS_IDEAL_GAS, false, j);
