@@ -18,9 +18,11 @@
  * melting, a density outside the melt curve's monotone range, a state
  * outside the isentrope's table) are left to stress_cell, the update in
  * full, which computes hs_strength_update's expressions in the same order:
- * the result is bitwise that of stress_cell alone (test_stress). SGL rows,
- * where most moving cells need the iterative return, are done by
- * stress_cell throughout: the row pass did not pay there. */
+ * the result is bitwise that of stress_cell alone (test_stress). An SGL
+ * row, where most moving cells need the iterative return, takes every
+ * cell's trial in one vectorised pass (sgl_trial_row) and then the returns
+ * of the strip's moving cells together (hs_strength_returns, strength.c:
+ * Newton in vector lanes), again bitwise stress_cell's result. */
 #include <math.h>
 
 #include "hotspot/minmax.h"
