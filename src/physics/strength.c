@@ -79,15 +79,12 @@ typedef sgl_residual (*sgl_fn)(void *ctx, double z);
 
 /* Root of fn in [lo, hi] with fn(lo) < 0 < fn(hi) (not evaluated), from z:
  * Newton while it stays in the bracket and shrinks |f| fast enough,
- * bisection otherwise. *z: the root; *step: the last step taken after the
- * last evaluation (so that the caller can correct what it evaluated there).
- * early: stop once the error left is estimated below the tolerance (below).
- * Returns the number of evaluations. */
-static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, bool early, double *z,
-                           double *step)
+ * bisection otherwise. *z: the root. Returns the number of evaluations.
+ * The inverse's solver; the return runs the same steps in vector lanes
+ * (lanes_step), with an early stop of its own. */
+static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, double *z)
 {
     double x = *z, dx = hi - lo, dx_old = dx;
-    double last_newton = 0.0; /* the last step if it was Newton's, else 0 */
     int it = 0;
     while (it++ < SGL_MAX_ITER) {
         const sgl_residual r = fn(ctx, x);
@@ -95,10 +92,8 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, bool earl
             lo = x;
         else if (r.f > 0.0)
             hi = x;
-        else {
-            dx = 0.0;
+        else
             break;
-        }
         const double newton = -r.f / r.df;
         dx_old = dx;
         const bool is_newton =
@@ -109,21 +104,8 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, bool earl
         x += dx;
         if (fabs(dx) <= SGL_TOL || hi - lo <= SGL_TOL)
             break;
-        /* early: after two Newton steps in a row, the error left after this
-         * one is about C dx^2 with C = dx / dx_prev^2 (quadratic
-         * convergence); stop when that is below the tolerance (and the step
-         * small enough to be in that regime). That spares the evaluation
-         * that would only confirm it: the return's accuracy against Brent
-         * is unchanged (test_strength), in 2.2 evaluations instead of 2.7 */
-        if (early && is_newton && last_newton != 0.0 && fabs(dx) < fabs(last_newton)) {
-            const double ratio = dx / last_newton;
-            if (fabs(dx) <= 1e-6 && fabs(dx) * ratio * ratio <= SGL_TOL)
-                break;
-        }
-        last_newton = is_newton ? dx : 0.0;
     }
     *z = x;
-    *step = dx;
     return it > SGL_MAX_ITER ? SGL_MAX_ITER : it;
 }
 
@@ -239,8 +221,13 @@ static inline void lane_load(return_lanes *z, int l, const return_points *pts, l
 }
 
 /* One iteration of safeguarded Newton on (C) in each active lane's
- * bracket: solve_bracketed's step and stops (early = true) as selects.
- * Returns the lanes that stopped. */
+ * bracket: solve_bracketed's step and stops as selects, and one more stop:
+ * after two Newton steps in a row, the error left after this one is about
+ * C dx^2 with C = dx / dx_prev^2 (quadratic convergence), so a lane stops
+ * when that is below the tolerance (and the step small enough to be in
+ * that regime). That spares the evaluation that would only confirm it: the
+ * return's accuracy against Brent is unchanged (test_strength), in 2.2
+ * evaluations instead of 2.7. Returns the lanes that stopped. */
 __attribute__((always_inline)) static inline hs_vi lanes_step(return_lanes *z)
 {
     const hs_vi active = z->active;
@@ -257,9 +244,7 @@ __attribute__((always_inline)) static inline hs_vi lanes_step(return_lanes *z)
     const hs_vd step = hs_v_sel(is_newton, newton, lo + 0.5 * (hi - lo) - x);
     const hs_vd adx = hs_v_abs(step), last = z->last_newton;
     const hs_vi converged = (adx <= SGL_TOL) | (hi - lo <= SGL_TOL);
-    /* early: the error left after two Newton steps in a row is about
-     * C dx^2 with C = dx / dx_prev^2 (solve_bracketed) */
-    const hs_vd ratio = step / last;
+    const hs_vd ratio = step / last; /* the early stop */
     const hs_vi early = is_newton & (last != 0.0) & (adx < hs_v_abs(last)) & (adx <= 1e-6) &
                         (adx * ratio * ratio <= SGL_TOL);
     const hs_vi moves = active & ~root;
@@ -382,8 +367,8 @@ double hs_sgl_thermal_stress(const hs_strength *m, double rate, double T)
                          .inv_y_p = 1.0 / m->Y_P,
                          .ln_c1c2 = log(m->C1 * m->C2),
                          .ln_c2_rate = log(m->C2 * rate)};
-    double x = log(lo), step;
-    solve_bracketed(inverse_residual, &p, x, log(m->Y_P), false, &x, &step);
+    double x = log(lo);
+    solve_bracketed(inverse_residual, &p, x, log(m->Y_P), &x);
     return hs_min(exp(x), m->Y_P);
 }
 
