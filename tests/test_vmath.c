@@ -14,8 +14,9 @@
 #include "check.h"
 #include "hotspot/vmath.h"
 
-/* vmath.h's vectors are wider than an AVX2 register; GCC warns, where they
- * are inlined, that passing one would change the ABI. None is passed. */
+/* On a baseline (SSE2) build vmath.h's vectors are wider than a register;
+ * GCC warns, where they are inlined, that passing one would change the
+ * ABI. None is passed. */
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 static unsigned long long lcg = 0x9e3779b97f4a7c15ULL;
@@ -131,7 +132,7 @@ static void test_special(void)
         const double e = hs_v_exp(v)[0], l = hs_v_log(v)[0], l1 = hs_v_log1p(v)[0];
         CHECK(same(e, exp(x)) || ulps(e, exp(x)) <= 1.0, "exp(%g) = %.17g, libm %.17g", x, e,
               exp(x));
-        CHECK(same(l, log(x)) || ulps(l, log(x)) <= 1.0 || (isnan(l) && isnan(log(x))),
+        CHECK(same(l, log(x)) || ulps(l, log(x)) <= 1.0,
               "log(%g) = %.17g, libm %.17g", x, l, log(x));
         CHECK(same(l1, log1p(x)) || ulps(l1, log1p(x)) <= 1.0, "log1p(%g) = %.17g, libm %.17g", x,
               l1, log1p(x));

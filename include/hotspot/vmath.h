@@ -32,17 +32,17 @@
 
 #include <stdint.h>
 
-/* Lanes per vector: 8, two AVX2 registers, so that two independent chains
- * of the polynomials' multiply-adds are in flight (the return is bound by
- * their latency, not by their number: src/solver/README.md). */
+/* Lanes per vector: 4, one AVX2 register. GCC turns the comparisons of
+ * wider vectors into scalar code on AVX2; strength.c keeps two vectors in
+ * flight instead (src/solver/README.md). */
 enum { HS_VLANES = 4 };
 typedef double hs_vd __attribute__((vector_size(8 * HS_VLANES)));
 typedef int64_t hs_vi __attribute__((vector_size(8 * HS_VLANES))); /* comparisons: -1 or 0 */
 
 #define HS_VMATH_INLINE __attribute__((always_inline)) static inline
 
-/* Vectors wider than the ISA's registers are passed in memory, not in
- * registers, which GCC warns changes the ABI; these functions are always
+/* On a baseline (SSE2) build a vector is wider than a register, and GCC
+ * warns that passing one would change the ABI; these functions are always
  * inline, and no vector crosses a call. */
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"

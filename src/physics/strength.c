@@ -45,8 +45,9 @@
 #include "hotspot/minmax.h"
 #include "hotspot/vmath.h"
 
-/* vmath.h's vectors are wider than an AVX2 register; GCC warns, where they
- * are inlined, that passing one would change the ABI. None is passed. */
+/* On a baseline (SSE2) build vmath.h's vectors are wider than a register;
+ * GCC warns, where they are inlined, that passing one would change the
+ * ABI. None is passed. */
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 enum { SGL_MAX_ITER = 100 };
