@@ -132,8 +132,8 @@ static void test_special(void)
         const double e = hs_v_exp(v)[0], l = hs_v_log(v)[0], l1 = hs_v_log1p(v)[0];
         CHECK(same(e, exp(x)) || ulps(e, exp(x)) <= 1.0, "exp(%g) = %.17g, libm %.17g", x, e,
               exp(x));
-        CHECK(same(l, log(x)) || ulps(l, log(x)) <= 1.0,
-              "log(%g) = %.17g, libm %.17g", x, l, log(x));
+        CHECK(same(l, log(x)) || ulps(l, log(x)) <= 1.0, "log(%g) = %.17g, libm %.17g", x, l,
+              log(x));
         CHECK(same(l1, log1p(x)) || ulps(l1, log1p(x)) <= 1.0, "log1p(%g) = %.17g, libm %.17g", x,
               l1, log1p(x));
     }
