@@ -82,6 +82,8 @@ typedef struct {
     /* node rows with kinetic energy to return in a momentum sweep (sny
      * entries; remap_momentum.c) */
     unsigned char *row_active;
+    /* stepped rows where void closed in the corrector (sny entries; pdv.c) */
+    unsigned char *row_closed;
     void *block;  /* the allocation that holds every array above (fields.c) */
     size_t bytes; /* allocated for the fields, in all */
 } hs_fields;

@@ -84,7 +84,7 @@ static size_t layout(hs_fields *f, const hs_mesh *m, field_slot *s, size_t *n, s
         bytes = (offset[k] + count * sizeof(double) + 4095) / 4096 * 4096;
     }
     f->bytes =
-        bytes + 4096 + f->sy * sizeof(double) + HS_TALLY_MAX * f->sx * sizeof(double) + f->sny;
+        bytes + 4096 + f->sy * sizeof(double) + HS_TALLY_MAX * f->sx * sizeof(double) + 2 * f->sny;
     return bytes;
 }
 
@@ -119,7 +119,8 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
     f->row_sum = calloc(f->sy, sizeof(double));
     f->tally_line = calloc(HS_TALLY_MAX * f->sx, sizeof(double));
     f->row_active = calloc(f->sny, 1);
-    if (!f->row_sum || !f->tally_line || !f->row_active) {
+    f->row_closed = calloc(f->sny, 1);
+    if (!f->row_sum || !f->tally_line || !f->row_active || !f->row_closed) {
         hs_fields_free(f);
         return -1;
     }
@@ -138,6 +139,7 @@ void hs_fields_free(hs_fields *f)
     free(f->row_sum);
     free(f->tally_line);
     free(f->row_active);
+    free(f->row_closed);
     f->row_sum = f->tally_line = NULL;
-    f->row_active = NULL;
+    f->row_active = f->row_closed = NULL;
 }

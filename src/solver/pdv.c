@@ -51,15 +51,25 @@ static inline bool near_cell(const hs_solver *s, long i, long j, long di, long d
     return true;
 }
 
+/* Did void close in row j or a row next to it (row_closed, hs_pdv)? */
+static inline bool near_closed(const hs_solver *s, long j)
+{
+    const unsigned char *closed = s->f.row_closed;
+    return closed[j] || (j > 0 && closed[j - 1]) || (j + 1 < s->rows && closed[j + 1]);
+}
+
 /* The material mass of the 3 x 3 cells around each cell where void closed
- * (time level 0: the Lagrangian step keeps mass). */
+ * (time level 0: the Lagrangian step keeps mass), in the rows where some
+ * closed. */
 static void near_mass(hs_solver *s)
 {
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double V = f->mesh.dx * f->mesh.dx;
 #pragma omp parallel for schedule(static)
-    for (long j = 0; j < ny; ++j)
+    for (long j = 0; j < ny; ++j) {
+        if (!f->row_closed[j])
+            continue;
         for (long i = 0; i < nx; ++i) {
             if (f->closure[hs_c(f, i, j)] == 0.0)
                 continue;
@@ -72,6 +82,7 @@ static void near_mass(hs_solver *s)
                 }
             f->near_mass[hs_c(f, i, j)] = sum;
         }
+    }
 }
 
 /* The closure heat a cell gathers from the 3 x 3 cells around it that
@@ -120,13 +131,16 @@ static void share_cell(hs_solver *s, long i, long j)
 /* Each material cell gathers its mass share of the closure heat of the
  * 3 x 3 cells around it (no races), as energy and as viscous heat: the
  * rows and columns away from the edges by share_row, the others by
- * share_cell. */
+ * share_cell. Only the rows next to one where void closed: any other
+ * cell would gather exactly 0. */
 static void share_closure_heat(hs_solver *s)
 {
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx, ny = s->rows;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < ny; ++j) {
+        if (!near_closed(s, j))
+            continue;
         const bool inner = j > 0 && j < ny - 1 && nx > 2;
         if (inner) {
             const size_t k = hs_c(f, 1, j);
@@ -303,9 +317,12 @@ void hs_pdv(hs_solver *s, bool predict)
         for (long j = 0; j < ny; ++j)
             pdv_row(s, true, j);
     } else {
+        unsigned char *closed = s->f.row_closed;
 #pragma omp parallel for schedule(static) reduction(| : closing_anywhere)
-        for (long j = 0; j < ny; ++j)
-            closing_anywhere |= pdv_row(s, false, j);
+        for (long j = 0; j < ny; ++j) {
+            closed[j] = pdv_row(s, false, j);
+            closing_anywhere |= closed[j];
+        }
     }
     /* the two sharing passes only when some void closed this step */
     if (!predict && closing_anywhere) {
