@@ -5,9 +5,10 @@
  * finite, whose volume fraction is outside [0, 1], whose Lagrangian volume
  * is not positive, or whose material has a non-positive density or a
  * temperature below 0 K (hs_eos_temperature, with its exponential). Random
- * states lie within a millikelvin of 0 K on either side, sit outside the isentrope's table
- * (deep tension and compression), in void and in mixed cells, for HNS and
- * the ideal gas. */
+ * states lie within a millikelvin of 0 K on either side, sit outside the
+ * isentrope's table (deep tension and compression) or in its last half
+ * interval (where the row test's clamp into the table must leave t as it
+ * is), in void and in mixed cells, for HNS and the ideal gas. */
 #include <stdio.h>
 #include <string.h>
 
@@ -48,11 +49,17 @@ static void random_cell(hs_solver *s, size_t k, size_t n, double bad_rate)
      * rows pass the row test and a wrong row test would show. */
     const double lo = s->eos.e_s ? s->eos.eta_min : -0.5, hi = s->eos.e_s ? s->eos.eta_max : 0.5;
     const double out = uniform();
+    /* 1 in 10 000 in the table's last half interval, half of those just
+     * below 0 K */
+    const bool last_half = out >= 0.01 && out < 0.0101 && s->eos.e_s;
     const double eta = out < 0.005  ? lo - 0.2 * uniform()
                        : out < 0.01 ? hi + 0.02 * uniform()
+                       : last_half  ? hi - 0.5 * s->eos.deta * uniform()
                                     : lo + (hi - lo) * uniform();
     const double rho_m = s->eos.rho0 / (1.0 - eta);
-    const double T = uniform() < 0.005 ? 1e-3 * uniform() : 2000.0 * uniform();
+    const double T = last_half && uniform() < 0.5 ? -1e-3 * uniform()
+                     : uniform() < 0.005          ? 1e-3 * uniform()
+                                                  : 2000.0 * uniform();
     f->vf[k] = phi;
     f->rho[k] = phi * rho_m;
     f->e[k] = hs_eos_energy_from_temperature(&s->eos, rho_m, T);

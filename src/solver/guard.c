@@ -50,7 +50,8 @@ static inline bool row_sound(const hs_solver *s, hs_eos_kind kind, long j)
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx;
     const hs_eos eos = s->eos;
-    const double last = (double)(eos.n_table - 1), last_in = last - 0.5;
+    /* the last t in the table (its node k + 1 exists) */
+    const double last = (double)(eos.n_table - 1), last_in = nextafter(last, 0.0);
     /* a cell this close to 0 K is left to the exact test, so that round-off
      * cannot pass what the exact test fails */
     const double margin = 1e-6 * eos.T0;

@@ -373,7 +373,8 @@ void hs_stress(hs_solver *s)
                             .eta_min = eos->eta_min,
                             .deta = eos->deta,
                             .last = last,
-                            .last_in = last - 0.5,
+                            /* the last t in the table (its node k + 1 exists) */
+                            .last_in = nextafter(last, 0.0),
                             .rho0_eos = eos->rho0};
     /* the cost of a row varies (elastic, plastic returns, void): rows are
      * handed out in small chunks, and the plastic work summed by row */
