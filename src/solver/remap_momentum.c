@@ -15,7 +15,6 @@
  * the jet's dissipation (the plastic share of the hot heat would otherwise
  * leave it out). */
 #include <math.h>
-
 #include <string.h>
 
 #include "hotspot/minmax.h"
