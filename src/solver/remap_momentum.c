@@ -297,7 +297,7 @@ static heat_const heat_const_of(const hs_eos *eos)
                     .deta = eos->deta,
                     .last = (double)last,
                     .last_in = nextafter((double)last, 0.0),
-                    .eta_0 = eos->eta_min + (double)0 * eos->deta,
+                    .eta_0 = eos->eta_min, /* + 0 deta, as hs_eos_isentrope_energy has it */
                     .eta_1 = eos->eta_min + (double)last * eos->deta,
                     .e_0 = eos->e_s[0],
                     .e_1 = eos->e_s[last]};
