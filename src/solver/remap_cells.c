@@ -16,6 +16,12 @@
 #include "hotspot/plic.h"
 #include "remap.h"
 
+/* GCC would otherwise sink the reads of the rows a select picks from under
+ * the select (only one arm needs each), and a read under a condition becomes
+ * a masked load, slow on AMD's cores (src/solver/README.md). It changes no
+ * arithmetic. */
+#pragma GCC optimize("no-tree-sink", "no-thread-jumps")
+
 /* Van Leer's limited slope term for a donor value (CloverLeaf's form),
  * branch-free: 0 where the donor is an extremum. */
 static inline double limited(double up, double donor, double down, double sigma)
@@ -321,10 +327,13 @@ static void tallies_x(hs_solver *s, const hs_sweep *w, double *const *t, int n)
             const long m = na - a0 < TALLY_STRIP ? na - a0 : TALLY_STRIP;
             for (int q = 0; q < n; ++q) {
                 double *restrict tq = t[q], *restrict fq = face[q];
-                /* faces a0 + 1 .. a0 + m: donor a - 1 or a */
+                /* faces a0 + 1 .. a0 + m: donor a - 1 or a, both read
+                 * and one selected (a load under a condition becomes a
+                 * masked load, slow on AMD's cores) */
                 for (long a = 1; a <= m; ++a) {
                     const ptrdiff_t nf = n0 + a0 + a, kf = k0 + a0 + a;
-                    fq[a] = mflux[nf] * (F[nf] > 0.0 ? tq[kf - 1] : tq[kf]);
+                    const double left = tq[kf - 1], right = tq[kf];
+                    fq[a] = mflux[nf] * (F[nf] > 0.0 ? left : right);
                 }
                 for (long a = 0; a < m; ++a) {
                     const ptrdiff_t k = k0 + a0 + a;
@@ -333,6 +342,24 @@ static void tallies_x(hs_solver *s, const hs_sweep *w, double *const *t, int n)
                 fq[0] = fq[m];
             }
         }
+    }
+}
+
+/* Row a of a field in a y sweep, columns b0 .. b1 - 1 (t: the row, next:
+ * the row after it, which the loop reads and does not write; line: the
+ * fluxes in through the row's near faces, replaced by those through its far
+ * faces, a + 1, donor a or a + 1, both read and one selected as in
+ * tallies_x). The arrays as restrict parameters: the loop vectorises. */
+__attribute__((always_inline)) static inline void
+tally_row_y(long b0, long b1, double *restrict t, const double *restrict next,
+            double *restrict line, const double *restrict pre, const double *restrict post,
+            const double *restrict F, const double *restrict mflux)
+{
+    for (long b = b0; b < b1; ++b) {
+        const double here = t[b], above = next[b];
+        const double out = mflux[b] * (F[b] > 0.0 ? here : above);
+        t[b] = tally_update(here, pre[b], post[b], line[b], out);
+        line[b] = out;
     }
 }
 
@@ -357,20 +384,16 @@ static void tallies_y(hs_solver *s, const hs_sweep *w, double *const *t, int n)
             const double *restrict tq = t[q];
             double *restrict lq = line + (ptrdiff_t)q * sx;
             const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, 0), n0 = (ptrdiff_t)hs_n(f, 0, 0);
-            for (long b = b0; b < b1; ++b)
-                lq[b] = mflux[n0 + b] * (F[n0 + b] > 0.0 ? tq[k0 + b - sx] : tq[k0 + b]);
+            for (long b = b0; b < b1; ++b) {
+                const double below = tq[k0 + b - sx], here = tq[k0 + b];
+                lq[b] = mflux[n0 + b] * (F[n0 + b] > 0.0 ? below : here);
+            }
         }
         for (long a = 0; a < na; ++a)
             for (int q = 0; q < n; ++q) {
-                double *restrict tq = t[q], *restrict lq = line + (ptrdiff_t)q * sx;
                 const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, a), n1 = (ptrdiff_t)hs_n(f, 0, a + 1);
-                /* the far face (a + 1): donor a or a + 1 */
-                for (long b = b0; b < b1; ++b) {
-                    const ptrdiff_t k = k0 + b, nf = n1 + b;
-                    const double out = mflux[nf] * (F[nf] > 0.0 ? tq[k] : tq[k + sx]);
-                    tq[k] = tally_update(tq[k], pre[k], post[k], lq[b], out);
-                    lq[b] = out;
-                }
+                tally_row_y(b0, b1, t[q] + k0, t[q] + k0 + sx, line + (ptrdiff_t)q * sx,
+                            pre + k0, post + k0, F + n1, mflux + n1);
             }
     }
 }

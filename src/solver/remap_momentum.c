@@ -21,6 +21,14 @@
 #include "hotspot/vmath.h"
 #include "remap.h"
 
+/* GCC would otherwise sink a read that only one arm of a select needs
+ * under the select (the table's reads under the choice between the table
+ * and its tangent lines, the candidate nodes' values), and a read under a
+ * condition keeps a loop scalar or becomes a masked load, slow on AMD's
+ * cores; jump threading copies a row's blocks of selects into paths, with
+ * the same effect (src/solver/README.md). Neither changes the arithmetic. */
+#pragma GCC optimize("no-tree-sink", "no-thread-jumps")
+
 #pragma GCC diagnostic ignored "-Wpsabi" /* as in strength.c */
 
 /* Van Leer's limited velocity for a donor value, branch-free (selects).
@@ -343,10 +351,7 @@ heat_strip(long m, const hs_eos *eos_p, const heat_const c, double *restrict hea
     }
 }
 
-/* no-tree-sink: GCC would otherwise move the table's reads under the
- * select between the table and its tangent lines, and a read under a
- * condition keeps heat_strip's first loop scalar. */
-__attribute__((optimize("no-tree-sink"))) static void
+static void
 heat_marked_row(long len, const hs_eos *eos, const heat_const c, double *heat, const double *rho,
                 const double *vf, const double *e)
 {
