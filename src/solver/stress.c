@@ -10,19 +10,20 @@
  * forces is heat too (tallied as viscous). Void and near-void cells carry
  * no deviator. A no-op for strength `none`.
  *
- * For speed (src/solver/README.md) a hydro row is computed in strips,
- * branch-free (stress_row, vectorised): the kinematics, the work terms, the
- * elastic trial and the return (elastic, or plastic at Y_A) of every cell
- * that is certainly solid, the melt test by an upper bound on T that needs
- * no exponential. The cells that need more (a temperature near or above
- * melting, a density outside the melt curve's monotone range, a state
- * outside the isentrope's table) are left to stress_cell, the update in
- * full, which computes hs_strength_update's expressions in the same order:
- * the result is bitwise that of stress_cell alone (test_stress). An SGL
- * row, where most moving cells need the iterative return, takes every
- * cell's trial in one vectorised pass (sgl_trial_row) and then the returns
- * of the strip's moving cells together (hs_strength_returns, strength.c:
- * Newton in vector lanes), again bitwise stress_cell's result. */
+ * For speed (src/solver/README.md) a row is computed in strips. Both
+ * models first take every cell's kinematics, work terms and elastic trial
+ * in one vectorised pass (trial_row). A hydro row then takes, branch-free
+ * (hydro_return_row, vectorised), the return (elastic, or plastic at Y_A)
+ * of every cell that is certainly solid, the melt test by an upper bound
+ * on T that needs no exponential. The cells that need more (a temperature
+ * near or above melting, a density outside the melt curve's monotone
+ * range, a state outside the isentrope's table) are left to stress_cell,
+ * the update in full, which computes hs_strength_update's expressions in
+ * the same order: the result is bitwise that of stress_cell alone
+ * (test_stress). An SGL row, where most moving cells need the iterative
+ * return, takes the returns of the strip's moving cells together
+ * (hs_strength_returns, strength.c: Newton in vector lanes), again bitwise
+ * stress_cell's result. */
 #include <math.h>
 
 #include "hotspot/minmax.h"
@@ -31,8 +32,10 @@
 
 /* Jump threading duplicates the row's blocks of selects into paths, and
  * if-conversion then turns their stores into masked stores (slow on AMD's
- * cores; src/solver/README.md). It changes no arithmetic. */
-#pragma GCC optimize("no-thread-jumps")
+ * cores; src/solver/README.md); sinking moves a read that only one arm of a
+ * select needs under the select, where it becomes a masked load. Neither
+ * changes the arithmetic. */
+#pragma GCC optimize("no-thread-jumps", "no-tree-sink")
 
 /* A cell's velocity gradients from its four nodes (the arrays at its
  * lower-left node, sn a row of nodes; h = 1 / (2 dx)): l from the
@@ -40,7 +43,7 @@
  * constitutive update: with the time-centred ones the force-stress pair is
  * unstable, growth sqrt(1 + (omega dt)^2 / 2) per step for a shear wave of
  * frequency omega; with the new ones it is symplectic), and the
- * time-centred hourglass amplitudes. Inline in stress_cell and stress_row. */
+ * time-centred hourglass amplitudes. Inline in stress_cell and trial_row. */
 typedef struct {
     double l_xx, l_xy, l_yx, l_yy, n_xx, n_xy, n_yx, n_yy, h_u, h_v;
 } cell_motion;
@@ -121,133 +124,14 @@ typedef struct {
 
 enum { STRESS_STRIP = 256 };
 
-/* n cells of a hydro row from its first (cell arrays at the first cell;
- * node arrays at its lower-left node, sn a row of nodes). Every material
- * cell that moves or carries a deviator and is certainly solid is updated
- * as stress_cell would, the return (elastic, or plastic at Y_A) by selects;
- * the others are marked in left[] and their fields untouched; work[] gets
- * each updated cell's plastic work. The isentrope is read at an index
- * clamped into its table (gathers); a cell outside the table is left.
- * Every value is computed in every lane and the selects only choose among
- * them: an expression inside a select's arm makes GCC branch, and a store
- * under such a branch becomes a masked store. The tallies add a selected 0
- * where a cell is not updated (none of them is ever -0, so x + 0 is x). */
+/* n cells of a row from its first (cell arrays at the first cell; node
+ * arrays at its lower-left node, sn a row of nodes): each cell's elastic
+ * trial (t*, q_tr), material density, work terms and whether it is a
+ * material cell that moves or carries a deviator (moves), in stress_cell's
+ * expressions, branch-free so that the row vectorises (the trial's square
+ * root and divisions above all). The first pass of both models' rows. */
 __attribute__((always_inline)) static inline void
-stress_row(long n, ptrdiff_t sn, const stress_const c, hs_eos_kind kind, bool hourglass,
-           const hs_eos *eos, const double *restrict u0, const double *restrict v0,
-           const double *restrict u1, const double *restrict v1, const double *restrict vf_1,
-           const double *restrict rho_1, const double *restrict rho, const double *restrict vol_1,
-           const double *restrict hg_u, const double *restrict hg_v, double *restrict e_1,
-           double *restrict sxx, double *restrict syy, double *restrict sxy,
-           double *restrict heat_visc, double *restrict heat_plastic, double *restrict eps_p,
-           double *restrict work, unsigned char *restrict left)
-{
-    const double h = c.h; /* 1 / (2 dx) */
-#pragma GCC ivdep
-    for (long i = 0; i < n; ++i) {
-        const double phi = vf_1[i];
-        const cell_motion g = motion(h, sn, u0 + i, v0 + i, u1 + i, v1 + i);
-        const double l_xx = g.l_xx, l_xy = g.l_xy, l_yx = g.l_yx, l_yy = g.l_yy;
-        const double rho_m = rho_1[i] / phi;
-        const double s0 = sxx[i], s1 = syy[i], s2 = sxy[i];
-        const double w_dev = phi * c.dt * (s0 * l_xx + s1 * l_yy + s2 * (l_xy + l_yx)) / rho[i];
-        const double n_xx = g.n_xx, n_xy = g.n_xy, n_yx = g.n_yx, n_yy = g.n_yy;
-        const int material = phi > HS_VF_MIN;
-        const int still = (s0 == 0.0) & (s1 == 0.0) & (s2 == 0.0) & (n_xx == 0.0) & (n_xy == 0.0) &
-                          (n_yx == 0.0) & (n_yy == 0.0) & (w_dev == 0.0);
-
-        /* certainly solid: T below T_m0 by a bound, and rho where
-         * T_m(rho) >= T_m0 (strength.c's melted) */
-        double T_up;
-        int bounded = 1;
-        if (kind == HS_EOS_IDEAL_GAS) {
-            T_up = e_1[i] / c.cv;
-        } else {
-            /* T = T0 exp(Gamma0 eta) + (e - e_s) / cv with exp(x) <=
-             * (2 + x) / (2 - x) for 0 <= x < 2 (the Pade form of
-             * exp(2 atanh(x/2)), and atanh(y) >= y), <= 1 for x <= 0 */
-            const double eta = 1.0 - c.rho0_eos / rho_m;
-            const double t = (eta - c.eta_min) / c.deta;
-            bounded = (t >= 0.0) & (t < c.last);
-            const double e_s = hs_eos_isentrope_table(eos, hs_min(hs_max(t, 0.0), c.last_in));
-            const double x = c.gamma0 * eta, pade = (2.0 + x) / (2.0 - x);
-            const double exp_up = x > 0.0 ? pade : 1.0;
-            bounded &= x < 1.0;
-            T_up = c.T0 * exp_up + (e_1[i] - e_s) / c.cv;
-        }
-        const int solid =
-            bounded & (T_up < c.T_melt_below) & (rho_m >= c.rho_lo) & (rho_m <= c.rho_hi);
-
-        double txx = s0, tyy = s1, txy = s2;
-        const double q_tr = hs_strength_trial(c.G0, c.dt, n_xx, n_xy, n_yx, n_yy, &txx, &tyy, &txy);
-        /* hs_strength_return for a solid hydro cell, then the radial scaling */
-        const int yields = q_tr > c.Y_A;
-        const double dep_y = (q_tr - c.Y_A) / c.g3, w_y = c.Y_A * dep_y;
-        const double dep = yields ? dep_y : 0.0;
-        const double q = yields ? c.Y_A : q_tr;
-        const double w_pl = yields ? w_y : 0.0;
-        const double ratio = q / q_tr;
-        const double scale = q_tr > 0.0 ? ratio : 0.0;
-        const int scaled = q != q_tr;
-        const double rxx = txx * scale, ryy = tyy * scale, rxy = txy * scale;
-        const double uxx = scaled ? rxx : txx, uyy = scaled ? ryy : tyy, uxy = scaled ? rxy : txy;
-
-        const double w_hg_all = 2.0 * (hg_u[i] * g.h_u + hg_v[i] * g.h_v) * c.dt / (rho[i] * c.V);
-        const double w_hg = hourglass ? w_hg_all : 0.0;
-        const double w_e = w_dev + w_hg, h_pl = w_pl / rho_m, w_cell = w_pl * phi * vol_1[i];
-
-        const int moves = material & (still ^ 1);
-        const int update = moves & solid;
-        left[i] = (unsigned char)(moves & (solid ^ 1));
-        const double kxx = material ? s0 : 0.0, kyy = material ? s1 : 0.0,
-                     kxy = material ? s2 : 0.0;
-        sxx[i] = update ? uxx : kxx;
-        syy[i] = update ? uyy : kyy;
-        sxy[i] = update ? uxy : kxy;
-        const double add_e = update ? w_e : 0.0, add_hg = update ? w_hg : 0.0;
-        const double add_pl = update ? h_pl : 0.0, add_dep = update ? dep : 0.0;
-        e_1[i] += add_e;
-        heat_visc[i] += add_hg;
-        heat_plastic[i] += add_pl;
-        eps_p[i] += add_dep;
-        work[i] = update ? w_cell : 0.0;
-    }
-}
-
-/* Hydro row j: strips of stress_row (one copy per EOS kind and hourglass
- * setting), the cells it leaves by stress_cell; the plastic work summed in
- * cell order. */
-__attribute__((always_inline)) static inline double
-stress_rows(hs_solver *s, const stress_const *c, hs_eos_kind kind, bool hourglass, long j)
-{
-    hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx;
-    double work[STRESS_STRIP];
-    unsigned char left[STRESS_STRIP];
-    double sum = 0.0;
-    for (long i0 = 0; i0 < nx; i0 += STRESS_STRIP) {
-        const long m = nx - i0 < STRESS_STRIP ? nx - i0 : STRESS_STRIP;
-        const size_t k = hs_c(f, i0, j), n = hs_n(f, i0, j);
-        stress_row(m, (ptrdiff_t)f->snx, *c, kind, hourglass, &s->eos, f->u_0 + n, f->v_0 + n,
-                   f->u_1 + n, f->v_1 + n, f->vf_1 + k, f->rho_1 + k, f->rho + k, f->vol_1 + k,
-                   f->hg_u + k, f->hg_v + k, f->e_1 + k, f->sxx + k, f->syy + k, f->sxy + k,
-                   f->heat_visc + k, f->heat_plastic + k, f->eps_p + k, work, left);
-        for (long i = 0; i < m; ++i) {
-            if (left[i])
-                work[i] = stress_cell(s, i0 + i, j);
-            sum += work[i];
-        }
-    }
-    return sum;
-}
-
-/* n cells of an SGL row from its first (arrays as in stress_row): each
- * cell's elastic trial (t*, q_tr), material density, work terms and
- * whether it is a material cell that moves or carries a deviator (moves),
- * in stress_cell's expressions, branch-free so that the row vectorises
- * (the trial's square root and divisions above all). */
-__attribute__((always_inline)) static inline void
-sgl_trial_row(long n, ptrdiff_t sn, const stress_const c, bool hourglass,
+trial_row(long n, ptrdiff_t sn, const stress_const c, bool hourglass,
               const double *restrict u0, const double *restrict v0, const double *restrict u1,
               const double *restrict v1, const double *restrict vf_1, const double *restrict rho_1,
               const double *restrict rho, const double *restrict hg_u,
@@ -280,7 +164,123 @@ sgl_trial_row(long n, ptrdiff_t sn, const stress_const c, bool hourglass,
     }
 }
 
-/* SGL row j in strips: every cell's trial (sgl_trial_row), then the
+/* The second pass of n cells of a hydro row (trial_row's results in the
+ * strip arrays; cell arrays at the first cell): every cell that moves and
+ * is certainly solid is updated as stress_cell would, the return (elastic,
+ * or plastic at Y_A) by selects; the other moving cells are marked in
+ * left[] and their fields untouched; work[] gets each updated cell's
+ * plastic work. Certainly solid: T below T_m0 by an upper bound that needs
+ * no exponential, and rho where T_m(rho) >= T_m0 (strength.c's melted); the
+ * isentrope read at an index clamped into its table (gathers), a cell
+ * outside the table left. Every value is computed in every lane and the
+ * selects only choose among them: an expression inside a select's arm
+ * makes GCC branch, and a store under such a branch becomes a masked store.
+ * The tallies add a selected 0 where a cell is not updated (none of them
+ * is ever -0, so x + 0 is x). Two passes rather than one: the row in one
+ * loop held more values than the registers and spilled. */
+__attribute__((always_inline)) static inline void
+hydro_return_row(long n, const stress_const c, hs_eos_kind kind, const hs_eos *eos,
+                 const double *restrict txx, const double *restrict tyy,
+                 const double *restrict txy, const double *restrict q_tr_row,
+                 const double *restrict rho_m_row, const double *restrict w_e_row,
+                 const double *restrict w_hg_row, const unsigned char *restrict moves_row,
+                 const double *restrict vf_1, const double *restrict vol_1, double *restrict e_1,
+                 double *restrict sxx, double *restrict syy, double *restrict sxy,
+                 double *restrict heat_visc, double *restrict heat_plastic,
+                 double *restrict eps_p, double *restrict work, unsigned char *restrict left)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < n; ++i) {
+        /* every read first, none under a select (it would be a masked load) */
+        const double phi = vf_1[i], rho_m = rho_m_row[i], q_tr = q_tr_row[i];
+        const double t_xx = txx[i], t_yy = tyy[i], t_xy = txy[i], w_e = w_e_row[i];
+        const double w_hg = w_hg_row[i], s0 = sxx[i], s1 = syy[i], s2 = sxy[i];
+        const int material = phi > HS_VF_MIN;
+        double T_up;
+        int bounded = 1;
+        if (kind == HS_EOS_IDEAL_GAS) {
+            T_up = e_1[i] / c.cv;
+        } else {
+            /* T = T0 exp(Gamma0 eta) + (e - e_s) / cv with exp(x) <=
+             * (2 + x) / (2 - x) for 0 <= x < 2 (the Pade form of
+             * exp(2 atanh(x/2)), and atanh(y) >= y), <= 1 for x <= 0 */
+            const double eta = 1.0 - c.rho0_eos / rho_m;
+            const double t = (eta - c.eta_min) / c.deta;
+            bounded = (t >= 0.0) & (t < c.last);
+            const double e_s = hs_eos_isentrope_table(eos, hs_min(hs_max(t, 0.0), c.last_in));
+            const double x = c.gamma0 * eta, pade = (2.0 + x) / (2.0 - x);
+            const double exp_up = x > 0.0 ? pade : 1.0;
+            bounded &= x < 1.0;
+            T_up = c.T0 * exp_up + (e_1[i] - e_s) / c.cv;
+        }
+        const int solid =
+            bounded & (T_up < c.T_melt_below) & (rho_m >= c.rho_lo) & (rho_m <= c.rho_hi);
+
+        /* hs_strength_return for a solid hydro cell, then the radial scaling */
+        const int yields = q_tr > c.Y_A;
+        const double dep_y = (q_tr - c.Y_A) / c.g3, w_y = c.Y_A * dep_y;
+        const double dep = yields ? dep_y : 0.0;
+        const double q = yields ? c.Y_A : q_tr;
+        const double w_pl = yields ? w_y : 0.0;
+        const double ratio = q / q_tr;
+        const double scale = q_tr > 0.0 ? ratio : 0.0;
+        const int scaled = q != q_tr;
+        const double rxx = t_xx * scale, ryy = t_yy * scale, rxy = t_xy * scale;
+        const double uxx = scaled ? rxx : t_xx, uyy = scaled ? ryy : t_yy,
+                     uxy = scaled ? rxy : t_xy;
+        const double h_pl = w_pl / rho_m, w_cell = w_pl * phi * vol_1[i];
+
+        const int moves = moves_row[i];
+        const int update = moves & solid;
+        left[i] = (unsigned char)(moves & (solid ^ 1));
+        const double kxx = material ? s0 : 0.0, kyy = material ? s1 : 0.0,
+                     kxy = material ? s2 : 0.0;
+        sxx[i] = update ? uxx : kxx;
+        syy[i] = update ? uyy : kyy;
+        sxy[i] = update ? uxy : kxy;
+        const double add_e = update ? w_e : 0.0, add_hg = update ? w_hg : 0.0;
+        const double add_pl = update ? h_pl : 0.0, add_dep = update ? dep : 0.0;
+        e_1[i] += add_e;
+        heat_visc[i] += add_hg;
+        heat_plastic[i] += add_pl;
+        eps_p[i] += add_dep;
+        work[i] = update ? w_cell : 0.0;
+    }
+}
+
+/* Hydro row j: strips of trial_row and hydro_return_row (one copy per EOS
+ * kind and hourglass setting), the cells they leave by stress_cell; the
+ * plastic work summed in cell order. */
+__attribute__((always_inline)) static inline double
+stress_rows(hs_solver *s, const stress_const *c, hs_eos_kind kind, bool hourglass, long j)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    double txx[STRESS_STRIP], tyy[STRESS_STRIP], txy[STRESS_STRIP], q_tr[STRESS_STRIP];
+    double rho_m[STRESS_STRIP], w_e[STRESS_STRIP], w_hg[STRESS_STRIP], work[STRESS_STRIP];
+    unsigned char moves[STRESS_STRIP], left[STRESS_STRIP];
+    double sum = 0.0;
+    for (long i0 = 0; i0 < nx; i0 += STRESS_STRIP) {
+        const long m = nx - i0 < STRESS_STRIP ? nx - i0 : STRESS_STRIP;
+        const size_t k = hs_c(f, i0, j), n = hs_n(f, i0, j);
+        trial_row(m, (ptrdiff_t)f->snx, *c, hourglass, f->u_0 + n, f->v_0 + n, f->u_1 + n,
+                  f->v_1 + n, f->vf_1 + k, f->rho_1 + k, f->rho + k, f->hg_u + k, f->hg_v + k,
+                  f->sxx + k, f->syy + k, f->sxy + k, txx, tyy, txy, q_tr, rho_m, w_e, w_hg,
+                  moves);
+        hydro_return_row(m, *c, kind, &s->eos, txx, tyy, txy, q_tr, rho_m, w_e, w_hg, moves,
+                         f->vf_1 + k, f->vol_1 + k, f->e_1 + k, f->sxx + k, f->syy + k,
+                         f->sxy + k, f->heat_visc + k, f->heat_plastic + k, f->eps_p + k, work,
+                         left);
+        for (long i = 0; i < m; ++i) {
+            if (left[i])
+                work[i] = stress_cell(s, i0 + i, j);
+            sum += work[i];
+        }
+    }
+    return sum;
+}
+
+/* SGL row j in strips: every cell's trial (trial_row), then the
  * temperatures of the cells that move and their returns together
  * (hs_strength_returns, which solves the iterative ones many at a time),
  * then each finished as stress_cell finishes it: bitwise stress_cell's
@@ -302,10 +302,10 @@ stress_sgl_row(hs_solver *s, const stress_const *c, bool hourglass, long j)
     for (long i0 = 0; i0 < nx; i0 += SGL_STRIP) {
         const long m = nx - i0 < SGL_STRIP ? nx - i0 : SGL_STRIP;
         const size_t k0 = hs_c(f, i0, j), n0 = hs_n(f, i0, j);
-        sgl_trial_row(m, (ptrdiff_t)f->snx, *c, hourglass, f->u_0 + n0, f->v_0 + n0, f->u_1 + n0,
-                      f->v_1 + n0, f->vf_1 + k0, f->rho_1 + k0, f->rho + k0, f->hg_u + k0,
-                      f->hg_v + k0, f->sxx + k0, f->syy + k0, f->sxy + k0, txx, tyy, txy, q_tr,
-                      rho_m, w_e, w_hg, moves);
+        trial_row(m, (ptrdiff_t)f->snx, *c, hourglass, f->u_0 + n0, f->v_0 + n0, f->u_1 + n0,
+                  f->v_1 + n0, f->vf_1 + k0, f->rho_1 + k0, f->rho + k0, f->hg_u + k0,
+                  f->hg_v + k0, f->sxx + k0, f->syy + k0, f->sxy + k0, txx, tyy, txy, q_tr, rho_m,
+                  w_e, w_hg, moves);
         long n = 0;
         for (long i = 0; i < m; ++i) {
             const size_t k = k0 + (size_t)i;
