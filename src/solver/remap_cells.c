@@ -300,7 +300,11 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
  * columns together (the fluxes into the row's cells kept from the last
  * row, one line per field); threads share rows in an x sweep and blocks of
  * columns in a y sweep. */
-enum { TALLY_STRIP = 256 };
+/* A y sweep takes a row's fields TALLY_CHUNK columns at a time, so that all
+ * of its arrays advance together (a field's whole row at a time left the
+ * others' reads waiting on memory: 40 nm hydro slab run 22.3-22.9 ->
+ * 22.1-22.3 s; 16 and 128 columns gained less). */
+enum { TALLY_STRIP = 256, TALLY_CHUNK = 64 };
 
 /* New value of a donor-cell field in a cell: pre and post its masses. */
 static inline double tally_update(double t, double pre, double post, double in, double out)
@@ -389,12 +393,15 @@ static void tallies_y(hs_solver *s, const hs_sweep *w, double *const *t, int n)
                 lq[b] = mflux[n0 + b] * (F[n0 + b] > 0.0 ? below : here);
             }
         }
-        for (long a = 0; a < na; ++a)
-            for (int q = 0; q < n; ++q) {
-                const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, a), n1 = (ptrdiff_t)hs_n(f, 0, a + 1);
-                tally_row_y(b0, b1, t[q] + k0, t[q] + k0 + sx, line + (ptrdiff_t)q * sx,
-                            pre + k0, post + k0, F + n1, mflux + n1);
+        for (long a = 0; a < na; ++a) {
+            const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, a), n1 = (ptrdiff_t)hs_n(f, 0, a + 1);
+            for (long c0 = b0; c0 < b1; c0 += TALLY_CHUNK) {
+                const long c1 = b1 - c0 < TALLY_CHUNK ? b1 : c0 + TALLY_CHUNK;
+                for (int q = 0; q < n; ++q)
+                    tally_row_y(c0, c1, t[q] + k0, t[q] + k0 + sx, line + (ptrdiff_t)q * sx,
+                                pre + k0, post + k0, F + n1, mflux + n1);
             }
+        }
     }
 }
 
