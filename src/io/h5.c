@@ -1,6 +1,11 @@
-/* HDF5 helpers: see include/hotspot/io/h5.h. Datasets are chunked by rows
- * and deflated (level 4) so that fields of mostly intact material stay
- * small; attributes are scalars, fixed arrays or variable-free strings. */
+/* HDF5 helpers: see include/hotspot/io/h5.h. Datasets are chunked by rows,
+ * byte-shuffled and deflated (level 1) so that fields of mostly intact
+ * material stay small; attributes are scalars, fixed arrays or
+ * variable-free strings. The filters are what a run waits for while it
+ * writes a snapshot (zlib runs on one core): against deflate level 4
+ * without the shuffle, the 40 nm hydro slab run takes 20.6 s instead of
+ * 21.8 s and writes 61.4 MB instead of 67.7 (`build/hotspot run
+ * examples/hns-slab.ini -o X.h5 run.strength=hydro`, alternately, twice). */
 #include "hotspot/io/h5.h"
 
 #include <stdlib.h>
@@ -39,7 +44,8 @@ hs_status hs_h5_write_matrix(hid_t loc, const char *name, const double *data, si
         if (!cols && chunk[0] > (1u << 17))
             chunk[0] = 1u << 17;
         H5Pset_chunk(plist, rank, chunk);
-        H5Pset_deflate(plist, 4);
+        H5Pset_shuffle(plist);
+        H5Pset_deflate(plist, 1);
     }
     hid_t set = H5Dcreate2(loc, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
     herr_t rc =
