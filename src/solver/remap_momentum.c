@@ -351,9 +351,8 @@ heat_strip(long m, const hs_eos *eos_p, const heat_const c, double *restrict hea
     }
 }
 
-static void
-heat_marked_row(long len, const hs_eos *eos, const heat_const c, double *heat, const double *rho,
-                const double *vf, const double *e)
+static void heat_marked_row(long len, const hs_eos *eos, const heat_const c, double *heat,
+                            const double *rho, const double *vf, const double *e)
 {
     for (long i0 = 0; i0 < len; i0 += HEAT_STRIP) {
         const long m = len - i0 < HEAT_STRIP ? len - i0 : HEAT_STRIP;

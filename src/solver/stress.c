@@ -131,15 +131,13 @@ enum { STRESS_STRIP = 256 };
  * expressions, branch-free so that the row vectorises (the trial's square
  * root and divisions above all). The first pass of both models' rows. */
 __attribute__((always_inline)) static inline void
-trial_row(long n, ptrdiff_t sn, const stress_const c, bool hourglass,
-              const double *restrict u0, const double *restrict v0, const double *restrict u1,
-              const double *restrict v1, const double *restrict vf_1, const double *restrict rho_1,
-              const double *restrict rho, const double *restrict hg_u,
-              const double *restrict hg_v, const double *restrict sxx,
-              const double *restrict syy, const double *restrict sxy, double *restrict txx,
-              double *restrict tyy, double *restrict txy, double *restrict q_tr,
-              double *restrict rho_m, double *restrict w_e, double *restrict w_hg,
-              unsigned char *restrict moves)
+trial_row(long n, ptrdiff_t sn, const stress_const c, bool hourglass, const double *restrict u0,
+          const double *restrict v0, const double *restrict u1, const double *restrict v1,
+          const double *restrict vf_1, const double *restrict rho_1, const double *restrict rho,
+          const double *restrict hg_u, const double *restrict hg_v, const double *restrict sxx,
+          const double *restrict syy, const double *restrict sxy, double *restrict txx,
+          double *restrict tyy, double *restrict txy, double *restrict q_tr, double *restrict rho_m,
+          double *restrict w_e, double *restrict w_hg, unsigned char *restrict moves)
 {
 #pragma GCC ivdep
     for (long i = 0; i < n; ++i) {
@@ -180,14 +178,14 @@ trial_row(long n, ptrdiff_t sn, const stress_const c, bool hourglass,
  * loop held more values than the registers and spilled. */
 __attribute__((always_inline)) static inline void
 hydro_return_row(long n, const stress_const c, hs_eos_kind kind, const hs_eos *eos,
-                 const double *restrict txx, const double *restrict tyy,
-                 const double *restrict txy, const double *restrict q_tr_row,
-                 const double *restrict rho_m_row, const double *restrict w_e_row,
-                 const double *restrict w_hg_row, const unsigned char *restrict moves_row,
-                 const double *restrict vf_1, const double *restrict vol_1, double *restrict e_1,
-                 double *restrict sxx, double *restrict syy, double *restrict sxy,
-                 double *restrict heat_visc, double *restrict heat_plastic,
-                 double *restrict eps_p, double *restrict work, unsigned char *restrict left)
+                 const double *restrict txx, const double *restrict tyy, const double *restrict txy,
+                 const double *restrict q_tr_row, const double *restrict rho_m_row,
+                 const double *restrict w_e_row, const double *restrict w_hg_row,
+                 const unsigned char *restrict moves_row, const double *restrict vf_1,
+                 const double *restrict vol_1, double *restrict e_1, double *restrict sxx,
+                 double *restrict syy, double *restrict sxy, double *restrict heat_visc,
+                 double *restrict heat_plastic, double *restrict eps_p, double *restrict work,
+                 unsigned char *restrict left)
 {
 #pragma GCC ivdep
     for (long i = 0; i < n; ++i) {
@@ -265,12 +263,10 @@ stress_rows(hs_solver *s, const stress_const *c, hs_eos_kind kind, bool hourglas
         const size_t k = hs_c(f, i0, j), n = hs_n(f, i0, j);
         trial_row(m, (ptrdiff_t)f->snx, *c, hourglass, f->u_0 + n, f->v_0 + n, f->u_1 + n,
                   f->v_1 + n, f->vf_1 + k, f->rho_1 + k, f->rho + k, f->hg_u + k, f->hg_v + k,
-                  f->sxx + k, f->syy + k, f->sxy + k, txx, tyy, txy, q_tr, rho_m, w_e, w_hg,
-                  moves);
+                  f->sxx + k, f->syy + k, f->sxy + k, txx, tyy, txy, q_tr, rho_m, w_e, w_hg, moves);
         hydro_return_row(m, *c, kind, &s->eos, txx, tyy, txy, q_tr, rho_m, w_e, w_hg, moves,
-                         f->vf_1 + k, f->vol_1 + k, f->e_1 + k, f->sxx + k, f->syy + k,
-                         f->sxy + k, f->heat_visc + k, f->heat_plastic + k, f->eps_p + k, work,
-                         left);
+                         f->vf_1 + k, f->vol_1 + k, f->e_1 + k, f->sxx + k, f->syy + k, f->sxy + k,
+                         f->heat_visc + k, f->heat_plastic + k, f->eps_p + k, work, left);
         for (long i = 0; i < m; ++i) {
             if (left[i])
                 work[i] = stress_cell(s, i0 + i, j);
@@ -303,9 +299,9 @@ stress_sgl_row(hs_solver *s, const stress_const *c, bool hourglass, long j)
         const long m = nx - i0 < SGL_STRIP ? nx - i0 : SGL_STRIP;
         const size_t k0 = hs_c(f, i0, j), n0 = hs_n(f, i0, j);
         trial_row(m, (ptrdiff_t)f->snx, *c, hourglass, f->u_0 + n0, f->v_0 + n0, f->u_1 + n0,
-                  f->v_1 + n0, f->vf_1 + k0, f->rho_1 + k0, f->rho + k0, f->hg_u + k0,
-                  f->hg_v + k0, f->sxx + k0, f->syy + k0, f->sxy + k0, txx, tyy, txy, q_tr, rho_m,
-                  w_e, w_hg, moves);
+                  f->v_1 + n0, f->vf_1 + k0, f->rho_1 + k0, f->rho + k0, f->hg_u + k0, f->hg_v + k0,
+                  f->sxx + k0, f->syy + k0, f->sxy + k0, txx, tyy, txy, q_tr, rho_m, w_e, w_hg,
+                  moves);
         long n = 0;
         for (long i = 0; i < m; ++i) {
             const size_t k = k0 + (size_t)i;
