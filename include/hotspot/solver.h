@@ -42,6 +42,9 @@ typedef struct {
      * reaches it. rows = ny: the whole mesh. */
     long rows;
     double *quiet_rho, *quiet_vf, *quiet_e;
+    /* per row of quiet_*: the mass and the internal energy of its cells
+     * (sum of rho V and rho e V; hs_solver_budget's still rows) */
+    double *quiet_mass, *quiet_internal;
     double cell_steps; /* cells stepped, summed over the steps */
     /* wall seconds spent in each stage (hs_stage), summed over the steps;
      * NULL (the default) times nothing: hotspot bench solver --stages */

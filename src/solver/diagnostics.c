@@ -24,8 +24,8 @@ static inline double on_wall(const hs_solver *s, long i, long j)
 
 /* Rows are summed in parallel into per-row partial sums, which are then
  * added in row order: the result does not depend on the thread count.
- * Above a window (quiescent.c) the still material counts cell by cell,
- * moving at -up; the window's top nodes take only their lower cells' share
+ * Above a window (quiescent.c) the still material counts row by row
+ * (from its initial rows' sums), moving at -up; the window's top nodes take only their lower cells' share
  * of mass. */
 hs_budget hs_solver_budget(const hs_solver *s)
 {
@@ -42,6 +42,9 @@ hs_budget hs_solver_budget(const hs_solver *s)
     const bool window = hs_windowed(s);
     const long top = s->rows;
     const double up = s->par.up;
+    /* rows the still material has moved down (quiescent.c) */
+    const double z = window ? up * s->t / f->mesh.dx : 0.0, n_moved = floor(z),
+                 w_moved = z - n_moved;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j < rows; ++j) {
         double mass = 0.0, internal = 0.0, kinetic = 0.0, px = 0.0, py = 0.0;
@@ -51,15 +54,20 @@ hs_budget hs_solver_budget(const hs_solver *s)
                 mass += f->rho[k] * V;
                 internal += f->rho[k] * V * f->e[k];
             }
-        else if (j < ny)
-            for (long i = 0; i < nx; ++i) {
-                double rho, vf, e;
-                hs_quiescent_cell(s, i, j, &rho, &vf, &e);
-                mass += rho * V;
-                internal += rho * V * e;
-                kinetic += 0.5 * rho * V * up * up;
-                py -= rho * V * up;
-            }
+        else if (j < ny) {
+            /* hs_quiescent_cell's overlap of two initial cells, a row at
+             * once: rho and rho e are both (1 - w) of one plus w of the
+             * other */
+            const long ja = j + (long)n_moved;
+            const double m_a = ja < ny ? s->quiet_mass[ja] : 0.0;
+            const double m_b = ja + 1 < ny ? s->quiet_mass[ja + 1] : 0.0;
+            const double i_a = ja < ny ? s->quiet_internal[ja] : 0.0;
+            const double i_b = ja + 1 < ny ? s->quiet_internal[ja + 1] : 0.0;
+            mass = (1.0 - w_moved) * m_a + w_moved * m_b;
+            internal = (1.0 - w_moved) * i_a + w_moved * i_b;
+            kinetic = 0.5 * mass * up * up;
+            py = -mass * up;
+        }
         if (j <= nj && (j <= top || !window))
             for (long i = 0; i <= ni; ++i) {
                 /* the window's top row of nodes: its lower cells' share */

@@ -157,7 +157,8 @@ void hs_solver_free(hs_solver *s)
     free(s->quiet_rho);
     free(s->quiet_vf);
     free(s->quiet_e);
-    s->quiet_rho = s->quiet_vf = s->quiet_e = NULL;
+    free(s->quiet_mass);
+    s->quiet_rho = s->quiet_vf = s->quiet_e = s->quiet_mass = s->quiet_internal = NULL;
     hs_fields_free(&s->f);
     hs_eos_free(&s->eos);
 }

@@ -198,15 +198,24 @@ hs_status hs_quiescent_init(hs_solver *s, hs_error *err)
     s->quiet_rho = malloc(cells * sizeof(double));
     s->quiet_vf = malloc(cells * sizeof(double));
     s->quiet_e = malloc(cells * sizeof(double));
-    if (!s->quiet_rho || !s->quiet_vf || !s->quiet_e)
+    s->quiet_mass = malloc(2 * (size_t)ny * sizeof(double));
+    if (!s->quiet_rho || !s->quiet_vf || !s->quiet_e || !s->quiet_mass)
         return hs_fail(err, HS_ERUN, "solver: out of memory for the still material");
-    for (long j = 0; j < ny; ++j)
+    s->quiet_internal = s->quiet_mass + ny;
+    const double V = f->mesh.dx * f->mesh.dx;
+    for (long j = 0; j < ny; ++j) {
+        double mass = 0.0, internal = 0.0;
         for (long i = 0; i < nx; ++i) {
             const size_t k = hs_c(f, i, j), q = (size_t)j * (size_t)nx + (size_t)i;
             s->quiet_rho[q] = f->rho[k];
             s->quiet_vf[q] = f->vf[k];
             s->quiet_e[q] = f->e[k];
+            mass += f->rho[k] * V;
+            internal += f->rho[k] * V * f->e[k];
         }
+        s->quiet_mass[j] = mass;
+        s->quiet_internal[j] = internal;
+    }
     s->rows = rows;
     hs_quiescent_ghosts(s);
     still_nodes(s, rows, ny + HS_GHOST);
