@@ -59,6 +59,7 @@ inih_dep = dependency('inih')
 plplot_dep = dependency('plplot')
 cjson_dep = dependency('libcjson')
 omp_dep = dependency('openmp')
+zlib_dep = dependency('zlib') # the snapshot's chunks compressed on every thread (src/io/h5.c)
 # Ensembles over MPI ranks (DESIGN §14): only the ensemble command uses it.
 mpi_dep = dependency('mpi', language : 'c')
 
@@ -174,7 +175,7 @@ adapters_lib = static_library('hotspot_adapters', adapter_src,
   dependencies : cgal_deps + openvdb_deps,
   cpp_args : ['-Wno-deprecated-declarations'])
 
-deps = [m_dep, gsl_dep, hdf5_dep, hdf5_hl_dep, inih_dep, plplot_dep, cjson_dep, omp_dep]
+deps = [m_dep, gsl_dep, hdf5_dep, hdf5_hl_dep, inih_dep, plplot_dep, cjson_dep, omp_dep, zlib_dep]
 
 # The hot loops call the EOS and strength models across files: link-time
 # optimization inlines them (the C++ adapters stay out of it).

@@ -53,8 +53,8 @@ hs_status hs_run_file_snapshot(hs_run_file *rf, double time, long step, double s
         st = hs_h5_attr_long(g, "step", step, err);
     if (st == HS_OK)
         st = hs_h5_attr_double(g, "shock_front_m", shock_front, err);
-    for (size_t k = 0; st == HS_OK && k < n; ++k)
-        st = hs_h5_write_matrix(g, names[k], fields[k], rf->mesh.ny, rf->mesh.nx, err);
+    if (st == HS_OK)
+        st = hs_h5_write_matrices(g, n, names, fields, rf->mesh.ny, rf->mesh.nx, err);
     H5Gclose(g);
     if (st == HS_OK) {
         rf->times[rf->n_snapshots++] = time;

@@ -6,13 +6,18 @@
  *   150 x 100 um at 200 nm, 100 nm (0.38 M, 1.5 M cells; 73 893 pores):
  *     89 MB, 161 MB: ~64 B per cell without resolved pores, ~470 B per pore.
  * The level set's share grows with the supersampling squared. A run adds
- * the solver's fields, its output buffer and the history. */
+ * the solver's fields, its output buffer, the history and the snapshot
+ * writer's chunk buffers (src/io/h5.c: per thread two compressed chunks,
+ * a plain one and a shuffled one, of at most 1 MiB each). */
 #include "hotspot/memory.h"
 
 #include <gsl/gsl_integration.h>
 #include <math.h>
 #include <stdio.h>
 #include <unistd.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "hotspot/fields.h"
 #include "hotspot/solver.h"
@@ -89,7 +94,12 @@ hs_status hs_memory_check_run(const hs_config *cfg, const hs_mesh *mesh, size_t 
 {
     const double cells = (double)mesh->nx * (double)mesh->ny;
     e->pores = (double)n_pores;
+    double threads = 1.0;
+#ifdef _OPENMP
+    threads = (double)omp_get_max_threads();
+#endif
     e->bytes = BASE_BYTES + (double)hs_fields_bytes(mesh) +
-               cells * (double)(HS_OUT_COUNT + 2) * sizeof(double) + e->pores * BYTES_PER_PORE;
+               cells * (double)(HS_OUT_COUNT + 2) * sizeof(double) + e->pores * BYTES_PER_PORE +
+               threads * 4.0 * 1048576.0;
     return verdict(cfg, e, "the run", "[slab] width and height, [mesh] cell", err);
 }

@@ -10,8 +10,15 @@
 #include "hotspot/error.h"
 
 /* A rows x cols float64 dataset (cols = 0: one-dimensional, rows long). */
+/* true: let HDF5 run the filters (on one core); for test_h5, which checks
+ * that both ways write the same bytes. */
+extern bool hs_h5_serial_filters;
 hs_status hs_h5_write_matrix(hid_t loc, const char *name, const double *data, size_t rows,
                              size_t cols, hs_error *err);
+/* n datasets of the same shape, names[k] holding data[k]: their chunks are
+ * compressed on every thread together. */
+hs_status hs_h5_write_matrices(hid_t loc, size_t n, const char *const *names,
+                               const double *const *data, size_t rows, size_t cols, hs_error *err);
 hs_status hs_h5_attr_double(hid_t obj, const char *name, double value, hs_error *err);
 hs_status hs_h5_attr_doubles(hid_t obj, const char *name, const double *values, size_t n,
                              hs_error *err);
