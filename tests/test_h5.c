@@ -6,6 +6,7 @@
  * than a chunk, a single row, empty; data smooth (compressible), random
  * (not) and constant. */
 #include <hdf5.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,30 +64,25 @@ static void write_file(const char *path, double *const *data)
     CHECK_OK(hs_h5_close_file(file, path, "test file", &err), err);
 }
 
-static char *slurp(const char *path, size_t *n)
-{
-    FILE *f = fopen(path, "rb");
-    *n = 0;
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    const long size = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc(size > 0 ? (size_t)size : 1);
-    if (buf && size > 0)
-        *n = fread(buf, 1, (size_t)size, f);
-    fclose(f);
-    return buf;
-}
-
+/* Files a and b hold the same bytes (and are not empty). */
 static void same_bytes(const char *a, const char *b)
 {
-    size_t na, nb;
-    char *x = slurp(a, &na), *y = slurp(b, &nb);
-    CHECK(x && y && na == nb && na > 0 && memcmp(x, y, na) == 0,
-          "%s (%zu bytes) and %s (%zu bytes) differ", a, na, b, nb);
-    free(x);
-    free(y);
+    FILE *fa = fopen(a, "rb"), *fb = fopen(b, "rb");
+    size_t total = 0;
+    bool same = fa && fb;
+    while (same) {
+        unsigned char x[65536], y[65536];
+        const size_t na = fread(x, 1, sizeof x, fa), nb = fread(y, 1, sizeof y, fb);
+        same = na == nb && memcmp(x, y, na) == 0;
+        total += na;
+        if (na < sizeof x)
+            break;
+    }
+    CHECK(same && total > 0, "%s and %s differ (after %zu bytes)", a, b, total);
+    if (fa)
+        fclose(fa);
+    if (fb)
+        fclose(fb);
 }
 
 int main(void)
