@@ -112,8 +112,10 @@ hs_status hs_h5_write_matrices(hid_t loc, size_t n, const char *const *names,
 {
     const size_t width = cols ? cols : 1, chunk_rows = rows ? chunk_rows_of(rows, cols) : 0;
     const size_t per_set = rows ? (rows + chunk_rows - 1) / chunk_rows : 0;
-    const bool direct = per_set > 0 && !hs_h5_serial_filters &&
-                        H5Tequal(H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE) > 0; /* else HDF5 converts */
+    bool direct = per_set > 0 && !hs_h5_serial_filters &&
+                  H5Tequal(H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE) > 0; /* else HDF5 converts */
+    for (size_t k = 0; k < n; ++k)
+        direct = direct && data[k]; /* no data: H5Dwrite refuses it, as before */
     if (!direct) {
         for (size_t k = 0; k < n; ++k) {
             hid_t set = create_set(loc, names[k], rows, cols);

@@ -33,7 +33,7 @@ h5_srcs="$(ls "$root"/src/core/*.c "$root"/src/micro/*.c "$root"/src/physics/*.c
 h5_flags="-Wno-unknown-pragmas -fno-pie -no-pie -DHOTSPOT_VERSION=\"$(sed -n "s/.*version *: *'\([^']*\)'.*/\1/p" "$root/meson.build" | head -1)\"
           $(pkg-config --cflags hdf5 2> /dev/null || echo -I/usr/include/hdf5/serial)"
 h5_libs="-Wl,--unresolved-symbols=ignore-in-object-files
-         $(pkg-config --libs hdf5 2> /dev/null || echo -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5)"
+         $(pkg-config --libs hdf5 2> /dev/null || echo -L/usr/lib/x86_64-linux-gnu/hdf5/serial -lhdf5) -lz"
 for target in config distribution table pore_list h5_readers; do
   exe="$work/fuzz_$target"
   if [ "$target" = h5_readers ]; then
