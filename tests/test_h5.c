@@ -42,8 +42,8 @@ static double value(int kind, size_t k, unsigned *seed)
     }
 }
 
-/* Every shape, in three variants of data, one by one and (the 2-D ones of
- * a shape) three at once through hs_h5_write_matrices. */
+/* Every shape in its three variants of data, one dataset at a time; then
+ * the three variants of "partial_last" in one hs_h5_write_matrices call. */
 static void write_file(const char *path, double *const *data)
 {
     hs_error err = {HS_OK, ""};

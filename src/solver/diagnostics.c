@@ -25,8 +25,8 @@ static inline double on_wall(const hs_solver *s, long i, long j)
 /* Rows are summed in parallel into per-row partial sums, which are then
  * added in row order: the result does not depend on the thread count.
  * Above a window (quiescent.c) the still material counts row by row
- * (from its initial rows' sums), moving at -up; the window's top nodes take only their lower cells' share
- * of mass. */
+ * (from its initial rows' sums), moving at -up; the window's top nodes
+ * take only their lower cells' share of mass. */
 hs_budget hs_solver_budget(const hs_solver *s)
 {
     const hs_fields *f = &s->f;
