@@ -54,10 +54,8 @@ typedef struct {
 
 /* The stages of a step as timed by hotspot bench solver --stages. */
 typedef enum {
-    HS_STAGE_EOS,       /* still-material ghosts, thermo, halos */
-    HS_STAGE_VISCOSITY, /* q and its halo */
-    HS_STAGE_TIMESTEP,
-    HS_STAGE_PREDICTOR, /* PdV predictor, thermo at the half step, halos */
+    HS_STAGE_STATE,     /* still-material ghosts; EOS, viscosity, time step; halos */
+    HS_STAGE_PREDICTOR, /* PdV predictor with the EOS at the half step, halos */
     HS_STAGE_ACCELERATE,
     HS_STAGE_FLUXES,
     HS_STAGE_CORRECTOR, /* PdV corrector with void closure */
@@ -110,13 +108,18 @@ void hs_solver_free(hs_solver *s);
  * it. */
 hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err);
 
-/* Stages (one file each). */
+/* Stages (one file each). The row kernels (_row) compute one row j of the
+ * stepped window, for the fused passes of hydro.c. */
 void hs_thermo(hs_solver *s, const double *rho, const double *vf, const double *e);
+void hs_thermo_row(hs_solver *s, long j, const double *rho, const double *vf, const double *e);
 void hs_halo_cells(hs_solver *s, double *const *arrays, const int *odd, size_t n);
 void hs_halo_nodes(hs_solver *s, double *u, double *v);
-void hs_viscosity(hs_solver *s);
-double hs_timestep(const hs_solver *s);
+void hs_viscosity_row(hs_solver *s, long j);
+/* the fastest signal of row j, and the time step from the fastest of all */
+double hs_row_speed(const hs_solver *s, long j);
+double hs_timestep(const hs_solver *s, double fastest);
 void hs_pdv(hs_solver *s, bool predict);
+void hs_pdv_predict_row(hs_solver *s, long j);
 void hs_accelerate(hs_solver *s);
 void hs_void_velocities(hs_solver *s, double *u, double *v);
 void hs_fluxes(hs_solver *s);

@@ -1,11 +1,13 @@
 /* The time step, as the algorithm reads (CloverLeaf's hydro loop, Benson
  * 1992): the still material above the stepped window; equation of state,
- * viscosity, time step; Lagrangian predictor, acceleration, corrector;
+ * viscosity, time step (one fused pass); Lagrangian predictor (fused with
+ * the EOS at the half step), acceleration, corrector;
  * tallies; remap back to the fixed mesh; guards; the window grows ahead of
  * the waves. */
 #include <math.h>
 
 #include "hotspot/clock.h"
+#include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
 static void halo(hs_solver *s, double *a, double *b, double *c)
@@ -34,11 +36,47 @@ static void reset(hs_solver *s)
     swap(&f->v_0, &f->v_1);
 }
 
+/* Fused: the EOS, the viscosity and the signal speed, row by row (one
+ * parallel pass instead of three). Row j's q reads its own cells' sound
+ * speed and the nodes' velocities, which the pass does not write, and its
+ * speed reads its own cells' c and q: no row needs another's result, so
+ * each row's three stages run while its fields are in cache, and the
+ * results are bitwise those of the three passes. Returns the fastest
+ * signal. */
+static double state_and_speed(hs_solver *s)
+{
+    hs_fields *f = &s->f;
+    const long ny = s->rows;
+    double fastest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : fastest)
+    for (long j = 0; j < ny; ++j) {
+        hs_thermo_row(s, j, f->rho, f->vf, f->e);
+        hs_viscosity_row(s, j);
+        fastest = hs_max(fastest, hs_row_speed(s, j));
+    }
+    return fastest;
+}
+
+/* Fused: the PdV predictor and the EOS at the half step, row by row. The
+ * predictor of row j reads its own cells' p, q and c (and the nodes'
+ * velocities), and the EOS then overwrites that row's p and c: no row
+ * reads another's. */
+static void predictor(hs_solver *s)
+{
+    hs_fields *f = &s->f;
+    const long ny = s->rows;
+#pragma omp parallel for schedule(static)
+    for (long j = 0; j < ny; ++j) {
+        hs_pdv_predict_row(s, j);
+        hs_thermo_row(s, j, f->rho_1, f->vf_1, f->e_1);
+    }
+}
+
 const char *hs_stage_name(hs_stage st)
 {
     static const char *const names[HS_STAGE_COUNT] = {
-        "eos",    "viscosity", "timestep",    "predictor",      "accelerate", "fluxes", "corrector",
-        "stress", "tallies",   "remap cells", "remap momentum", "conduction", "guard"};
+        "eos+q+dt", "predictor",   "accelerate",     "fluxes",     "corrector", "stress",
+        "tallies",  "remap cells", "remap momentum", "conduction", "guard"};
     return st < HS_STAGE_COUNT ? names[st] : "?";
 }
 
@@ -56,14 +94,9 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
     hs_fields *f = &s->f;
     double t = s->stage_wall ? hs_now() : 0.0; /* the stage laps (bench --stages) */
     hs_quiescent_ghosts(s);
-    hs_thermo(s, f->rho, f->vf, f->e);
-    halo(s, f->p, f->c, NULL);
-    hs_stage_lap(s, HS_STAGE_EOS, &t);
-    hs_viscosity(s);
-    halo(s, f->q, NULL, NULL);
-    hs_stage_lap(s, HS_STAGE_VISCOSITY, &t);
-    const double dt_cfl = hs_timestep(s);
-    hs_stage_lap(s, HS_STAGE_TIMESTEP, &t);
+    const double dt_cfl = hs_timestep(s, state_and_speed(s));
+    halo(s, f->p, f->c, f->q);
+    hs_stage_lap(s, HS_STAGE_STATE, &t);
     if (s->step == 0)
         s->dt_min = 1e-4 * dt_cfl;
     s->dt = fmin(dt_cfl, dt_max);
@@ -73,8 +106,7 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
                        "the first)",
                        s->step, s->t, dt_cfl);
 
-    hs_pdv(s, true);
-    hs_thermo(s, f->rho_1, f->vf_1, f->e_1);
+    predictor(s);
     halo(s, f->p, f->vf_1, NULL);
     hs_stage_lap(s, HS_STAGE_PREDICTOR, &t);
     hs_accelerate(s);

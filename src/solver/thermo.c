@@ -61,19 +61,21 @@ static inline void thermo_row(const hs_solver *s, hs_eos_kind kind, long j,
     }
 }
 
+void hs_thermo_row(hs_solver *s, long j, const double *restrict rho, const double *restrict vf,
+                   const double *restrict e)
+{
+    hs_fields *f = &s->f;
+    if (s->eos.kind == HS_EOS_IDEAL_GAS)
+        thermo_row(s, HS_EOS_IDEAL_GAS, j, rho, vf, e, f->p, f->c);
+    else
+        thermo_row(s, HS_EOS_MIE_GRUNEISEN, j, rho, vf, e, f->p, f->c);
+}
+
 void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict vf,
                const double *restrict e)
 {
-    hs_fields *f = &s->f;
     const long ny = s->rows;
-    double *restrict p = f->p, *restrict c = f->c;
-    if (s->eos.kind == HS_EOS_IDEAL_GAS) {
 #pragma omp parallel for schedule(static)
-        for (long j = 0; j < ny; ++j)
-            thermo_row(s, HS_EOS_IDEAL_GAS, j, rho, vf, e, p, c);
-    } else {
-#pragma omp parallel for schedule(static)
-        for (long j = 0; j < ny; ++j)
-            thermo_row(s, HS_EOS_MIE_GRUNEISEN, j, rho, vf, e, p, c);
-    }
+    for (long j = 0; j < ny; ++j)
+        hs_thermo_row(s, j, rho, vf, e);
 }

@@ -13,8 +13,10 @@ enum { SPEED_STRIP = 256 };
  * branch-free, so that the loop vectorises (void cells evaluate the wave
  * speed at density 1 and keep none of it); their max is taken after it,
  * passing over a NaN speed as the time step always did. */
-static inline double row_speed(const hs_solver *s, long j, double shear)
+double hs_row_speed(const hs_solver *s, long j)
 {
+    /* the longitudinal modulus K + 4G/3 with strength */
+    const double shear = s->par.strength == HS_STRENGTH_NONE ? 0.0 : 4.0 / 3.0 * s->str.G0;
     const hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx;
     const double *restrict u = f->u_0, *restrict v = f->v_0;
@@ -44,15 +46,8 @@ static inline double row_speed(const hs_solver *s, long j, double shear)
 
 /* min over cells of cfl dx / speed is cfl dx / (max speed): division is
  * monotone, so one division after a max gives the same step. */
-double hs_timestep(const hs_solver *s)
+double hs_timestep(const hs_solver *s, double fastest)
 {
-    const long ny = s->rows;
-    /* the longitudinal modulus K + 4G/3 with strength */
-    const double shear = s->par.strength == HS_STRENGTH_NONE ? 0.0 : 4.0 / 3.0 * s->str.G0;
-    double fastest = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : fastest)
-    for (long j = 0; j < ny; ++j)
-        fastest = hs_max(fastest, row_speed(s, j, shear));
     double dt = fastest > 0.0 ? s->par.cfl * s->f.mesh.dx / fastest : INFINITY;
     if (s->dt_prev > 0.0)
         dt = hs_min(dt, 1.5 * s->dt_prev);

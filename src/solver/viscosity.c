@@ -61,16 +61,13 @@ viscosity_row(long n, ptrdiff_t sn, double dx, double dt, double shear, double q
     }
 }
 
-void hs_viscosity(hs_solver *s)
+void hs_viscosity_row(hs_solver *s, long j)
 {
     hs_fields *f = &s->f;
-    const long nx = (long)f->mesh.nx, ny = s->rows;
-    const double dx = f->mesh.dx, dt = s->dt_prev;
+    const long nx = (long)f->mesh.nx;
     const double shear = s->par.strength == HS_STRENGTH_NONE ? 0.0 : 4.0 / 3.0 * s->str.G0;
-#pragma omp parallel for schedule(static)
-    for (long j = 0; j < ny; ++j) {
-        const size_t k = hs_c(f, 0, j), nd = hs_n(f, 0, j);
-        viscosity_row(nx, (ptrdiff_t)f->snx, dx, dt, shear, s->par.q_quad, s->par.q_lin, f->q + k,
-                      f->rho + k, f->vf + k, f->c + k, f->u_0 + nd, f->v_0 + nd);
-    }
+    const size_t k = hs_c(f, 0, j), nd = hs_n(f, 0, j);
+    viscosity_row(nx, (ptrdiff_t)f->snx, f->mesh.dx, s->dt_prev, shear, s->par.q_quad,
+                  s->par.q_lin, f->q + k, f->rho + k, f->vf + k, f->c + k, f->u_0 + nd,
+                  f->v_0 + nd);
 }
