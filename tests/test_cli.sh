@@ -25,7 +25,7 @@ expect 2 "--threads 0" -- "$exe" bench solver --threads 0
 # per cell and every stage
 "$exe" bench solver --case flat --model none --threads 1 -s 1 --stages > bench.txt 2>&1 && ok || bad "bench solver ran: $(cat bench.txt)"
 grep -q "^flat     none .* ns (1) .* B/cell allocated" bench.txt && ok || bad "bench grind line: $(cat bench.txt)"
-grep -q "stages (ns per cell-step): eos .* remap momentum .* guard" bench.txt && ok || bad "bench stages: $(cat bench.txt)"
+grep -q "stages (ns per cell-step): eos+q+dt .* predictor .* remap momentum .* guard" bench.txt && ok || bad "bench stages: $(cat bench.txt)"
 
 # sample: CSV with a unit header, N rows, deterministic for a seed
 "$exe" sample "$src/distributions/hns-damm.ini" -n 50 --seed 3 > s1.csv && ok || bad "sample ran"
