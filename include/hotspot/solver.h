@@ -118,8 +118,8 @@ void hs_viscosity_row(hs_solver *s, long j);
 /* the fastest signal of row j, and the time step from the fastest of all */
 double hs_row_speed(const hs_solver *s, long j);
 double hs_timestep(const hs_solver *s, double fastest);
-void hs_pdv(hs_solver *s, bool predict);
 void hs_pdv_predict_row(hs_solver *s, long j);
+void hs_pdv_corrector(hs_solver *s);
 void hs_accelerate(hs_solver *s);
 void hs_void_velocities(hs_solver *s, double *u, double *v);
 void hs_fluxes(hs_solver *s);

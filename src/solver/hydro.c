@@ -113,7 +113,7 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
     hs_stage_lap(s, HS_STAGE_ACCELERATE, &t);
     hs_fluxes(s);
     hs_stage_lap(s, HS_STAGE_FLUXES, &t);
-    hs_pdv(s, false);
+    hs_pdv_corrector(s);
     hs_stage_lap(s, HS_STAGE_CORRECTOR, &t);
     hs_stress(s);
     hs_stage_lap(s, HS_STAGE_STRESS, &t);

@@ -51,7 +51,7 @@ static inline bool near_cell(const hs_solver *s, long i, long j, long di, long d
     return true;
 }
 
-/* Did void close in row j or a row next to it (row_closed, hs_pdv)? */
+/* Did void close in row j or a row next to it (row_closed, hs_pdv_corrector)? */
 static inline bool near_closed(const hs_solver *s, long j)
 {
     const unsigned char *closed = s->f.row_closed;
@@ -309,25 +309,18 @@ __attribute__((always_inline)) static inline bool pdv_row(hs_solver *s, bool pre
 
 void hs_pdv_predict_row(hs_solver *s, long j) { pdv_row(s, true, j); }
 
-void hs_pdv(hs_solver *s, bool predict)
+void hs_pdv_corrector(hs_solver *s)
 {
     const long ny = s->rows;
     int closing_anywhere = 0;
-    /* predictor and corrector as constants, one loop each */
-    if (predict) {
-#pragma omp parallel for schedule(static)
-        for (long j = 0; j < ny; ++j)
-            pdv_row(s, true, j);
-    } else {
-        unsigned char *closed = s->f.row_closed;
+    unsigned char *closed = s->f.row_closed;
 #pragma omp parallel for schedule(static) reduction(| : closing_anywhere)
-        for (long j = 0; j < ny; ++j) {
-            closed[j] = pdv_row(s, false, j);
-            closing_anywhere |= closed[j];
-        }
+    for (long j = 0; j < ny; ++j) {
+        closed[j] = pdv_row(s, false, j);
+        closing_anywhere |= closed[j];
     }
     /* the two sharing passes only when some void closed this step */
-    if (!predict && closing_anywhere) {
+    if (closing_anywhere) {
         near_mass(s);
         share_closure_heat(s);
     }
