@@ -307,7 +307,10 @@ __attribute__((always_inline)) static inline bool pdv_row(hs_solver *s, bool pre
     return closed;
 }
 
-void hs_pdv_predict_row(hs_solver *s, long j) { pdv_row(s, true, j); }
+void hs_pdv_predict_row(hs_solver *s, long j)
+{
+    pdv_row(s, true, j);
+}
 
 void hs_pdv_corrector(hs_solver *s)
 {

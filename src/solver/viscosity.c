@@ -67,7 +67,6 @@ void hs_viscosity_row(hs_solver *s, long j)
     const long nx = (long)f->mesh.nx;
     const double shear = s->par.strength == HS_STRENGTH_NONE ? 0.0 : 4.0 / 3.0 * s->str.G0;
     const size_t k = hs_c(f, 0, j), nd = hs_n(f, 0, j);
-    viscosity_row(nx, (ptrdiff_t)f->snx, f->mesh.dx, s->dt_prev, shear, s->par.q_quad,
-                  s->par.q_lin, f->q + k, f->rho + k, f->vf + k, f->c + k, f->u_0 + nd,
-                  f->v_0 + nd);
+    viscosity_row(nx, (ptrdiff_t)f->snx, f->mesh.dx, s->dt_prev, shear, s->par.q_quad, s->par.q_lin,
+                  f->q + k, f->rho + k, f->vf + k, f->c + k, f->u_0 + nd, f->v_0 + nd);
 }
