@@ -125,6 +125,8 @@ void hs_void_velocities(hs_solver *s, double *u, double *v);
 void hs_fluxes(hs_solver *s);
 void hs_stress(hs_solver *s);
 void hs_remap(hs_solver *s);
+/* Fills the ghosts of every field the remap reads from donor cells. */
+void hs_halo_remapped(hs_solver *s);
 void hs_tallies(hs_solver *s);
 void hs_conduction(hs_solver *s);
 hs_status hs_guard(const hs_solver *s, hs_error *err);

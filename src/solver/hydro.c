@@ -107,7 +107,7 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
                        s->step, s->t, dt_cfl);
 
     predictor(s);
-    halo(s, f->p, f->vf_1, NULL);
+    halo(s, f->p, f->vf_1, f->c); /* c: the half step's, for the hourglass control */
     hs_stage_lap(s, HS_STAGE_PREDICTOR, &t);
     hs_accelerate(s);
     hs_stage_lap(s, HS_STAGE_ACCELERATE, &t);
@@ -118,7 +118,7 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
     hs_stress(s);
     hs_stage_lap(s, HS_STAGE_STRESS, &t);
     hs_tallies(s);
-    halo(s, f->rho_1, f->vf_1, f->e_1);
+    hs_halo_remapped(s); /* the first sweep's donor cells at the edges */
     hs_stage_lap(s, HS_STAGE_TALLIES, &t);
 
     hs_remap(s); /* laps its cell and momentum sweeps itself */
