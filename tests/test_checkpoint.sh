@@ -133,6 +133,13 @@ rc=$?
 [ $rc -eq 0 ] && grep -q "f.h5.checkpoint is there: this run starts afresh" f.err && ok ||
   bad "fresh run over a checkpoint: exit $rc, '$(cat f.err)'"
 leftovers "fresh run over a checkpoint"
+# A checkpoint's part file of a process that died while writing it (a
+# SIGKILL at that moment): the next run removes it, with or without
+# checkpoints of its own.
+dead=$(sh -c 'echo $$')
+echo junk > g.h5.checkpoint.part$dead
+expect 0 "" -- "$exe" run s.ini -o g.h5 run.end=0.05ns
+leftovers "a dead process's checkpoint part file"
 
 # 7. hotspot slab --restart: stopped during its sgl run, it keeps hydro.h5
 # and continues sgl from the checkpoint, to the uninterrupted job's answer.

@@ -119,7 +119,7 @@ void hs_outputs_install_signal_cleanup(void)
  * a process: what a killed command left behind. A FINAL.old<PID> (a commit
  * killed part-way) is the previous FINAL: removed if FINAL exists, else
  * put back. */
-static void remove_stale(const char *final_path)
+void hs_outputs_remove_stale(const char *final_path)
 {
     char dir[HS_PATH_MAX];
     hs_dirname(final_path, dir, sizeof dir);
@@ -164,7 +164,7 @@ const char *hs_outputs_add(hs_outputs *o, const char *final_path)
         return NULL;
     snprintf(o->final[o->n], sizeof o->final[o->n], "%s", final_path);
     snprintf(o->temp[o->n], sizeof o->temp[o->n], "%s.part%ld", final_path, (long)getpid());
-    remove_stale(final_path);
+    hs_outputs_remove_stale(final_path);
     live_add(o->temp[o->n]);
     return o->temp[o->n++];
 }

@@ -136,6 +136,9 @@ hs_status hs_run_simulation(const hs_config *cfg, const hs_micro *m, const hs_ru
 
     char ckpt[HS_PATH_MAX + 16];
     snprintf(ckpt, sizeof ckpt, "%s.h5.checkpoint", o->stem);
+    /* a checkpoint's part file left by a process killed while writing it:
+     * a run without checkpoints would otherwise never remove it */
+    hs_outputs_remove_stale(ckpt);
     history hist = {NULL, 0, 0};
     long next = 0;
     double wall_before = 0.0;

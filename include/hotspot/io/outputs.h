@@ -27,6 +27,10 @@ const char *hs_outputs_add(hs_outputs *o, const char *final_path);
 hs_status hs_outputs_commit(hs_outputs *o, hs_error *err);
 /* Remove the temporary files. */
 void hs_outputs_abort(hs_outputs *o);
+/* Remove FINAL.part<PID> beside final_path for every PID that no longer
+ * exists (and settle a FINAL.old<PID>), as hs_outputs_add does: for a file
+ * that a command may not write itself this time (a run's checkpoint). */
+void hs_outputs_remove_stale(const char *final_path);
 
 /* Once at start-up: SIGINT, SIGTERM and SIGHUP remove every temporary file
  * of the sets not yet committed or aborted, then end the program with that
