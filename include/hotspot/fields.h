@@ -32,8 +32,11 @@ typedef struct {
     double *rho;      /* mixture density m / V (kg/m^3), CloverLeaf's density0 */
     double *vf;       /* material volume fraction phi */
     double *e;        /* material specific internal energy (J/kg) */
-    double *p, *q;    /* material pressure, artificial viscosity (Pa) */
-    double *c;        /* material sound speed (m/s) */
+    /* material pressure, artificial viscosity (Pa) and sound speed (m/s):
+     * from the EOS pass to the tallies; the remap's scratch after that
+     * (fields.c), so they hold nothing between steps */
+    double *p, *q;
+    double *c;
     double *sxx, *syy, *sxy; /* deviatoric stress (Pa); szz = -(sxx + syy) */
     double *eps_p;           /* equivalent plastic strain */
     double *heat_visc, *heat_plastic; /* specific heat tallies (J/kg) */
@@ -44,16 +47,17 @@ typedef struct {
      * and mom_flux (fields.c) */
     double *hg_u, *hg_v;
     /* void-closure heat (J/m) and the material mass around each cell
-     * (kg/m), pdv.c: the corrector's own, in the storage of post_vol and
-     * post_mass (fields.c) */
+     * (kg/m), pdv.c: the corrector's own, in the storage of ener_flux and
+     * mass_flux (fields.c) */
     double *closure, *near_mass;
     /* after the Lagrangian step */
     double *rho_1, *vf_1, *e_1, *vol_1; /* vol_1: Lagrangian cell volume */
     /* remap scratch: post_mass lives from a cell sweep to the momentum
-     * sweep after it; the others are the cell sweep's own (remap_cells.c)
-     * and share the storage of the momentum sweep's scratch (fields.c):
-     * rho_m node_flux, normal_x node_mass_pre, normal_y node_mass_post,
-     * alpha mom_flux, pre_vol mom_flux_u, pre_mass heat */
+     * sweep after it; the others are the cell sweep's own (remap_cells.c).
+     * None has storage of its own (fields.c): post_vol is p's, post_mass
+     * q's, heat and pre_mass c's; rho_m node_flux's, normal_x
+     * node_mass_pre's, normal_y node_mass_post's, alpha mom_flux's, pre_vol
+     * mom_flux_u's */
     double *pre_vol, *post_vol, *pre_mass, *post_mass;
     double *heat; /* a cell's heat above 0 K next to a node that takes (remap_momentum.c) */
     double *rho_m; /* material density rho_1 / vf_1 before a sweep (0 in void) */

@@ -138,6 +138,10 @@ hs_status hs_guard(const hs_solver *s, hs_error *err);
  * cell (i, j) at or above the window's top at the current time. */
 hs_status hs_quiescent_init(hs_solver *s, hs_error *err);
 void hs_quiescent_ghosts(hs_solver *s);
+/* The masses of the ghost rows above the window, as a cell sweep leaves
+ * them (the still material moves as one: its mass stays), for the momentum
+ * sweep. */
+void hs_quiescent_masses(hs_solver *s);
 void hs_quiescent_advance(hs_solver *s);
 void hs_quiescent_cell(const hs_solver *s, long i, long j, double *rho, double *vf, double *e);
 /* Material volume fraction of any cell of the mesh, inside the window or

@@ -13,11 +13,10 @@ typedef struct {
 
 static size_t slots(hs_fields *f, field_slot *out)
 {
-    double **cells[] = {&f->rho,       &f->vf,           &f->e,      &f->p,        &f->q,
-                        &f->c,         &f->sxx,          &f->syy,    &f->sxy,      &f->eps_p,
-                        &f->heat_visc, &f->heat_plastic, &f->p_peak, &f->shocked,  &f->rho_1,
-                        &f->vf_1,      &f->e_1,          &f->vol_1,  &f->post_vol, &f->post_mass,
-                        &f->heat};
+    double **cells[] = {&f->rho,       &f->vf,           &f->e,      &f->p,       &f->q,
+                        &f->c,         &f->sxx,          &f->syy,    &f->sxy,     &f->eps_p,
+                        &f->heat_visc, &f->heat_plastic, &f->p_peak, &f->shocked, &f->rho_1,
+                        &f->vf_1,      &f->e_1,          &f->vol_1};
     double **nodes[] = {&f->u_0,
                         &f->v_0,
                         &f->u_1,
@@ -40,25 +39,36 @@ static size_t slots(hs_fields *f, field_slot *out)
     return n;
 }
 
-/* Scratch arrays whose lives do not overlap share storage (fields.h): the
- * cell sweep's live in the momentum sweep's (a node array holds a cell
- * array; the sweeps alternate, and neither reads what the other leaves),
- * the corrector's void-closure arrays in two of the remap's (written and
- * read within the corrector; the remap writes its own before it reads
- * them), and the hourglass forces (from the acceleration to the stress
- * update) in two of the momentum sweep's. */
+/* Arrays whose lives do not overlap share storage (fields.h). The remap's
+ * cell arrays live in the Lagrangian step's pressure, viscosity and sound
+ * speed: those are made afresh at the start of each step (the EOS pass,
+ * and hs_quiescent_ghosts for the rows above the window) and nothing
+ * reads them after the tallies, so from the remap to the next step's EOS
+ * pass their storage is free (the volumes after a sweep in p, the masses
+ * after it in q, the momentum sweep's heat and the masses before a sweep
+ * in c; heat conduction, after the remap, works in p too). The cell
+ * sweep's other scratch lives in the momentum sweep's node arrays (a node
+ * array holds a cell array; the sweeps alternate, and neither reads what
+ * the other leaves), the corrector's void-closure heat and neighbourhood
+ * mass in two of the remap's face arrays (written and read within the
+ * corrector; the remap writes its own before it reads them), and the
+ * hourglass forces (from the acceleration to the stress update) in two of
+ * the momentum sweep's. */
 static void share_scratch(hs_fields *f)
 {
-    f->closure = f->post_vol;
+    f->post_vol = f->p;
+    f->post_mass = f->q;
+    f->heat = f->c;
+    f->pre_mass = f->heat;
+    f->closure = f->ener_flux;
+    f->near_mass = f->mass_flux;
     f->hg_u = f->node_mass_post;
     f->hg_v = f->mom_flux;
-    f->near_mass = f->post_mass;
     f->rho_m = f->node_flux;
     f->normal_x = f->node_mass_pre;
     f->normal_y = f->node_mass_post;
     f->alpha = f->mom_flux;
     f->pre_vol = f->mom_flux_u;
-    f->pre_mass = f->heat;
 }
 
 /* The sizes of f's arrays for mesh m, their slots and offsets in one block

@@ -101,7 +101,9 @@ double hs_solver_vf(const hs_solver *s, long i, long j)
 
 /* Cell k holds still material (rho, vf, e) at both time levels, with the
  * pressure and sound speed of its state and no viscosity, stress or
- * tallies (the peak pressure is its own, as hs_tallies would keep it). */
+ * tallies (the peak pressure is its own, as hs_tallies would keep it).
+ * The remap's masses in these rows are hs_quiescent_masses' (their
+ * storage is p, q and c's: fields.c). */
 static void set_still(hs_solver *s, size_t k, double rho, double vf, double e)
 {
     hs_fields *f = &s->f;
@@ -120,8 +122,7 @@ static void set_still(hs_solver *s, size_t k, double rho, double vf, double e)
     f->p[k] = p;
     f->c[k] = c;
     f->q[k] = 0.0;
-    f->vol_1[k] = f->pre_vol[k] = f->post_vol[k] = V;
-    f->pre_mass[k] = f->post_mass[k] = rho * V;
+    f->vol_1[k] = V;
     f->heat_visc[k] = f->heat_plastic[k] = f->shocked[k] = f->eps_p[k] = 0.0;
     f->sxx[k] = f->syy[k] = f->sxy[k] = 0.0;
     f->p_peak[k] = vf > HS_VF_MIN ? fmax(0.0, p) : 0.0;
@@ -157,6 +158,20 @@ void hs_quiescent_ghosts(hs_solver *s)
 {
     if (hs_windowed(s))
         fill_rows(s, s->rows, s->rows + HS_GHOST);
+}
+
+void hs_quiescent_masses(hs_solver *s)
+{
+    if (!hs_windowed(s))
+        return;
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    const double V = f->mesh.dx * f->mesh.dx;
+    for (long j = s->rows; j < s->rows + HS_GHOST; ++j)
+        for (long i = -HS_GHOST; i < nx + HS_GHOST; ++i) {
+            const size_t k = hs_c(f, i, j);
+            f->post_mass[k] = f->rho_1[k] * V;
+        }
 }
 
 /* Is the material at rest in the piston frame: no pressure to speak of

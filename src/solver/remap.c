@@ -19,8 +19,10 @@ static void halo_remapped(hs_solver *s, bool with_mass)
     static const int odd[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3, 0};
     const size_t n = s->par.strength == HS_STRENGTH_NONE ? 6 : 11;
     hs_halo_cells(s, arrays, odd, n);
-    if (with_mass)
+    if (with_mass) {
         hs_halo_cells(s, arrays + 11, odd + 11, 1);
+        hs_quiescent_masses(s);
+    }
 }
 
 void hs_halo_remapped(hs_solver *s)

@@ -44,6 +44,10 @@ bool hs_solver_state_set(hs_solver *s, const double *v)
     return true;
 }
 
+/* p, q and c hold the remap's scratch between steps (fields.c) and the
+ * next step makes them afresh before it reads them: they stay in the
+ * checkpoint's layout, and a restart is bitwise the run never stopped
+ * (test_checkpoint) whatever they hold. */
 size_t hs_solver_state_arrays(hs_solver *s, const char **names, double **arrays, size_t *counts)
 {
     hs_fields *f = &s->f;
