@@ -55,9 +55,9 @@ typedef struct {
     /* remap scratch: post_mass lives from a cell sweep to the momentum
      * sweep after it; the others are the cell sweep's own (remap_cells.c).
      * None has storage of its own (fields.c): post_vol is p's, post_mass
-     * q's, heat and pre_mass c's; rho_m node_flux's, normal_x
-     * node_mass_pre's, normal_y node_mass_post's, alpha mom_flux's, pre_vol
-     * mom_flux_u's */
+     * q's, heat and pre_mass c's; rho_m rho's and normal_x vf's (the start
+     * level's: hs_fields_remap_in_old_level), normal_y node_mass_post's,
+     * alpha mom_flux's, pre_vol mom_flux_u's */
     double *pre_vol, *post_vol, *pre_mass, *post_mass;
     double *heat; /* a cell's heat above 0 K next to a node that takes (remap_momentum.c) */
     double *rho_m; /* material density rho_1 / vf_1 before a sweep (0 in void) */
@@ -65,6 +65,8 @@ typedef struct {
 
     /* nodes */
     double *u_0, *v_0, *u_1, *v_1;
+    /* the momentum sweep's (remap_momentum.c); node_flux and node_mass_pre
+     * in the storage of u_0 and v_0 (hs_fields_remap_in_old_level) */
     double *node_flux, *node_mass_pre, *node_mass_post, *mom_flux;
 
     /* faces */
@@ -106,5 +108,9 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m);
 /* What hs_fields_alloc would allocate for m, in bytes (nothing allocated). */
 size_t hs_fields_bytes(const hs_mesh *m);
 void hs_fields_free(hs_fields *f);
+/* Points the remap's scratch rho_m, normal_x, node_flux and node_mass_pre
+ * at the start level's rho, vf, u_0 and v_0 (dead during the remap): before
+ * each remap, since the levels exchange their storage (fields.c). */
+void hs_fields_remap_in_old_level(hs_fields *f);
 
 #endif

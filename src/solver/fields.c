@@ -21,8 +21,6 @@ static size_t slots(hs_fields *f, field_slot *out)
                         &f->v_0,
                         &f->u_1,
                         &f->v_1,
-                        &f->node_flux,
-                        &f->node_mass_pre,
                         &f->node_mass_post,
                         &f->mom_flux,
                         &f->vol_flux_x,
@@ -46,7 +44,8 @@ static size_t slots(hs_fields *f, field_slot *out)
  * reads them after the tallies, so from the remap to the next step's EOS
  * pass their storage is free (the volumes after a sweep in p, the masses
  * after it in q, the momentum sweep's heat and the masses before a sweep
- * in c; heat conduction, after the remap, works in p too). The cell
+ * in c; heat conduction, after the remap, works in p too), and four more
+ * in the start level (hs_fields_remap_in_old_level). The cell
  * sweep's other scratch lives in the momentum sweep's node arrays (a node
  * array holds a cell array; the sweeps alternate, and neither reads what
  * the other leaves), the corrector's void-closure heat and neighbourhood
@@ -64,11 +63,24 @@ static void share_scratch(hs_fields *f)
     f->near_mass = f->mass_flux;
     f->hg_u = f->node_mass_post;
     f->hg_v = f->mom_flux;
-    f->rho_m = f->node_flux;
-    f->normal_x = f->node_mass_pre;
     f->normal_y = f->node_mass_post;
     f->alpha = f->mom_flux;
     f->pre_vol = f->mom_flux_u;
+    hs_fields_remap_in_old_level(f);
+}
+
+/* The step's start level (rho, vf, e, u_0, v_0) is dead from the
+ * corrector's end until the remapped state replaces it (the remap reads
+ * only the Lagrangian level, and the next step writes every cell and node
+ * of this storage that it reads before it reads it: the predictor, the
+ * acceleration and their ghost fills). The levels exchange their storage
+ * each step, so the pointers are set again before each remap. */
+void hs_fields_remap_in_old_level(hs_fields *f)
+{
+    f->rho_m = f->rho;
+    f->normal_x = f->vf;
+    f->node_flux = f->u_0;
+    f->node_mass_pre = f->v_0;
 }
 
 /* The sizes of f's arrays for mesh m, their slots and offsets in one block

@@ -54,6 +54,7 @@ static void sweep(hs_solver *s, int dir, bool first)
 
 void hs_remap(hs_solver *s)
 {
+    hs_fields_remap_in_old_level(&s->f);
     const int first = s->x_first ? 0 : 1;
     sweep(s, first, true);
     sweep(s, 1 - first, false);
