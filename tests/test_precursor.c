@@ -80,7 +80,10 @@ static void run(const char *strength, double up)
     }
     /* the front moves on the mesh, which the material crosses at -up */
     const double speed = (nt * sty - st * sy) / (nt * stt - st * st) + up;
-    /* the precursor plateau: mean over the middle half between the fronts */
+    /* the precursor plateau: mean over the middle half between the fronts;
+     * p is not kept between steps (its storage holds the remap's scratch:
+     * fields.c), so it is made from the state first */
+    hs_thermo(&s, s.f.rho, s.f.vf, s.f.e);
     double sum_pl = 0.0, sum_v = 0.0;
     long n = 0;
     for (size_t j = 0; j < m.ny; ++j) {

@@ -13,8 +13,12 @@
 
 #include "solver_scene.h"
 
-static double pore_area(const hs_solver *s, double *mean_p)
+/* The pore's area and the material's mean pressure. p is not kept between
+ * steps (its storage holds the remap's scratch: fields.c), so it is made
+ * from the state first, as the next step's EOS pass would. */
+static double pore_area(hs_solver *s, double *mean_p)
 {
+    hs_thermo(s, s->f.rho, s->f.vf, s->f.e);
     const hs_fields *f = &s->f;
     const double V = f->mesh.dx * f->mesh.dx;
     double area = 0.0, pv = 0.0, vm = 0.0;
