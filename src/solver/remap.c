@@ -4,30 +4,38 @@
 #include "hotspot/clock.h"
 #include "remap.h"
 
-/* The ghosts of every field a cell sweep reads from its donor cells (and,
- * after a cell sweep, of the cell masses the momentum sweep reads): before
- * the first sweep, after each cell sweep (which moves them all), and after
- * each momentum sweep (DeBar's return moves e and the viscous heat). The
- * plastic heat, plastic strain and deviators stay 0 without strength and
- * are not filled. */
-static void halo_remapped(hs_solver *s, bool with_mass)
+/* The ghosts of every field a cell sweep reads from its donor cells:
+ * before the first sweep and after each cell sweep (which moves them all).
+ * The plastic heat, plastic strain and deviators (the last five) stay 0
+ * without strength and are not filled. */
+void hs_halo_remapped(hs_solver *s)
 {
     hs_fields *f = &s->f;
     double *const arrays[] = {f->rho_1,  f->vf_1,    f->e_1,          f->heat_visc,
                               f->p_peak, f->shocked, f->heat_plastic, f->eps_p,
-                              f->sxx,    f->syy,     f->sxy,          f->post_mass};
-    static const int odd[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3, 0};
-    const size_t n = s->par.strength == HS_STRENGTH_NONE ? 6 : 11;
-    hs_halo_cells(s, arrays, odd, n);
-    if (with_mass) {
-        hs_halo_cells(s, arrays + 11, odd + 11, 1);
-        hs_quiescent_masses(s);
-    }
+                              f->sxx,    f->syy,     f->sxy};
+    static const int odd[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3};
+    const size_t all = sizeof arrays / sizeof arrays[0];
+    hs_halo_cells(s, arrays, odd, s->par.strength == HS_STRENGTH_NONE ? all - 5 : all);
 }
 
-void hs_halo_remapped(hs_solver *s)
+/* Ghosts that one sweep's cell or momentum stage leaves stale: the cell
+ * masses the momentum sweep reads (the rows above the window included),
+ * and after DeBar's return e and the viscous heat, which the next cell
+ * sweep reads. */
+static void halo_masses(hs_solver *s)
 {
-    halo_remapped(s, false);
+    double *const mass[] = {s->f.post_mass};
+    static const int even[] = {0};
+    hs_halo_cells(s, mass, even, 1);
+    hs_quiescent_masses(s);
+}
+
+static void halo_returned(hs_solver *s)
+{
+    double *const returned[] = {s->f.e_1, s->f.heat_visc};
+    static const int even[] = {0, 0};
+    hs_halo_cells(s, returned, even, 2);
 }
 
 static void sweep(hs_solver *s, int dir, bool first)
@@ -42,13 +50,12 @@ static void sweep(hs_solver *s, int dir, bool first)
                         f->mat_flux};
     double t = s->stage_wall ? hs_now() : 0.0;
     hs_sweep_cells(s, &w, first);
-    halo_remapped(s, true);
+    hs_halo_remapped(s);
+    halo_masses(s);
     hs_stage_lap(s, HS_STAGE_REMAP_CELLS, &t);
     hs_sweep_momentum(s, &w);
     hs_halo_nodes(s, f->u_1, f->v_1);
-    double *const returned[] = {f->e_1, f->heat_visc};
-    static const int even[] = {0, 0};
-    hs_halo_cells(s, returned, even, 2);
+    halo_returned(s);
     hs_stage_lap(s, HS_STAGE_REMAP_MOMENTUM, &t);
 }
 
