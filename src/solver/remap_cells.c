@@ -294,17 +294,19 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
 /* Mass-weighted donor-cell fields (tallies, stresses): the flux through a
  * face carries the donor's value before the sweep, so each line along the
  * sweep takes the fluxes of its faces first and then updates its cells.
- * Vectorised across memory: in an x sweep a row in strips (the fluxes of a
- * strip's faces, then its cells; the flux into a strip's first cell is
- * kept from the last strip), in a y sweep a row of cells at a time, all
- * columns together (the fluxes into the row's cells kept from the last
- * row, one line per field); threads share rows in an x sweep and blocks of
- * columns in a y sweep. */
-/* A y sweep takes a row's fields TALLY_CHUNK columns at a time, so that all
- * of its arrays advance together (a field's whole row at a time left the
- * others' reads waiting on memory: 40 nm hydro slab run 22.3-22.9 ->
- * 22.1-22.3 s; 16 and 128 columns gained less). */
-enum { TALLY_STRIP = 256, TALLY_CHUNK = 64 };
+ * Every field in one loop, so that the face's mass flux, its direction and
+ * the cell's masses are read once for all of them and each field's rows
+ * are read in sequence by a load of their own (one loop per field read the
+ * shared arrays once per field, and in a y sweep the loads jumped from
+ * field to field). Vectorised across memory: in an x sweep a row in strips
+ * (the fluxes of a strip's faces, then its cells; the flux into a strip's
+ * first cell is kept from the last strip), in a y sweep a row of cells at
+ * a time, all columns together (the fluxes into the row's cells kept from
+ * the last row, one line per field); threads share rows in an x sweep and
+ * blocks of columns in a y sweep. n is 3 (strength none) or HS_TALLY_MAX,
+ * a constant in each copy of the loops, so the loop over the fields is
+ * unrolled. */
+enum { TALLY_STRIP = 256 };
 
 /* New value of a donor-cell field in a cell: pre and post its masses. */
 static inline double tally_update(double t, double pre, double post, double in, double out)
@@ -313,67 +315,128 @@ static inline double tally_update(double t, double pre, double post, double in, 
     return post > 1e-300 ? updated : 0.0;
 }
 
+/* A strip of m cells of an x row (t: each field at the strip's first
+ * cell; F, mflux at the face before it; face: the fluxes in through the
+ * strip's faces, face[q][0] given), donor a - 1 or a, both read and one
+ * selected (a load under a condition becomes a masked load, slow on AMD's
+ * cores). */
+__attribute__((always_inline)) static inline void
+tally_strip_x(int n, long m, double *const *t, double (*face)[TALLY_STRIP + 1],
+              const double *restrict pre, const double *restrict post, const double *restrict F,
+              const double *restrict mflux)
+{
+    double *tq[HS_TALLY_MAX];
+    for (int q = 0; q < n; ++q)
+        tq[q] = t[q];
+#pragma GCC ivdep
+    for (long a = 1; a <= m; ++a) {
+        const bool up = F[a] > 0.0;
+        const double mf = mflux[a];
+        for (int q = 0; q < n; ++q)
+            face[q][a] = mf * (up ? tq[q][a - 1] : tq[q][a]);
+    }
+#pragma GCC ivdep
+    for (long a = 0; a < m; ++a) {
+        const double p0 = pre[a], p1 = post[a];
+        for (int q = 0; q < n; ++q)
+            tq[q][a] = tally_update(tq[q][a], p0, p1, face[q][a], face[q][a + 1]);
+    }
+    for (int q = 0; q < n; ++q)
+        face[q][0] = face[q][m];
+}
+
+__attribute__((always_inline)) static inline void
+tally_row_x(int n, hs_solver *s, const hs_sweep *w, double *const *t, long b)
+{
+    const hs_fields *f = &s->f;
+    const long na = w->n_along;
+    const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, b), n0 = (ptrdiff_t)hs_n(f, 0, b);
+    const double *F = w->flux + n0, *mflux = w->mass_flux + n0;
+    double face[HS_TALLY_MAX][TALLY_STRIP + 1];
+    for (int q = 0; q < n; ++q) /* the flux in through face 0 */
+        face[q][0] = mflux[0] * (F[0] > 0.0 ? t[q][k0 - 1] : t[q][k0]);
+    for (long a0 = 0; a0 < na; a0 += TALLY_STRIP) {
+        const long m = na - a0 < TALLY_STRIP ? na - a0 : TALLY_STRIP;
+        double *ts[HS_TALLY_MAX];
+        for (int q = 0; q < n; ++q)
+            ts[q] = t[q] + k0 + a0;
+        tally_strip_x(n, m, ts, face, f->pre_mass + k0 + a0, f->post_mass + k0 + a0, F + a0,
+                      mflux + a0);
+    }
+}
+
 static void tallies_x(hs_solver *s, const hs_sweep *w, double *const *t, int n)
 {
-    const hs_fields *f = &s->f;
-    const long na = w->n_along, nb = w->n_across;
+    const long nb = w->n_across;
 #pragma omp parallel for schedule(static)
     for (long b = 0; b < nb; ++b) {
-        const double *restrict F = w->flux, *restrict mflux = w->mass_flux;
-        const double *restrict pre = f->pre_mass, *restrict post = f->post_mass;
-        const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, b), n0 = (ptrdiff_t)hs_n(f, 0, b);
-        double face[HS_TALLY_MAX][TALLY_STRIP + 1];
-        for (int q = 0; q < n; ++q) { /* the flux in through face 0 */
-            const double *restrict tq = t[q];
-            face[q][0] = mflux[n0] * (F[n0] > 0.0 ? tq[k0 - 1] : tq[k0]);
-        }
-        for (long a0 = 0; a0 < na; a0 += TALLY_STRIP) {
-            const long m = na - a0 < TALLY_STRIP ? na - a0 : TALLY_STRIP;
-            for (int q = 0; q < n; ++q) {
-                double *restrict tq = t[q], *restrict fq = face[q];
-                /* faces a0 + 1 .. a0 + m: donor a - 1 or a, both read
-                 * and one selected (a load under a condition becomes a
-                 * masked load, slow on AMD's cores) */
-                for (long a = 1; a <= m; ++a) {
-                    const ptrdiff_t nf = n0 + a0 + a, kf = k0 + a0 + a;
-                    const double left = tq[kf - 1], right = tq[kf];
-                    fq[a] = mflux[nf] * (F[nf] > 0.0 ? left : right);
-                }
-                for (long a = 0; a < m; ++a) {
-                    const ptrdiff_t k = k0 + a0 + a;
-                    tq[k] = tally_update(tq[k], pre[k], post[k], fq[a], fq[a + 1]);
-                }
-                fq[0] = fq[m];
-            }
-        }
+        if (n == HS_TALLY_MAX)
+            tally_row_x(HS_TALLY_MAX, s, w, t, b);
+        else if (n == 3)
+            tally_row_x(3, s, w, t, b);
+        else
+            tally_row_x(n, s, w, t, b);
     }
 }
 
-/* Row a of a field in a y sweep, columns b0 .. b1 - 1 (t: the row, next:
- * the row after it, which the loop reads and does not write; line: the
- * fluxes in through the row's near faces, replaced by those through its far
- * faces, a + 1, donor a or a + 1, both read and one selected as in
- * tallies_x). The arrays as restrict parameters: the loop vectorises. */
+/* Row a of every field in a y sweep, columns b0 .. b1 - 1 (t: each field's
+ * row; the row after it, sx on, is read and not written; line: the fluxes
+ * in through the row's near faces, one line of sl per field, replaced by
+ * those through its far faces, a + 1, donor a or a + 1, both read and one
+ * selected as in tally_strip_x). */
 __attribute__((always_inline)) static inline void
-tally_row_y(long b0, long b1, double *restrict t, const double *restrict next,
-            double *restrict line, const double *restrict pre, const double *restrict post,
-            const double *restrict F, const double *restrict mflux)
+tally_row_y(int n, long b0, long b1, ptrdiff_t sx, double *const *t, double *line, ptrdiff_t sl,
+            const double *restrict pre, const double *restrict post, const double *restrict F,
+            const double *restrict mflux)
 {
+    double *tq[HS_TALLY_MAX], *lq[HS_TALLY_MAX];
+    for (int q = 0; q < n; ++q) {
+        tq[q] = t[q];
+        lq[q] = line + q * sl;
+    }
+#pragma GCC ivdep
     for (long b = b0; b < b1; ++b) {
-        const double here = t[b], above = next[b];
-        const double out = mflux[b] * (F[b] > 0.0 ? here : above);
-        t[b] = tally_update(here, pre[b], post[b], line[b], out);
-        line[b] = out;
+        const bool up = F[b] > 0.0;
+        const double mf = mflux[b], p0 = pre[b], p1 = post[b];
+        for (int q = 0; q < n; ++q) {
+            const double here = tq[q][b], above = tq[q][b + sx];
+            const double out = mf * (up ? here : above);
+            tq[q][b] = tally_update(here, p0, p1, lq[q][b], out);
+            lq[q][b] = out;
+        }
     }
 }
 
-static void tallies_y(hs_solver *s, const hs_sweep *w, double *const *t, int n)
+__attribute__((always_inline)) static inline void
+tally_rows_y(int n, hs_solver *s, const hs_sweep *w, double *const *t, long b0, long b1)
 {
     const hs_fields *f = &s->f;
-    const long na = w->n_along, nb = w->n_across;
+    const long na = w->n_along;
     const ptrdiff_t sx = (ptrdiff_t)f->sx;
     /* the fluxes into each column's next cell, a line of sx per field */
     double *line = f->tally_line;
+    const double *F = w->flux, *mflux = w->mass_flux;
+    const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, 0), n0 = (ptrdiff_t)hs_n(f, 0, 0);
+    for (int q = 0; q < n; ++q) {
+        const double *tq = t[q];
+        double *lq = line + (ptrdiff_t)q * sx;
+        for (long b = b0; b < b1; ++b) {
+            const double below = tq[k0 + b - sx], here = tq[k0 + b];
+            lq[b] = mflux[n0 + b] * (F[n0 + b] > 0.0 ? below : here);
+        }
+    }
+    for (long a = 0; a < na; ++a) {
+        const ptrdiff_t k = (ptrdiff_t)hs_c(f, 0, a), n1 = (ptrdiff_t)hs_n(f, 0, a + 1);
+        double *tr[HS_TALLY_MAX];
+        for (int q = 0; q < n; ++q)
+            tr[q] = t[q] + k;
+        tally_row_y(n, b0, b1, sx, tr, line, sx, f->pre_mass + k, f->post_mass + k, F + n1,
+                    mflux + n1);
+    }}
+
+static void tallies_y(hs_solver *s, const hs_sweep *w, double *const *t, int n)
+{
+    const long nb = w->n_across;
 #pragma omp parallel
     {
         long b0 = 0, b1 = nb;
@@ -382,26 +445,12 @@ static void tallies_y(hs_solver *s, const hs_sweep *w, double *const *t, int n)
         b0 = nb * id / nt;
         b1 = nb * (id + 1) / nt;
 #endif
-        const double *restrict F = w->flux, *restrict mflux = w->mass_flux;
-        const double *restrict pre = f->pre_mass, *restrict post = f->post_mass;
-        for (int q = 0; q < n; ++q) {
-            const double *restrict tq = t[q];
-            double *restrict lq = line + (ptrdiff_t)q * sx;
-            const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, 0), n0 = (ptrdiff_t)hs_n(f, 0, 0);
-            for (long b = b0; b < b1; ++b) {
-                const double below = tq[k0 + b - sx], here = tq[k0 + b];
-                lq[b] = mflux[n0 + b] * (F[n0 + b] > 0.0 ? below : here);
-            }
-        }
-        for (long a = 0; a < na; ++a) {
-            const ptrdiff_t k0 = (ptrdiff_t)hs_c(f, 0, a), n1 = (ptrdiff_t)hs_n(f, 0, a + 1);
-            for (long c0 = b0; c0 < b1; c0 += TALLY_CHUNK) {
-                const long c1 = b1 - c0 < TALLY_CHUNK ? b1 : c0 + TALLY_CHUNK;
-                for (int q = 0; q < n; ++q)
-                    tally_row_y(c0, c1, t[q] + k0, t[q] + k0 + sx, line + (ptrdiff_t)q * sx,
-                                pre + k0, post + k0, F + n1, mflux + n1);
-            }
-        }
+        if (n == HS_TALLY_MAX)
+            tally_rows_y(HS_TALLY_MAX, s, w, t, b0, b1);
+        else if (n == 3)
+            tally_rows_y(3, s, w, t, b0, b1);
+        else
+            tally_rows_y(n, s, w, t, b0, b1);
     }
 }
 
