@@ -432,7 +432,8 @@ tally_rows_y(int n, hs_solver *s, const hs_sweep *w, double *const *t, long b0, 
             tr[q] = t[q] + k;
         tally_row_y(n, b0, b1, sx, tr, line, sx, f->pre_mass + k, f->post_mass + k, F + n1,
                     mflux + n1);
-    }}
+    }
+}
 
 static void tallies_y(hs_solver *s, const hs_sweep *w, double *const *t, int n)
 {
