@@ -306,9 +306,10 @@ static void test_table_bitwise(void)
 }
 
 /* The shipped table (HS_SUBGRID_SHIPPED) is what `hotspot study subgrid`
- * makes now: two of its entries rebuilt from examples/hns-slab.ini are the
- * same bits (a solver change that moves them needs the table rebuilt with
- * the command in distributions/subgrid/README.md). */
+ * makes now: two of its entries rebuilt from examples/hns-slab.ini with
+ * run.cfl=0.6, as the command in distributions/subgrid/README.md makes
+ * them, are the same bits (a solver change that moves them needs the table
+ * rebuilt with that command). */
 static void test_shipped(void)
 {
     hs_error err = {HS_OK, ""};
@@ -322,6 +323,7 @@ static void test_shipped(void)
     hs_config cfg;
     CHECK_OK(hs_config_init(&cfg, &err), err);
     CHECK_OK(hs_config_load(&cfg, HOTSPOT_DATADIR "/examples/hns-slab.ini", &err), err);
+    CHECK_OK(hs_config_override(&cfg, "run.cfl=0.6", &err), err);
     CHECK_OK(hs_config_validate(&cfg, &err), err);
     for (size_t m = 0; m < t.n_models; ++m) {
         const hs_subgrid_entry *want = hs_subgrid_at(&t, m, 0, t.n_up / 2);
