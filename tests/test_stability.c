@@ -1,5 +1,6 @@
 /* Stability (issue 6): on the stability study's pore scene, the default
- * CFL (0.4) and 1.5 times it are stable at every piston velocity from 0.3
+ * CFL (0.4), 1.5 times it and the main job's 0.7 (examples/hns-slab.ini)
+ * are stable at every piston velocity from 0.3
  * to 3 km/s (0.3 and 3 tried here; `hotspot study stability` sweeps 0.3, 0.6,
  * 1, 2, 3) with strength none and sgl, so the default sits inside the
  * stable region with margin; every run that is not stable (CFL 1.2) was
@@ -24,13 +25,13 @@ int main(void)
     hs_config cfg;
     if (scene_config(&cfg, OV))
         return check_report("stability");
-    static const double cfls[] = {0.4, 0.6, 1.2}, ups[] = {300.0, 3000.0};
+    static const double cfls[] = {0.4, 0.6, 0.7, 1.2}, ups[] = {300.0, 3000.0};
     static const int models[] = {HS_STRENGTH_NONE, HS_STRENGTH_SGL};
     hs_error err;
     int guards = 0;
     for (int m = 0; m < 2; ++m)
         for (int u = 0; u < 2; ++u)
-            for (int c = 0; c < 3; ++c) {
+            for (int c = 0; c < 4; ++c) {
                 hs_config k = cfg;
                 k.run.cfl = cfls[c];
                 k.impact.up = ups[u];
@@ -44,7 +45,7 @@ int main(void)
                        !r.ok ? "guard" : wrong ? "SILENTLY WRONG" : "stable", r.steps,
                        r.energy_drift, r.ok ? "" : ": ", r.failure);
                 CHECK(!wrong, "never silently wrong (CFL %.1f, %.0f m/s)", cfls[c], ups[u]);
-                if (cfls[c] <= 0.6)
+                if (cfls[c] <= 0.7)
                     CHECK(r.ok && !wrong, "CFL %.1f stable at %.0f m/s (model %d)", cfls[c],
                           ups[u], models[m]);
                 guards += !r.ok;

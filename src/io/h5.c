@@ -5,7 +5,7 @@
  * writes a snapshot: against deflate level 4 without the shuffle, the 40 nm
  * hydro slab run takes 20.6 s instead of 21.8 s and writes 61.4 MB instead
  * of 67.7 (`build/hotspot run examples/hns-slab.ini -o X.h5
- * run.strength=hydro`, alternately, twice). HDF5 runs its filters on one
+ * run.strength=hydro mesh.cell=40nm run.cfl=0.6`, alternately, twice). HDF5 runs its filters on one
  * core, so hs_h5_write_matrices does their work itself, the chunks on every
  * thread, and hands HDF5 the finished chunks (H5Dwrite_chunk): the same
  * shuffle and the same compress2 call as HDF5's filters, so the file is
