@@ -55,6 +55,7 @@ static inline bool row_sound(const hs_solver *s, hs_eos_kind kind, long j)
     /* a cell this close to 0 K is left to the exact test, so that round-off
      * cannot pass what the exact test fails */
     const double margin = 1e-6 * eos.T0;
+    const double inv_deta = 1.0 / eos.deta, inv_cv = 1.0 / eos.cv;
     const double *restrict rho = f->rho, *restrict e = f->e, *restrict vf = f->vf,
                            *restrict vol = f->vol_1, *restrict u = f->u_0, *restrict v = f->v_0;
     int sound = 1; /* & rather than &&: no branches */
@@ -68,8 +69,11 @@ static inline bool row_sound(const hs_solver *s, hs_eos_kind kind, long j)
         } else {
             for (long i = 0; i < m; ++i) {
                 const size_t k = k0 + (size_t)i;
-                const double eta = hs_eos_eta(&eos, rho[k] / vf[k]);
-                const double t = (eta - eos.eta_min) / eos.deta;
+                /* 1 - rho0 / (rho / phi) and the table's index with one
+                 * division: a bound, so round-off here is far under the
+                 * margin */
+                const double eta = 1.0 - eos.rho0 * vf[k] / rho[k];
+                const double t = (eta - eos.eta_min) * inv_deta;
                 const int in_table = (t >= 0.0) & (t < last);
                 /* clamped into the table by min and max, not a select (NaN
                  * goes to 0): the reads are then gathers */
@@ -81,7 +85,7 @@ static inline bool row_sound(const hs_solver *s, hs_eos_kind kind, long j)
                 const double x = eos.gamma0 * eta;
                 const double exp_low =
                     1.0 + x * (1.0 + x * (0.5 + x * (1.0 / 6 + x * (1.0 / 24 + x * (1.0 / 120)))));
-                const double low = eos.T0 * exp_low + (e[k] - e_s) / eos.cv;
+                const double low = eos.T0 * exp_low + (e[k] - e_s) * inv_cv;
                 /* arithmetic rather than a select, which would put the
                  * bound's evaluation under a branch */
                 t_low[i] = low - (in_table ? 0.0 : INFINITY);
