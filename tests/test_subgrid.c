@@ -202,7 +202,8 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
     hs_error err = {HS_OK, ""};
     hs_subgrid_applied a;
     CHECK_OK(
-        hs_subgrid_apply(&t, HS_STRENGTH_HYDRO, &v, sc.p, sc.void0, rho0, pores, 3, 4.0, &a, &err),
+        hs_subgrid_apply(&t, HS_STRENGTH_HYDRO, &v, sc.p, sc.void0, rho0, 1000.0, pores, 3, 4.0, &a,
+                        &err),
         err);
     const totals before = sum_view(&v), after = sum_view(&a.view);
     CHECK_REL(after.mT, before.mT, 1e-13);
@@ -225,6 +226,15 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
         bad += !(a.view.void_fraction[k] >= 0.0 && a.view.void_fraction[k] < 1.0 &&
                  a.view.temperature[k] >= a.spot[0].bulk_T - 1.0);
     CHECK(bad == 0, "%zu parcels with a void fraction outside [0, 1) or under the bulk", bad);
+    /* the placed heat is in J/m: cv sum m (T - T_bulk) over the parcels */
+    const double cv = 1000.0, dx2 = sc.dx * sc.dx;
+    double placed = 0.0;
+    for (size_t q = 0; q < a.n_spots; ++q)
+        for (size_t c = 0; c < a.spot[q].n; ++c) {
+            const size_t k = sc.nx * sc.ny + a.spot[q].first + c;
+            placed += cv * a.view.density[k] * dx2 * (a.view.temperature[k] - a.spot[q].bulk_T);
+        }
+    CHECK_REL(a.stats.heat_placed, placed, 1e-12);
     /* cells at or under the local bulk keep their temperature */
     size_t moved = 0;
     for (size_t k = 0; k < sc.nx * sc.ny; ++k)

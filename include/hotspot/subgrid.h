@@ -132,10 +132,11 @@ typedef struct {
 
 /* The model on snapshot s (pressure: its pressure field, Pa) of a run whose
  * pores are pores (initial positions), whose initial void fraction is
- * void0, initial material density rho0, with strength model and pores
- * under resolve cells across unresolved. */
+ * void0, initial material density rho0, specific heat cv (for the heats
+ * in stats), with strength model and pores under resolve cells across
+ * unresolved. */
 hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapshot_view *s,
-                           const double *pressure, const double *void0, double rho0,
+                           const double *pressure, const double *void0, double rho0, double cv,
                            const hs_pore *pores, size_t n_pores, double resolve,
                            hs_subgrid_applied *out, hs_error *err);
 void hs_subgrid_applied_free(hs_subgrid_applied *a);

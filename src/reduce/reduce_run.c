@@ -13,7 +13,7 @@
 #include "hotspot/io/outputs.h"
 #include "hotspot/units.h"
 
-/* The sub-grid model on the snapshot: the run's model, rho0 and resolve
+/* The sub-grid model on the snapshot: the run's model, rho0, cv and resolve
  * from its configuration, the table checked against it. */
 static hs_status apply_subgrid(hs_reduced_run *r, const hs_reduce_options *o, hs_error *err)
 {
@@ -24,17 +24,20 @@ static hs_status apply_subgrid(hs_reduced_run *r, const hs_reduce_options *o, hs
                        "%s: --subgrid needs the run's configuration, pressure, initial void "
                        "fraction and pores; this file lacks one",
                        r->path);
-    char strength[32], rho0_text[64], resolve_text[64];
+    char strength[32], rho0_text[64], cv_text[64], resolve_text[64];
     hs_config_text_value(s->config, "run", "strength", strength, sizeof strength);
     hs_config_text_value(s->config, "material", "rho0", rho0_text, sizeof rho0_text);
+    hs_config_text_value(s->config, "material", "cv", cv_text, sizeof cv_text);
     hs_config_text_value(s->config, "mesh", "resolve", resolve_text, sizeof resolve_text);
     const int model = strcmp(strength, "sgl") == 0     ? HS_STRENGTH_SGL
                       : strcmp(strength, "hydro") == 0 ? HS_STRENGTH_HYDRO
                                                        : HS_STRENGTH_NONE;
     hs_status st = hs_subgrid_table_matches(o->subgrid, table, s->config, model, err);
-    double rho0 = NAN, resolve = NAN;
+    double rho0 = NAN, cv = NAN, resolve = NAN;
     if (st == HS_OK)
         st = hs_parse_quantity(rho0_text, HS_DIM_DENSITY, &rho0, err);
+    if (st == HS_OK)
+        st = hs_parse_quantity(cv_text, HS_DIM_SPECIFIC_HEAT, &cv, err);
     if (st == HS_OK)
         st = hs_parse_quantity(resolve_text, HS_DIM_NONE, &resolve, err);
     if (st != HS_OK)
@@ -45,7 +48,7 @@ static hs_status apply_subgrid(hs_reduced_run *r, const hs_reduce_options *o, hs
     for (size_t p = 0; p < s->n_pores; ++p)
         pores[p] = (hs_pore){.x = s->pores[3 * p], .y = s->pores[3 * p + 1],
                              .r = s->pores[3 * p + 2]};
-    st = hs_subgrid_apply(o->subgrid, model, &r->view, s->pressure, s->void0, rho0, pores,
+    st = hs_subgrid_apply(o->subgrid, model, &r->view, s->pressure, s->void0, rho0, cv, pores,
                           s->n_pores, resolve, &r->sub, err);
     free(pores);
     if (st != HS_OK)

@@ -259,7 +259,7 @@ void hs_subgrid_applied_free(hs_subgrid_applied *a)
 }
 
 hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapshot_view *s,
-                           const double *pressure, const double *void0, double rho0,
+                           const double *pressure, const double *void0, double rho0, double cv,
                            const hs_pore *pores, size_t n_pores, double resolve,
                            hs_subgrid_applied *out, hs_error *err)
 {
@@ -269,10 +269,10 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
         return st;
     if (model_index(t, model) < 0)
         return hs_fail(err, HS_EINPUT, "subgrid: the table has no entries for this run's model");
-    if (!pressure || !void0 || !(rho0 > 0.0))
+    if (!pressure || !void0 || !(rho0 > 0.0) || !(cv > 0.0))
         return hs_fail(err, HS_EINPUT,
-                       "subgrid: the run file lacks the pressure, the initial void fraction "
-                       "or rho0");
+                       "subgrid: the run file lacks the pressure, the initial void fraction, "
+                       "rho0 or cv");
     const long nx = (long)s->nx, ny = (long)s->ny;
     const size_t ncell = s->nx * s->ny;
     const double dx = s->dx, dx2 = dx * dx;
@@ -465,8 +465,8 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
         }
         if (st != HS_OK)
             break;
-        out->stats.heat_solver += excess;
-        out->stats.heat_table += want;
+        out->stats.heat_solver += cv * excess;
+        out->stats.heat_table += cv * want;
         /* the cells' excess above the bulk can give up at most all of P:
          * beta <= 1 below needs scale (want + f1 (P - excess)) <= P */
         const double f1 = rho * area / M;
@@ -494,7 +494,7 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
             pl.n = first_parcel; /* no parcels: the neighbourhood stays as the solver left it */
             continue;
         }
-        out->stats.heat_placed += mT_hot - m_hot * T_bulk;
+        out->stats.heat_placed += cv * (mT_hot - m_hot * T_bulk);
         /* the cells keep 1 - f of their material; their excess above the
          * bulk shrinks by beta so that sum m T stays S:
          * (1 - f)(S - beta P) + mT_hot = S */
