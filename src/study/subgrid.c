@@ -3,7 +3,9 @@
  *
  * The box: one pore of diameter d, `cells` cells across, centred one box
  * width above the piston wall (so the piston's start-up heating stays out
- * of the pore's unit cell), in an x-periodic column as wide as the slab's
+ * of the pore's unit cell; too near, since the release the pore sends back
+ * returns from the wall before the hot spot is read: src/reduce/README.md,
+ * Known limit), in an x-periodic column as wide as the slab's
  * porosity phi needs for one pore (W = d sqrt(pi / (4 phi))), tall enough
  * for the shock to run 60 d past the pore before it reaches the free
  * surface. After the shock the material is at rest, its rows compressed by
