@@ -201,10 +201,10 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
     make_table(&t, heat_factor);
     hs_error err = {HS_OK, ""};
     hs_subgrid_applied a;
-    CHECK_OK(
-        hs_subgrid_apply(&t, HS_STRENGTH_HYDRO, &v, sc.p, sc.void0, rho0, 1000.0, pores, 3, 4.0, &a,
-                        &err),
-        err);
+    const double cv = 1000.0;
+    CHECK_OK(hs_subgrid_apply(&t, HS_STRENGTH_HYDRO, &v, sc.p, sc.void0, rho0, cv, pores, 3, 4.0,
+                              &a, &err),
+             err);
     const totals before = sum_view(&v), after = sum_view(&a.view);
     CHECK_REL(after.mT, before.mT, 1e-13);
     CHECK_REL(after.m, before.m, 1e-13);
@@ -227,7 +227,7 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
                  a.view.temperature[k] >= a.spot[0].bulk_T - 1.0);
     CHECK(bad == 0, "%zu parcels with a void fraction outside [0, 1) or under the bulk", bad);
     /* the placed heat is in J/m: cv sum m (T - T_bulk) over the parcels */
-    const double cv = 1000.0, dx2 = sc.dx * sc.dx;
+    const double dx2 = sc.dx * sc.dx;
     double placed = 0.0;
     for (size_t q = 0; q < a.n_spots; ++q)
         for (size_t c = 0; c < a.spot[q].n; ++c) {
