@@ -60,51 +60,48 @@ momentum_flux(const double *restrict vel, ptrdiff_t sa, bool pos, double F, doub
 /* Both velocity components carried across the dual faces, in one pass
  * for the fluxes and one for the update (u and v share the face's mass
  * flux, donor mass and Courant number, and the node masses): the momentum
- * fluxes go to mom_flux_u and mom_flux_v (kept for DeBar's return), the
- * velocities are updated in place. */
-static void carry(hs_solver *s, const hs_sweep *w, double *u, double *mom_flux_u, double *v,
-                  double *mom_flux_v)
+ * fluxes go to mom_flux_u and mom_flux (kept for DeBar's return), the
+ * velocities are updated in place. Each is a row function (memory row o,
+ * columns i0 .. i1) that the sweep's passes call. */
+static inline void carry_flux_row(hs_fields *f, const hs_sweep *w, bool second_order, long o,
+                                  long i0, long i1)
+{
+    const ptrdiff_t sa = sweep_node_along(f, w);
+    /* restrict pointers are declared here, not shared through OpenMP's
+     * data block: those do not vectorise */
+    const double *restrict flux = f->node_flux, *restrict mass_pre = f->node_mass_pre;
+    const double *restrict u_in = f->u_1, *restrict v_in = f->v_1;
+    double *restrict flux_u = f->mom_flux_u, *restrict flux_v = f->mom_flux;
+    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
+#pragma GCC ivdep /* reads at n +- sa, writes at n only (src/solver/README.md) */
+    for (long in = i0; in <= i1; ++in) {
+        const ptrdiff_t n = n0 + in;
+        const double F = flux[n];
+        const bool pos = F > 0.0;
+        const double m = pos ? mass_pre[n] : mass_pre[n + sa];
+        const double sigma = m > 0.0 ? hs_min(fabs(F) / m, 1.0) : 1.0;
+        flux_u[n] = momentum_flux(u_in + n, sa, pos, F, sigma, second_order);
+        flux_v[n] = momentum_flux(v_in + n, sa, pos, F, sigma, second_order);
+    }
+}
+
+static inline void carry_update_row(hs_solver *s, const hs_sweep *w, long o, long i0, long i1)
 {
     hs_fields *f = &s->f;
-    const bool second_order = s->par.remap == HS_REMAP_VANLEER;
     const ptrdiff_t sa = sweep_node_along(f, w);
-    /* the arrays' restrict pointers are declared inside each parallel loop:
-     * those the threads share through OpenMP's data block do not vectorise */
-    const sweep_box box1 = sweep_box_of(w, -1, w->n_along, 0, w->n_across);
-#pragma omp parallel for schedule(static)
-    for (long o = box1.o0; o <= box1.o1; ++o) {
-        const double *restrict flux = f->node_flux, *restrict mass_pre = f->node_mass_pre;
-        const double *restrict u_in = u, *restrict v_in = v;
-        double *restrict flux_u = mom_flux_u, *restrict flux_v = mom_flux_v;
-        const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
-#pragma GCC ivdep /* reads at n +- sa, writes at n only (src/solver/README.md) */
-        for (long in = box1.i0; in <= box1.i1; ++in) {
-            const ptrdiff_t n = n0 + in;
-            const double F = flux[n];
-            const bool pos = F > 0.0;
-            const double m = pos ? mass_pre[n] : mass_pre[n + sa];
-            const double sigma = m > 0.0 ? hs_min(fabs(F) / m, 1.0) : 1.0;
-            flux_u[n] = momentum_flux(u_in + n, sa, pos, F, sigma, second_order);
-            flux_v[n] = momentum_flux(v_in + n, sa, pos, F, sigma, second_order);
-        }
-    }
-    const sweep_box box2 = sweep_box_of(w, 0, w->n_along, 0, w->n_across);
-#pragma omp parallel for schedule(static)
-    for (long o = box2.o0; o <= box2.o1; ++o) {
-        const double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
-        const double *restrict flux_u = mom_flux_u, *restrict flux_v = mom_flux_v;
-        double *restrict u_out = u, *restrict v_out = v;
-        const double mass_min = s->node_mass_min;
-        const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
+    const double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
+    const double *restrict flux_u = f->mom_flux_u, *restrict flux_v = f->mom_flux;
+    double *restrict u_out = f->u_1, *restrict v_out = f->v_1;
+    const double mass_min = s->node_mass_min;
+    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
 #pragma GCC ivdep
-        for (long in = box2.i0; in <= box2.i1; ++in) {
-            const ptrdiff_t n = n0 + in;
-            const double post = mass_post[n], pre = mass_pre[n];
-            const double cu = (u_out[n] * pre + flux_u[n - sa] - flux_u[n]) / post;
-            const double cv = (v_out[n] * pre + flux_v[n - sa] - flux_v[n]) / post;
-            u_out[n] = post >= mass_min ? cu : u_out[n];
-            v_out[n] = post >= mass_min ? cv : v_out[n];
-        }
+    for (long in = i0; in <= i1; ++in) {
+        const ptrdiff_t n = n0 + in;
+        const double post = mass_post[n], pre = mass_pre[n];
+        const double cu = (u_out[n] * pre + flux_u[n - sa] - flux_u[n]) / post;
+        const double cv = (v_out[n] * pre + flux_v[n - sa] - flux_v[n]) / post;
+        u_out[n] = post >= mass_min ? cu : u_out[n];
+        v_out[n] = post >= mass_min ? cv : v_out[n];
     }
 }
 
@@ -394,51 +391,82 @@ static bool kernel_columns(const hs_sweep *w, long o, long a0, long a1, long b0,
  * or cell would have added exactly zero. Each pass runs its row kernel
  * over the nodes or cells away from the edges and the per-node or per-cell
  * code over the rest. */
-static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double *ke_pre)
+/* How the cells around a node continue past the mesh's edges in sweep w. */
+static sweep_edges edges_of(const hs_solver *s, const hs_sweep *w)
 {
-    hs_fields *f = &s->f;
     const bool per_x = s->par.bc_x == HS_BC_PERIODIC, per_y = s->par.bc_bottom == HS_BC_PERIODIC;
     const bool wall_x = s->par.bc_x == HS_BC_WALL, wall_y0 = s->par.bc_bottom == HS_BC_WALL;
     /* the window's top (quiescent.c) is an inflow, not a wall */
-    const bool wall_y1 = s->par.bc_top == HS_BC_WALL && s->rows == (long)f->mesh.ny;
-    const sweep_edges edges = w->dir == 0
-                                  ? (sweep_edges){per_x, per_y, wall_x, wall_x, wall_y0, wall_y1}
-                                  : (sweep_edges){per_y, per_x, wall_y0, wall_y1, wall_x, wall_x};
-    const bool per_a = edges.per_a, per_b = edges.per_b;
+    const bool wall_y1 = s->par.bc_top == HS_BC_WALL && s->rows == (long)s->f.mesh.ny;
+    return w->dir == 0 ? (sweep_edges){per_x, per_y, wall_x, wall_x, wall_y0, wall_y1}
+                       : (sweep_edges){per_y, per_x, wall_y0, wall_y1, wall_x, wall_x};
+}
+
+/* The first pass of DeBar's return for memory row o of the nodes (b in
+ * 0 .. last_b when the sweep is along x, a in 0 .. last_a along y): what
+ * each node lost or gained (gain, in the storage of the pre-sweep node
+ * masses, and take, in this direction's material face fluxes: both dead
+ * once the velocities are carried), lost_row away from the edges and
+ * node_lost at them; the row is flagged if any node has something to
+ * return. */
+static inline void lost_pass_row(hs_solver *s, const hs_sweep *w, const sweep_edges *edges, long o)
+{
+    hs_fields *f = &s->f;
+    const long na = w->n_along, nb = w->n_across;
+    const long last_a = edges->per_a ? na - 1 : na, last_b = edges->per_b ? nb - 1 : nb;
+    const ptrdiff_t sa = sweep_node_along(f, w);
+    const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
+    double *gain = f->node_mass_pre, *take = w->mat_flux;
+    const double *ke_pre = f->ener_flux;
+    const sweep_box box4 = sweep_box_of(w, 0, last_a, 0, last_b);
+    long c0, c1, n_active = 0;
+    const bool inner = kernel_columns(w, o, 1, na - 1, 1, nb - 1, &c0, &c1);
+    if (inner) {
+        const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
+        n_active = lost_row(c1 - c0 + 1, sa, ca, cb, gain + n, take + n, ke_pre + n,
+                            f->node_flux + n, f->mom_flux_u + n, f->mom_flux + n, f->u_1 + n,
+                            f->v_1 + n, f->node_mass_post + n, f->vf_1 + k, f->post_mass + k);
+    }
+    for (long in = box4.i0; in <= box4.i1; ++in) {
+        if (inner && in >= c0 && in <= c1)
+            continue;
+        long a, b;
+        sweep_ab(w, o, in, &a, &b);
+        node_lost(s, w, a, b, edges, ke_pre, gain, take);
+        const size_t n = sweep_node(f, w, a, b);
+        n_active += gain[n] != 0.0 || take[n] != 0.0;
+    }
+    f->row_active[o] = n_active > 0;
+}
+
+/* Return the kinetic energy the sweep dissipated at each node to its cells:
+ * per node the energy per unit mass to add (gain) or the share of heat to
+ * take (take: lost_pass_row, fused into the sweep's passes), then each
+ * cell gathers from its four nodes (no races). Sparse: a node whose
+ * kinetic energy balances exactly (a uniform flow; in a pore-free piston
+ * 99.5% of the nodes) has nothing to return, so the node rows that have
+ * something are flagged (row_active, by memory row j, which is the outer
+ * loop of every box whatever the sweep's direction) and the heat and
+ * gather passes visit only the rows next to them; the cells' heat is
+ * evaluated only next to a node that takes. A skipped node or cell would
+ * have added exactly zero. Each pass runs its row kernel over the nodes or
+ * cells away from the edges and the per-node or per-cell code over the
+ * rest. */
+static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges *edges)
+{
+    hs_fields *f = &s->f;
+    const bool per_a = edges->per_a, per_b = edges->per_b;
     const long na = w->n_along, nb = w->n_across;
     const long last_a = per_a ? na - 1 : na;
     const long last_b = per_b ? nb - 1 : nb;
     const ptrdiff_t sa = sweep_node_along(f, w), sb = sweep_node_across(f, w);
     const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
-    /* gain reuses the pre-sweep node masses, take this direction's material
-     * face fluxes: both are dead once the velocities are carried */
     double *gain = f->node_mass_pre, *take = w->mat_flux;
     unsigned char *active = f->row_active;
-    /* nodes away from the edges: a in 1 .. na - 1, b in 1 .. nb - 1 */
     const sweep_box box4 = sweep_box_of(w, 0, last_a, 0, last_b);
-#pragma omp parallel for schedule(static)
-    for (long o = box4.o0; o <= box4.o1; ++o) {
-        long c0, c1, n_active = 0;
-        const bool inner = kernel_columns(w, o, 1, na - 1, 1, nb - 1, &c0, &c1);
-        if (inner) {
-            const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
-            n_active = lost_row(c1 - c0 + 1, sa, ca, cb, gain + n, take + n, ke_pre + n,
-                                f->node_flux + n, f->mom_flux_u + n, f->mom_flux + n, f->u_1 + n,
-                                f->v_1 + n, f->node_mass_post + n, f->vf_1 + k, f->post_mass + k);
-        }
-        for (long in = box4.i0; in <= box4.i1; ++in) {
-            if (inner && in >= c0 && in <= c1)
-                continue;
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            node_lost(s, w, a, b, &edges, ke_pre, gain, take);
-            const size_t n = sweep_node(f, w, a, b);
-            n_active += gain[n] != 0.0 || take[n] != 0.0;
-        }
-        active[o] = n_active > 0;
-    }
     /* node rows: the cells of row j gather from rows j and j + 1 (the last
      * wraps to 0 when periodic in y) */
+    const bool per_y = s->par.bc_bottom == HS_BC_PERIODIC;
     const long ny = s->rows, last_y = per_y ? ny - 1 : ny;
     /* the heat of the cells next to a node that takes, once per cell:
      * heat_row marks those cells (away from the edges) and zeroes the
@@ -493,7 +521,7 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
             if (!inner || in < c0 || in > c1) {
                 long a, b;
                 sweep_ab(w, o, in, &a, &b);
-                node_take(s, w, a, b, &edges, take);
+                node_take(s, w, a, b, edges, take);
             }
     }
     /* cells whose nodes need no wrap: a in 0 .. last_a - 1, b in 0 ..
@@ -518,43 +546,87 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const double 
     }
 }
 
+/* The dual-face mass fluxes of memory row o: the mean of the four faces
+ * around. */
+static inline void node_flux_row(hs_fields *f, const hs_sweep *w, long o, long i0, long i1)
+{
+    const ptrdiff_t na = sweep_node_along(f, w), nb = sweep_node_across(f, w);
+    const double *restrict mass_flux = w->mass_flux;
+    double *restrict node_flux = f->node_flux;
+    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
+    for (long in = i0; in <= i1; ++in) {
+        const ptrdiff_t n = n0 + in; /* faces (a, b - 1), (a, b), (a + 1, b - 1), (a + 1, b) */
+        node_flux[n] =
+            0.25 * (mass_flux[n - nb] + mass_flux[n] + mass_flux[n + na - nb] + mass_flux[n + na]);
+    }
+}
+
+/* The node masses after and before the sweep of memory row o, and the
+ * kinetic energy before it (in ener_flux, dead after the cell sweep). */
+static inline void node_mass_row(hs_fields *f, const hs_sweep *w, long o, long i0, long i1)
+{
+    const ptrdiff_t na = sweep_node_along(f, w);
+    const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
+    const double *restrict post_mass = f->post_mass, *restrict node_flux = f->node_flux;
+    const double *restrict u = f->u_1, *restrict v = f->v_1;
+    double *restrict ke_pre = f->ener_flux;
+    double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
+    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o), k0 = (ptrdiff_t)hs_c(f, 0, o);
+    for (long in = i0; in <= i1; ++in) {
+        /* cells (a - 1, b - 1), (a, b - 1), (a - 1, b), (a, b) */
+        const ptrdiff_t n = n0 + in, k = k0 + in;
+        mass_post[n] =
+            0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] + post_mass[k - ca] + post_mass[k]);
+        mass_pre[n] = mass_post[n] - node_flux[n - na] + node_flux[n];
+        ke_pre[n] = 0.5 * mass_pre[n] * (u[n] * u[n] + v[n] * v[n]);
+    }
+}
+
+/* The sweep: dual-face fluxes, node masses, the carry of u and v, and
+ * DeBar's return. Along x every one of the first five passes reads only
+ * its own memory row of the node arrays (and the cell sweep's results of
+ * the rows below and above, which it does not change), so they run fused,
+ * row by row, each row's nodes in cache from one pass to the next: the
+ * same arithmetic in the same order as the separate passes. Along y a node
+ * row reads the rows next to it from the pass before, and the passes stay
+ * separate. */
 void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
 {
     hs_fields *f = &s->f;
-    const ptrdiff_t na = sweep_node_along(f, w), nb = sweep_node_across(f, w);
-    const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
-    /* the dual-face mass fluxes: the mean of the four faces around (the
-     * restrict pointers inside the parallel loops: see carry) */
-    const sweep_box box6 = sweep_box_of(w, -HS_GHOST, w->n_along + 1, 0, w->n_across);
+    const bool second_order = s->par.remap == HS_REMAP_VANLEER;
+    const sweep_edges edges = edges_of(s, w);
+    const long nl = w->n_along, nx = w->n_across;
+    const long last_b = edges.per_b ? nx - 1 : nx;
+    if (w->dir == 0) {
 #pragma omp parallel for schedule(static)
-    for (long o = box6.o0; o <= box6.o1; ++o) {
-        const double *restrict mass_flux = w->mass_flux;
-        double *restrict node_flux = f->node_flux;
-        const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
-        for (long in = box6.i0; in <= box6.i1; ++in) {
-            const ptrdiff_t n = n0 + in; /* faces (a, b - 1), (a, b), (a + 1, b - 1), (a + 1, b) */
-            node_flux[n] = 0.25 * (mass_flux[n - nb] + mass_flux[n] + mass_flux[n + na - nb] +
-                                   mass_flux[n + na]);
+        for (long o = 0; o <= nx; ++o) {
+            node_flux_row(f, w, o, -HS_GHOST, nl + 1);
+            node_mass_row(f, w, o, -1, nl + 1);
+            carry_flux_row(f, w, second_order, o, -1, nl);
+            carry_update_row(s, w, o, 0, nl);
+            if (o <= last_b)
+                lost_pass_row(s, w, &edges, o);
         }
-    }
-    /* node masses, and the kinetic energy before the sweep */
-    const sweep_box box7 = sweep_box_of(w, -1, w->n_along + 1, 0, w->n_across);
+    } else {
+        const long last_a = edges.per_a ? nl - 1 : nl;
+        const sweep_box b6 = sweep_box_of(w, -HS_GHOST, nl + 1, 0, nx),
+                        b7 = sweep_box_of(w, -1, nl + 1, 0, nx), b1 = sweep_box_of(w, -1, nl, 0, nx),
+                        b2 = sweep_box_of(w, 0, nl, 0, nx), b4 = sweep_box_of(w, 0, last_a, 0, last_b);
 #pragma omp parallel for schedule(static)
-    for (long o = box7.o0; o <= box7.o1; ++o) {
-        const double *restrict post_mass = f->post_mass, *restrict node_flux = f->node_flux;
-        const double *restrict u = f->u_1, *restrict v = f->v_1;
-        double *restrict ke_pre = f->ener_flux;
-        double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
-        const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o), k0 = (ptrdiff_t)hs_c(f, 0, o);
-        for (long in = box7.i0; in <= box7.i1; ++in) {
-            /* cells (a - 1, b - 1), (a, b - 1), (a - 1, b), (a, b) */
-            const ptrdiff_t n = n0 + in, k = k0 + in;
-            mass_post[n] = 0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] + post_mass[k - ca] +
-                                   post_mass[k]);
-            mass_pre[n] = mass_post[n] - node_flux[n - na] + node_flux[n];
-            ke_pre[n] = 0.5 * mass_pre[n] * (u[n] * u[n] + v[n] * v[n]);
-        }
+        for (long o = b6.o0; o <= b6.o1; ++o)
+            node_flux_row(f, w, o, b6.i0, b6.i1);
+#pragma omp parallel for schedule(static)
+        for (long o = b7.o0; o <= b7.o1; ++o)
+            node_mass_row(f, w, o, b7.i0, b7.i1);
+#pragma omp parallel for schedule(static)
+        for (long o = b1.o0; o <= b1.o1; ++o)
+            carry_flux_row(f, w, second_order, o, b1.i0, b1.i1);
+#pragma omp parallel for schedule(static)
+        for (long o = b2.o0; o <= b2.o1; ++o)
+            carry_update_row(s, w, o, b2.i0, b2.i1);
+#pragma omp parallel for schedule(static)
+        for (long o = b4.o0; o <= b4.o1; ++o)
+            lost_pass_row(s, w, &edges, o);
     }
-    carry(s, w, f->u_1, f->mom_flux_u, f->v_1, f->mom_flux);
-    return_kinetic_energy(s, w, f->ener_flux);
+    return_kinetic_energy(s, w, &edges);
 }
