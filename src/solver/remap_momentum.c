@@ -15,6 +15,9 @@
  * the jet's dissipation (the plastic share of the hot heat would otherwise
  * leave it out). */
 #include <math.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "hotspot/minmax.h"
 #include "isentrope.h"
@@ -572,6 +575,7 @@ static inline void node_mass_row(hs_fields *f, const hs_sweep *w, long o, long i
     double *restrict ke_pre = f->ener_flux;
     double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
     const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o), k0 = (ptrdiff_t)hs_c(f, 0, o);
+#pragma GCC ivdep /* neighbours a variable stride away; writes at n only */
     for (long in = i0; in <= i1; ++in) {
         /* cells (a - 1, b - 1), (a, b - 1), (a - 1, b), (a, b) */
         const ptrdiff_t n = n0 + in, k = k0 + in;
@@ -579,6 +583,81 @@ static inline void node_mass_row(hs_fields *f, const hs_sweep *w, long o, long i
             0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] + post_mass[k - ca] + post_mass[k]);
         mass_pre[n] = mass_post[n] - node_flux[n - na] + node_flux[n];
         ke_pre[n] = 0.5 * mass_pre[n] * (u[n] * u[n] + v[n] * v[n]);
+    }
+}
+
+/* The y sweep's node masses of memory row o with its dual-face fluxes:
+ * node_flux_row and node_mass_row in one loop. The row below's dual-face
+ * flux, which the pre-sweep mass needs, is computed again here from the
+ * face fluxes (the same expression, so the same value as node_flux_row's)
+ * rather than read, so that no row waits on another. */
+static inline void flux_mass_row_y(hs_fields *f, const hs_sweep *w, long o, long i0, long i1)
+{
+    const ptrdiff_t na = sweep_node_along(f, w), nb = sweep_node_across(f, w);
+    const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
+    const double *restrict mass_flux = w->mass_flux, *restrict post_mass = f->post_mass;
+    const double *restrict u = f->u_1, *restrict v = f->v_1;
+    double *restrict node_flux = f->node_flux, *restrict ke_pre = f->ener_flux;
+    double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
+    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o), k0 = (ptrdiff_t)hs_c(f, 0, o);
+#pragma GCC ivdep /* neighbours a variable stride away; writes at n only */
+    for (long in = i0; in <= i1; ++in) {
+        const ptrdiff_t n = n0 + in, k = k0 + in, m = n - na;
+        const double F =
+            0.25 * (mass_flux[n - nb] + mass_flux[n] + mass_flux[n + na - nb] + mass_flux[n + na]);
+        const double F_below =
+            0.25 * (mass_flux[m - nb] + mass_flux[m] + mass_flux[m + na - nb] + mass_flux[m + na]);
+        node_flux[n] = F;
+        const double post =
+            0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] + post_mass[k - ca] + post_mass[k]);
+        const double pre = post - F_below + F;
+        mass_post[n] = post;
+        mass_pre[n] = pre;
+        ke_pre[n] = 0.5 * pre * (u[n] * u[n] + v[n] * v[n]);
+    }
+}
+
+/* The y sweep's carry and the first pass of DeBar's return, fused. A node
+ * row's momentum flux (carry_flux_row) reads the velocities of the rows
+ * from o - 1 to o + 2 and the pre-sweep masses of rows o and o + 1 as they
+ * were before the sweep; its update (carry_update_row) reads the fluxes of
+ * rows o - 1 and o and overwrites its velocities, and lost_pass_row then
+ * overwrites its pre-sweep masses with the gains. So each thread takes a
+ * block of rows [r0, r1] and runs them as a pipeline: the flux of row t,
+ * then the update and the return of row t - 1. The fluxes that read a
+ * neighbour block's rows (those of rows r0, r1 - 1 and r1) are computed
+ * first, before any thread updates a row: then a barrier. The results are
+ * those of the separate passes. */
+static void carry_lost_y(hs_solver *s, const hs_sweep *w, const sweep_edges *edges,
+                         bool second_order)
+{
+    hs_fields *f = &s->f;
+    const long nl = w->n_along, last_a = edges->per_a ? nl - 1 : nl;
+    const long nx = w->n_across;
+    const long lo = -1, hi = nl; /* the fluxes' rows; updates 0 .. nl, returns 0 .. last_a */
+#pragma omp parallel
+    {
+        long r0 = lo, r1 = hi;
+#ifdef _OPENMP
+        const long nt = omp_get_num_threads(), id = omp_get_thread_num();
+        r0 = lo + (hi - lo + 1) * id / nt;
+        r1 = lo + (hi - lo + 1) * (id + 1) / nt - 1;
+#endif
+        /* the block's edge rows, r0 and the two at its top */
+        for (long t = r0; t <= r1; ++t)
+            if (t == r0 || t >= r1 - 1)
+                carry_flux_row(f, w, second_order, t, 0, nx);
+#pragma omp barrier
+        for (long t = r0; t <= r1 + 1; ++t) {
+            if (t > r0 && t < r1 - 1)
+                carry_flux_row(f, w, second_order, t, 0, nx);
+            const long o = t - 1;
+            if (o >= r0 && o >= 0) {
+                carry_update_row(s, w, o, 0, nx);
+                if (o <= last_a)
+                    lost_pass_row(s, w, edges, o);
+            }
+        }
     }
 }
 
@@ -608,25 +687,14 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
                 lost_pass_row(s, w, &edges, o);
         }
     } else {
-        const long last_a = edges.per_a ? nl - 1 : nl;
-        const sweep_box b6 = sweep_box_of(w, -HS_GHOST, nl + 1, 0, nx),
-                        b7 = sweep_box_of(w, -1, nl + 1, 0, nx), b1 = sweep_box_of(w, -1, nl, 0, nx),
-                        b2 = sweep_box_of(w, 0, nl, 0, nx), b4 = sweep_box_of(w, 0, last_a, 0, last_b);
 #pragma omp parallel for schedule(static)
-        for (long o = b6.o0; o <= b6.o1; ++o)
-            node_flux_row(f, w, o, b6.i0, b6.i1);
-#pragma omp parallel for schedule(static)
-        for (long o = b7.o0; o <= b7.o1; ++o)
-            node_mass_row(f, w, o, b7.i0, b7.i1);
-#pragma omp parallel for schedule(static)
-        for (long o = b1.o0; o <= b1.o1; ++o)
-            carry_flux_row(f, w, second_order, o, b1.i0, b1.i1);
-#pragma omp parallel for schedule(static)
-        for (long o = b2.o0; o <= b2.o1; ++o)
-            carry_update_row(s, w, o, b2.i0, b2.i1);
-#pragma omp parallel for schedule(static)
-        for (long o = b4.o0; o <= b4.o1; ++o)
-            lost_pass_row(s, w, &edges, o);
+        for (long o = -HS_GHOST; o <= nl + 1; ++o) {
+            if (o < -1)
+                node_flux_row(f, w, o, 0, nx); /* read by no node of this sweep */
+            else
+                flux_mass_row_y(f, w, o, 0, nx);
+        }
+        carry_lost_y(s, w, &edges, second_order);
     }
     return_kinetic_energy(s, w, &edges);
 }
