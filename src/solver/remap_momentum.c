@@ -382,18 +382,6 @@ static bool kernel_columns(const hs_sweep *w, long o, long a0, long a1, long b0,
     return o >= lo && o <= hi && *c0 <= *c1;
 }
 
-/* Return the kinetic energy the sweep dissipated at each node to its cells:
- * per node the energy per unit mass to add (gain) or the share of heat to
- * take (take), then each cell gathers from its four nodes (no races).
- * Sparse: a node whose kinetic energy balances exactly (a uniform flow; in
- * a pore-free piston 99.5% of the nodes) has nothing to return, so the
- * node rows that have something are flagged (row_active, by memory row
- * j, which is the outer loop of every box whatever the sweep's direction)
- * and the heat and gather passes visit only the rows next to them; the
- * cells' heat is evaluated only next to a node that takes. A skipped node
- * or cell would have added exactly zero. Each pass runs its row kernel
- * over the nodes or cells away from the edges and the per-node or per-cell
- * code over the rest. */
 /* How the cells around a node continue past the mesh's edges in sweep w. */
 static sweep_edges edges_of(const hs_solver *s, const hs_sweep *w)
 {
