@@ -12,7 +12,7 @@
 
 #include "hotspot/mesh.h"
 
-enum { HS_GHOST = 2 };
+enum { HS_GHOST = 2, HS_NODE_LINES = 5 };
 /* Most donor-cell fields the remap carries (remap_cells.c). */
 enum { HS_TALLY_MAX = 8 };
 
@@ -90,6 +90,10 @@ typedef struct {
     unsigned char *row_active;
     /* stepped rows where void closed in the corrector (sny entries; pdv.c) */
     unsigned char *row_closed;
+    /* the x momentum sweep's work rows: HS_NODE_LINES node rows (snx
+     * entries each) for each of line_threads threads (remap_momentum.c) */
+    double *node_line;
+    int line_threads;
     void *block;  /* the allocation that holds every array above (fields.c) */
     size_t bytes; /* allocated for the fields, in all */
 } hs_fields;

@@ -5,6 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 typedef struct {
     double **slot;
@@ -105,8 +108,13 @@ static size_t layout(hs_fields *f, const hs_mesh *m, field_slot *s, size_t *n, s
         offset[k] = bytes + 64 * (k % 64);
         bytes = (offset[k] + count * sizeof(double) + 4095) / 4096 * 4096;
     }
-    f->bytes =
-        bytes + 4096 + f->sy * sizeof(double) + HS_TALLY_MAX * f->sx * sizeof(double) + 2 * f->sny;
+#ifdef _OPENMP
+    f->line_threads = omp_get_max_threads();
+#else
+    f->line_threads = 1;
+#endif
+    f->bytes = bytes + 4096 + f->sy * sizeof(double) + HS_TALLY_MAX * f->sx * sizeof(double) +
+               2 * f->sny + (size_t)f->line_threads * HS_NODE_LINES * f->snx * sizeof(double);
     return bytes;
 }
 
@@ -142,7 +150,8 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
     f->tally_line = calloc(HS_TALLY_MAX * f->sx, sizeof(double));
     f->row_active = calloc(f->sny, 1);
     f->row_closed = calloc(f->sny, 1);
-    if (!f->row_sum || !f->tally_line || !f->row_active || !f->row_closed) {
+    f->node_line = calloc((size_t)f->line_threads * HS_NODE_LINES * f->snx, sizeof(double));
+    if (!f->row_sum || !f->tally_line || !f->row_active || !f->row_closed || !f->node_line) {
         hs_fields_free(f);
         return -1;
     }
@@ -162,6 +171,7 @@ void hs_fields_free(hs_fields *f)
     free(f->tally_line);
     free(f->row_active);
     free(f->row_closed);
-    f->row_sum = f->tally_line = NULL;
+    free(f->node_line);
+    f->row_sum = f->tally_line = f->node_line = NULL;
     f->row_active = f->row_closed = NULL;
 }

@@ -60,49 +60,69 @@ momentum_flux(const double *restrict vel, ptrdiff_t sa, bool pos, double F, doub
     return v * F;
 }
 
+/* The momentum sweep's work arrays of one memory row o of the nodes, each
+ * pointing at the row's node i = 0 (indexed by i, from -HS_GHOST): the
+ * dual-face mass fluxes F, the node masses after the sweep, the kinetic
+ * energy before it and the two momentum fluxes. The y sweep points them
+ * into the mesh's arrays (node_flux, node_mass_post, ener_flux,
+ * mom_flux_u, mom_flux), since a row there reads its neighbour rows at
+ * the row stride; the x sweep, whose rows read only themselves, into a
+ * row buffer of its thread, so that they never leave the cache. */
+typedef struct {
+    double *F, *post, *ke, *mu, *mv;
+} node_rows;
+
+static inline node_rows mesh_rows(hs_fields *f, long o)
+{
+    const size_t n0 = hs_n(f, 0, o);
+    return (node_rows){f->node_flux + n0, f->node_mass_post + n0, f->ener_flux + n0,
+                       f->mom_flux_u + n0, f->mom_flux + n0};
+}
+
 /* Both velocity components carried across the dual faces, in one pass
  * for the fluxes and one for the update (u and v share the face's mass
  * flux, donor mass and Courant number, and the node masses): the momentum
  * fluxes go to mom_flux_u and mom_flux (kept for DeBar's return), the
  * velocities are updated in place. Each is a row function (memory row o,
  * columns i0 .. i1) that the sweep's passes call. */
-static inline void carry_flux_row(hs_fields *f, const hs_sweep *w, bool second_order, long o,
-                                  long i0, long i1)
+static inline void carry_flux_row(hs_fields *f, const hs_sweep *w, const node_rows *r,
+                                  bool second_order, long o, long i0, long i1)
 {
     const ptrdiff_t sa = sweep_node_along(f, w);
     /* restrict pointers are declared here, not shared through OpenMP's
      * data block: those do not vectorise */
-    const double *restrict flux = f->node_flux, *restrict mass_pre = f->node_mass_pre;
+    const double *restrict flux = r->F, *restrict mass_pre = f->node_mass_pre;
     const double *restrict u_in = f->u_1, *restrict v_in = f->v_1;
-    double *restrict flux_u = f->mom_flux_u, *restrict flux_v = f->mom_flux;
+    double *restrict flux_u = r->mu, *restrict flux_v = r->mv;
     const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
 #pragma GCC ivdep /* reads at n +- sa, writes at n only (src/solver/README.md) */
     for (long in = i0; in <= i1; ++in) {
         const ptrdiff_t n = n0 + in;
-        const double F = flux[n];
+        const double F = flux[in];
         const bool pos = F > 0.0;
         const double m = pos ? mass_pre[n] : mass_pre[n + sa];
         const double sigma = m > 0.0 ? hs_min(fabs(F) / m, 1.0) : 1.0;
-        flux_u[n] = momentum_flux(u_in + n, sa, pos, F, sigma, second_order);
-        flux_v[n] = momentum_flux(v_in + n, sa, pos, F, sigma, second_order);
+        flux_u[in] = momentum_flux(u_in + n, sa, pos, F, sigma, second_order);
+        flux_v[in] = momentum_flux(v_in + n, sa, pos, F, sigma, second_order);
     }
 }
 
-static inline void carry_update_row(hs_solver *s, const hs_sweep *w, long o, long i0, long i1)
+static inline void carry_update_row(hs_solver *s, const hs_sweep *w, const node_rows *r, long o,
+                                    long i0, long i1)
 {
     hs_fields *f = &s->f;
     const ptrdiff_t sa = sweep_node_along(f, w);
-    const double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
-    const double *restrict flux_u = f->mom_flux_u, *restrict flux_v = f->mom_flux;
+    const double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = r->post;
+    const double *restrict flux_u = r->mu, *restrict flux_v = r->mv;
     double *restrict u_out = f->u_1, *restrict v_out = f->v_1;
     const double mass_min = s->node_mass_min;
     const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
 #pragma GCC ivdep
     for (long in = i0; in <= i1; ++in) {
         const ptrdiff_t n = n0 + in;
-        const double post = mass_post[n], pre = mass_pre[n];
-        const double cu = (u_out[n] * pre + flux_u[n - sa] - flux_u[n]) / post;
-        const double cv = (v_out[n] * pre + flux_v[n - sa] - flux_v[n]) / post;
+        const double post = mass_post[in], pre = mass_pre[n];
+        const double cu = (u_out[n] * pre + flux_u[in - sa] - flux_u[in]) / post;
+        const double cv = (v_out[n] * pre + flux_v[in - sa] - flux_v[in]) / post;
         u_out[n] = post >= mass_min ? cu : u_out[n];
         v_out[n] = post >= mass_min ? cv : v_out[n];
     }
@@ -166,10 +186,11 @@ static double node_material_sum(const hs_solver *s, const hs_sweep *w, long a, l
     return sum;
 }
 
-/* Kinetic energy carried through dual face n by the momentum fluxes. */
-static inline double ke_flux(const hs_fields *f, size_t n)
+/* Kinetic energy carried through dual face i of a row by the momentum
+ * fluxes. */
+static inline double ke_flux(const node_rows *r, ptrdiff_t i)
 {
-    const double F = f->node_flux[n], mu = f->mom_flux_u[n], mv = f->mom_flux[n];
+    const double F = r->F[i], mu = r->mu[i], mv = r->mv[i];
     return F != 0.0 ? 0.5 * (mu * mu + mv * mv) / F : 0.0;
 }
 
@@ -328,13 +349,14 @@ gather_row(long len, ptrdiff_t sa, ptrdiff_t sb, double *restrict e, double *res
 
 /* The per-node and per-cell code of return_kinetic_energy, for any node or
  * cell (those at the edges; the kernels above do the others). */
-static void node_lost(hs_solver *s, const hs_sweep *w, long a, long b, const sweep_edges *e,
-                      const double *ke_pre, double *gain, double *take)
+static void node_lost(hs_solver *s, const hs_sweep *w, const node_rows *r, long in, long a,
+                      long b, const sweep_edges *e, double *gain, double *take)
 {
     const hs_fields *f = &s->f;
     const size_t n = sweep_node(f, w, a, b);
-    const double lost = ke_pre[n] + ke_flux(f, sweep_node(f, w, a - 1, b)) - ke_flux(f, n) -
-                        node_ke(f, n, f->node_mass_post[n]);
+    const ptrdiff_t sa = sweep_node_along(f, w);
+    const double lost =
+        r->ke[in] + ke_flux(r, in - sa) - ke_flux(r, in) - node_ke(f, n, r->post[in]);
     double mass = 0.0;
     if (lost > 0.0)
         mass = node_material_sum(s, w, a, b, e, NULL);
@@ -400,7 +422,8 @@ static sweep_edges edges_of(const hs_solver *s, const hs_sweep *w)
  * once the velocities are carried), lost_row away from the edges and
  * node_lost at them; the row is flagged if any node has something to
  * return. */
-static inline void lost_pass_row(hs_solver *s, const hs_sweep *w, const sweep_edges *edges, long o)
+static inline void lost_pass_row(hs_solver *s, const hs_sweep *w, const node_rows *r,
+                                 const sweep_edges *edges, long o)
 {
     hs_fields *f = &s->f;
     const long na = w->n_along, nb = w->n_across;
@@ -408,22 +431,21 @@ static inline void lost_pass_row(hs_solver *s, const hs_sweep *w, const sweep_ed
     const ptrdiff_t sa = sweep_node_along(f, w);
     const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
     double *gain = f->node_mass_pre, *take = w->mat_flux;
-    const double *ke_pre = f->ener_flux;
     const sweep_box box4 = sweep_box_of(w, 0, last_a, 0, last_b);
     long c0, c1, n_active = 0;
     const bool inner = kernel_columns(w, o, 1, na - 1, 1, nb - 1, &c0, &c1);
     if (inner) {
         const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
-        n_active = lost_row(c1 - c0 + 1, sa, ca, cb, gain + n, take + n, ke_pre + n,
-                            f->node_flux + n, f->mom_flux_u + n, f->mom_flux + n, f->u_1 + n,
-                            f->v_1 + n, f->node_mass_post + n, f->vf_1 + k, f->post_mass + k);
+        n_active = lost_row(c1 - c0 + 1, sa, ca, cb, gain + n, take + n, r->ke + c0, r->F + c0,
+                            r->mu + c0, r->mv + c0, f->u_1 + n, f->v_1 + n, r->post + c0,
+                            f->vf_1 + k, f->post_mass + k);
     }
     for (long in = box4.i0; in <= box4.i1; ++in) {
         if (inner && in >= c0 && in <= c1)
             continue;
         long a, b;
         sweep_ab(w, o, in, &a, &b);
-        node_lost(s, w, a, b, edges, ke_pre, gain, take);
+        node_lost(s, w, r, in, a, b, edges, gain, take);
         const size_t n = sweep_node(f, w, a, b);
         n_active += gain[n] != 0.0 || take[n] != 0.0;
     }
@@ -539,38 +561,40 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_e
 
 /* The dual-face mass fluxes of memory row o: the mean of the four faces
  * around. */
-static inline void node_flux_row(hs_fields *f, const hs_sweep *w, long o, long i0, long i1)
+static inline void node_flux_row(hs_fields *f, const hs_sweep *w, const node_rows *r, long o,
+                                 long i0, long i1)
 {
     const ptrdiff_t na = sweep_node_along(f, w), nb = sweep_node_across(f, w);
     const double *restrict mass_flux = w->mass_flux;
-    double *restrict node_flux = f->node_flux;
+    double *restrict node_flux = r->F;
     const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
     for (long in = i0; in <= i1; ++in) {
         const ptrdiff_t n = n0 + in; /* faces (a, b - 1), (a, b), (a + 1, b - 1), (a + 1, b) */
-        node_flux[n] =
+        node_flux[in] =
             0.25 * (mass_flux[n - nb] + mass_flux[n] + mass_flux[n + na - nb] + mass_flux[n + na]);
     }
 }
 
 /* The node masses after and before the sweep of memory row o, and the
  * kinetic energy before it (in ener_flux, dead after the cell sweep). */
-static inline void node_mass_row(hs_fields *f, const hs_sweep *w, long o, long i0, long i1)
+static inline void node_mass_row(hs_fields *f, const hs_sweep *w, const node_rows *r, long o,
+                                 long i0, long i1)
 {
     const ptrdiff_t na = sweep_node_along(f, w);
     const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
-    const double *restrict post_mass = f->post_mass, *restrict node_flux = f->node_flux;
+    const double *restrict post_mass = f->post_mass, *restrict node_flux = r->F;
     const double *restrict u = f->u_1, *restrict v = f->v_1;
-    double *restrict ke_pre = f->ener_flux;
-    double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
+    double *restrict ke_pre = r->ke;
+    double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = r->post;
     const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o), k0 = (ptrdiff_t)hs_c(f, 0, o);
 #pragma GCC ivdep /* neighbours a variable stride away; writes at n only */
     for (long in = i0; in <= i1; ++in) {
         /* cells (a - 1, b - 1), (a, b - 1), (a - 1, b), (a, b) */
         const ptrdiff_t n = n0 + in, k = k0 + in;
-        mass_post[n] =
+        mass_post[in] =
             0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] + post_mass[k - ca] + post_mass[k]);
-        mass_pre[n] = mass_post[n] - node_flux[n - na] + node_flux[n];
-        ke_pre[n] = 0.5 * mass_pre[n] * (u[n] * u[n] + v[n] * v[n]);
+        mass_pre[n] = mass_post[in] - node_flux[in - na] + node_flux[in];
+        ke_pre[in] = 0.5 * mass_pre[n] * (u[n] * u[n] + v[n] * v[n]);
     }
 }
 
@@ -633,30 +657,37 @@ static void carry_lost_y(hs_solver *s, const hs_sweep *w, const sweep_edges *edg
 #endif
         /* the block's edge rows, r0 and the two at its top */
         for (long t = r0; t <= r1; ++t)
-            if (t == r0 || t >= r1 - 1)
-                carry_flux_row(f, w, second_order, t, 0, nx);
+            if (t == r0 || t >= r1 - 1) {
+                const node_rows r = mesh_rows(f, t);
+                carry_flux_row(f, w, &r, second_order, t, 0, nx);
+            }
 #pragma omp barrier
         for (long t = r0; t <= r1 + 1; ++t) {
-            if (t > r0 && t < r1 - 1)
-                carry_flux_row(f, w, second_order, t, 0, nx);
+            if (t > r0 && t < r1 - 1) {
+                const node_rows r = mesh_rows(f, t);
+                carry_flux_row(f, w, &r, second_order, t, 0, nx);
+            }
             const long o = t - 1;
             if (o >= r0 && o >= 0) {
-                carry_update_row(s, w, o, 0, nx);
+                const node_rows r = mesh_rows(f, o);
+                carry_update_row(s, w, &r, o, 0, nx);
                 if (o <= last_a)
-                    lost_pass_row(s, w, edges, o);
+                    lost_pass_row(s, w, &r, edges, o);
             }
         }
     }
 }
 
 /* The sweep: dual-face fluxes, node masses, the carry of u and v, and
- * DeBar's return. Along x every one of the first five passes reads only
- * its own memory row of the node arrays (and the cell sweep's results of
- * the rows below and above, which it does not change), so they run fused,
- * row by row, each row's nodes in cache from one pass to the next: the
- * same arithmetic in the same order as the separate passes. Along y a node
- * row reads the rows next to it from the pass before, and the passes stay
- * separate. */
+ * DeBar's return. Along x each of the first five passes reads only its own
+ * memory row of the node arrays (and the cell sweep's results of the rows
+ * below and above, which it does not change), so they run fused, row by
+ * row, with the row's work arrays in a buffer of the thread (node_rows).
+ * Along y a node row reads its neighbour rows from the pass before: the
+ * dual fluxes and the masses make one pass (flux_mass_row_y), the carry,
+ * the update and the return's first pass a second (carry_lost_y). Either
+ * way each value is computed by the same arithmetic in the same order as
+ * by the separate passes. */
 void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
 {
     hs_fields *f = &s->f;
@@ -665,21 +696,38 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
     const long nl = w->n_along, nx = w->n_across;
     const long last_b = edges.per_b ? nx - 1 : nx;
     if (w->dir == 0) {
-#pragma omp parallel for schedule(static)
-        for (long o = 0; o <= nx; ++o) {
-            node_flux_row(f, w, o, -HS_GHOST, nl + 1);
-            node_mass_row(f, w, o, -1, nl + 1);
-            carry_flux_row(f, w, second_order, o, -1, nl);
-            carry_update_row(s, w, o, 0, nl);
-            if (o <= last_b)
-                lost_pass_row(s, w, &edges, o);
+#pragma omp parallel
+        {
+            int id = 0, nt = 1;
+#ifdef _OPENMP
+            id = omp_get_thread_num();
+            nt = omp_get_num_threads();
+#endif
+            /* more threads than the fields were made for: the mesh's arrays */
+            const bool own = nt <= f->line_threads;
+            double *line = own ? f->node_line + (size_t)id * HS_NODE_LINES * f->snx : NULL;
+#pragma omp for schedule(static)
+            for (long o = 0; o <= nx; ++o) {
+                const node_rows r =
+                    own ? (node_rows){line + HS_GHOST, line + f->snx + HS_GHOST,
+                                      line + 2 * f->snx + HS_GHOST, line + 3 * f->snx + HS_GHOST,
+                                      line + 4 * f->snx + HS_GHOST}
+                        : mesh_rows(f, o);
+                node_flux_row(f, w, &r, o, -HS_GHOST, nl + 1);
+                node_mass_row(f, w, &r, o, -1, nl + 1);
+                carry_flux_row(f, w, &r, second_order, o, -1, nl);
+                carry_update_row(s, w, &r, o, 0, nl);
+                if (o <= last_b)
+                    lost_pass_row(s, w, &r, &edges, o);
+            }
         }
     } else {
 #pragma omp parallel for schedule(static)
         for (long o = -HS_GHOST; o <= nl + 1; ++o) {
-            if (o < -1)
-                node_flux_row(f, w, o, 0, nx); /* read by no node of this sweep */
-            else
+            if (o < -1) {
+                const node_rows r = mesh_rows(f, o);
+                node_flux_row(f, w, &r, o, 0, nx); /* read by no node of this sweep */
+            } else
                 flux_mass_row_y(f, w, o, 0, nx);
         }
         carry_lost_y(s, w, &edges, second_order);
