@@ -1,7 +1,10 @@
 /* Determinism (DESIGN §12): the same configuration gives bitwise identical
  * fields on a rerun with the same thread count, and (every loop writes its
  * own cells; sums run in a fixed order) with a different one; for each
- * strength model. */
+ * strength model. Three threads give each middle block of rows two
+ * neighbours (the momentum sweep's pipelines, remap_momentum.c), and a
+ * solver made for one thread but run on three takes the x sweep's work
+ * rows from the mesh's arrays instead of its threads' buffers. */
 #include <stdlib.h>
 #include <string.h>
 #ifdef _OPENMP
@@ -10,11 +13,13 @@
 
 #include "solver_scene.h"
 
-static double *run(int threads, const char *model)
+/* A run made with made_for threads and stepped on threads. */
+static double *run(int made_for, int threads, const char *model)
 {
 #ifdef _OPENMP
-    omp_set_num_threads(threads);
+    omp_set_num_threads(made_for);
 #else
+    (void)made_for;
     (void)threads;
 #endif
     const char *ov[] = {"slab.width=0.2 um", "slab.height=0.3 um", "mesh.cell=5 nm",
@@ -29,6 +34,9 @@ static double *run(int threads, const char *model)
     CHECK_OK(hs_mesh_make(&m, 0.2e-6, 0.3e-6, 5e-9, &err), err);
     hs_solver s;
     CHECK_OK(hs_solver_init(&s, &cfg, &m, NULL, &err), err);
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#endif
     CHECK_OK(scene_run(&s, 0.05e-9, &err), err);
     const size_t cells = hs_mesh_cells(&m);
     double *out = malloc((size_t)HS_OUT_COUNT * cells * sizeof *out);
@@ -44,15 +52,21 @@ int main(void)
     static const char *const models[] = {"run.strength=none", "run.strength=hydro",
                                          "run.strength=sgl"};
     for (int k = 0; k < 3; ++k) {
-        double *a = run(2, models[k]), *b = run(2, models[k]), *c = run(1, models[k]);
-        CHECK(a && b && c, "%s: runs completed", models[k]);
-        if (a && b && c) {
+        double *a = run(2, 2, models[k]), *b = run(2, 2, models[k]), *c = run(1, 1, models[k]);
+        double *d = run(3, 3, models[k]), *e = run(1, 3, models[k]);
+        CHECK(a && b && c && d && e, "%s: runs completed", models[k]);
+        if (a && b && c && d && e) {
             CHECK(memcmp(a, b, bytes) == 0, "%s, same threads: bitwise identical", models[k]);
             CHECK(memcmp(a, c, bytes) == 0, "%s, 1 and 2 threads: bitwise identical", models[k]);
+            CHECK(memcmp(a, d, bytes) == 0, "%s, 2 and 3 threads: bitwise identical", models[k]);
+            CHECK(memcmp(a, e, bytes) == 0,
+                  "%s, 3 threads on fields made for 1: bitwise identical", models[k]);
         }
         free(a);
         free(b);
         free(c);
+        free(d);
+        free(e);
     }
     return check_report("determinism");
 }
