@@ -67,7 +67,9 @@ momentum_flux(const double *restrict vel, ptrdiff_t sa, bool pos, double F, doub
  * into the mesh's arrays (node_flux, node_mass_post, ener_flux,
  * mom_flux_u, mom_flux), since a row there reads its neighbour rows at
  * the row stride; the x sweep, whose rows read only themselves, into a
- * row buffer of its thread, so that they never leave the cache. */
+ * row buffer of its thread (fields.node_line), so that they never leave
+ * the cache, or into the mesh's arrays where more threads run than the
+ * fields were made for. */
 typedef struct {
     double *F, *post, *ke, *mu, *mv;
 } node_rows;
@@ -82,7 +84,7 @@ static inline node_rows mesh_rows(hs_fields *f, long o)
 /* Both velocity components carried across the dual faces, in one pass
  * for the fluxes and one for the update (u and v share the face's mass
  * flux, donor mass and Courant number, and the node masses): the momentum
- * fluxes go to mom_flux_u and mom_flux (kept for DeBar's return), the
+ * fluxes go to the row's mu and mv (kept for DeBar's return), the
  * velocities are updated in place. Each is a row function (memory row o,
  * columns i0 .. i1) that the sweep's passes call. */
 static inline void carry_flux_row(hs_fields *f, const hs_sweep *w, const node_rows *r,
@@ -575,8 +577,8 @@ static inline void node_flux_row(hs_fields *f, const hs_sweep *w, const node_row
     }
 }
 
-/* The node masses after and before the sweep of memory row o, and the
- * kinetic energy before it (in ener_flux, dead after the cell sweep). */
+/* The node masses after (the row's post) and before (node_mass_pre) the
+ * sweep of memory row o, and the kinetic energy before it (the row's ke). */
 static inline void node_mass_row(hs_fields *f, const hs_sweep *w, const node_rows *r, long o,
                                  long i0, long i1)
 {
