@@ -561,73 +561,39 @@ static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_e
     }
 }
 
-/* The dual-face mass fluxes of memory row o: the mean of the four faces
- * around. */
-static inline void node_flux_row(hs_fields *f, const hs_sweep *w, const node_rows *r, long o,
+/* The dual-face mass fluxes of memory row o (the mean of the four faces
+ * around), the node masses after and before the sweep, and the kinetic
+ * energy before it: into the row's F, post and ke, and node_mass_pre. The
+ * dual flux of the node before along the sweep, which the pre-sweep mass
+ * needs, is computed again here from the face fluxes, by the same
+ * expression, rather than read: then no row waits on another, in either
+ * direction. */
+static inline void flux_mass_row(hs_fields *f, const hs_sweep *w, const node_rows *r, long o,
                                  long i0, long i1)
-{
-    const ptrdiff_t na = sweep_node_along(f, w), nb = sweep_node_across(f, w);
-    const double *restrict mass_flux = w->mass_flux;
-    double *restrict node_flux = r->F;
-    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o);
-    for (long in = i0; in <= i1; ++in) {
-        const ptrdiff_t n = n0 + in; /* faces (a, b - 1), (a, b), (a + 1, b - 1), (a + 1, b) */
-        node_flux[in] =
-            0.25 * (mass_flux[n - nb] + mass_flux[n] + mass_flux[n + na - nb] + mass_flux[n + na]);
-    }
-}
-
-/* The node masses after (the row's post) and before (node_mass_pre) the
- * sweep of memory row o, and the kinetic energy before it (the row's ke). */
-static inline void node_mass_row(hs_fields *f, const hs_sweep *w, const node_rows *r, long o,
-                                 long i0, long i1)
-{
-    const ptrdiff_t na = sweep_node_along(f, w);
-    const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
-    const double *restrict post_mass = f->post_mass, *restrict node_flux = r->F;
-    const double *restrict u = f->u_1, *restrict v = f->v_1;
-    double *restrict ke_pre = r->ke;
-    double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = r->post;
-    const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o), k0 = (ptrdiff_t)hs_c(f, 0, o);
-#pragma GCC ivdep /* neighbours a variable stride away; writes at n only */
-    for (long in = i0; in <= i1; ++in) {
-        /* cells (a - 1, b - 1), (a, b - 1), (a - 1, b), (a, b) */
-        const ptrdiff_t n = n0 + in, k = k0 + in;
-        mass_post[in] =
-            0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] + post_mass[k - ca] + post_mass[k]);
-        mass_pre[n] = mass_post[in] - node_flux[in - na] + node_flux[in];
-        ke_pre[in] = 0.5 * mass_pre[n] * (u[n] * u[n] + v[n] * v[n]);
-    }
-}
-
-/* The y sweep's node masses of memory row o with its dual-face fluxes:
- * node_flux_row and node_mass_row in one loop. The row below's dual-face
- * flux, which the pre-sweep mass needs, is computed again here from the
- * face fluxes (the same expression, so the same value as node_flux_row's)
- * rather than read, so that no row waits on another. */
-static inline void flux_mass_row_y(hs_fields *f, const hs_sweep *w, long o, long i0, long i1)
 {
     const ptrdiff_t na = sweep_node_along(f, w), nb = sweep_node_across(f, w);
     const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
     const double *restrict mass_flux = w->mass_flux, *restrict post_mass = f->post_mass;
     const double *restrict u = f->u_1, *restrict v = f->v_1;
-    double *restrict node_flux = f->node_flux, *restrict ke_pre = f->ener_flux;
-    double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = f->node_mass_post;
+    double *restrict node_flux = r->F, *restrict ke_pre = r->ke;
+    double *restrict mass_pre = f->node_mass_pre, *restrict mass_post = r->post;
     const ptrdiff_t n0 = (ptrdiff_t)hs_n(f, 0, o), k0 = (ptrdiff_t)hs_c(f, 0, o);
 #pragma GCC ivdep /* neighbours a variable stride away; writes at n only */
     for (long in = i0; in <= i1; ++in) {
+        /* faces (a, b - 1), (a, b), (a + 1, b - 1), (a + 1, b); cells
+         * (a - 1, b - 1), (a, b - 1), (a - 1, b), (a, b) */
         const ptrdiff_t n = n0 + in, k = k0 + in, m = n - na;
         const double F =
             0.25 * (mass_flux[n - nb] + mass_flux[n] + mass_flux[n + na - nb] + mass_flux[n + na]);
-        const double F_below =
+        const double F_before =
             0.25 * (mass_flux[m - nb] + mass_flux[m] + mass_flux[m + na - nb] + mass_flux[m + na]);
-        node_flux[n] = F;
         const double post =
             0.25 * (post_mass[k - ca - cb] + post_mass[k - cb] + post_mass[k - ca] + post_mass[k]);
-        const double pre = post - F_below + F;
-        mass_post[n] = post;
+        const double pre = post - F_before + F;
+        node_flux[in] = F;
+        mass_post[in] = post;
         mass_pre[n] = pre;
-        ke_pre[n] = 0.5 * pre * (u[n] * u[n] + v[n] * v[n]);
+        ke_pre[in] = 0.5 * pre * (u[n] * u[n] + v[n] * v[n]);
     }
 }
 
@@ -686,7 +652,7 @@ static void carry_lost_y(hs_solver *s, const hs_sweep *w, const sweep_edges *edg
  * below and above, which it does not change), so they run fused, row by
  * row, with the row's work arrays in a buffer of the thread (node_rows).
  * Along y a node row reads its neighbour rows from the pass before: the
- * dual fluxes and the masses make one pass (flux_mass_row_y), the carry,
+ * dual fluxes and the masses make one pass (flux_mass_row), the carry,
  * the update and the return's first pass a second (carry_lost_y). Either
  * way each value is computed by the same arithmetic in the same order as
  * by the separate passes. */
@@ -715,8 +681,7 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
                                       line + 2 * f->snx + HS_GHOST, line + 3 * f->snx + HS_GHOST,
                                       line + 4 * f->snx + HS_GHOST}
                         : mesh_rows(f, o);
-                node_flux_row(f, w, &r, o, -HS_GHOST, nl + 1);
-                node_mass_row(f, w, &r, o, -1, nl + 1);
+                flux_mass_row(f, w, &r, o, -1, nl + 1);
                 carry_flux_row(f, w, &r, second_order, o, -1, nl);
                 carry_update_row(s, w, &r, o, 0, nl);
                 if (o <= last_b)
@@ -725,12 +690,9 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
         }
     } else {
 #pragma omp parallel for schedule(static)
-        for (long o = -HS_GHOST; o <= nl + 1; ++o) {
-            if (o < -1) {
-                const node_rows r = mesh_rows(f, o);
-                node_flux_row(f, w, &r, o, 0, nx); /* read by no node of this sweep */
-            } else
-                flux_mass_row_y(f, w, o, 0, nx);
+        for (long o = -1; o <= nl + 1; ++o) {
+            const node_rows r = mesh_rows(f, o);
+            flux_mass_row(f, w, &r, o, 0, nx);
         }
         carry_lost_y(s, w, &edges, second_order);
     }
