@@ -81,6 +81,14 @@ static inline node_rows mesh_rows(hs_fields *f, long o)
                        f->mom_flux_u + n0, f->mom_flux + n0};
 }
 
+/* Thread id's row buffer (fields.node_line: HS_NODE_LINES node rows). */
+static inline node_rows line_rows(hs_fields *f, int id)
+{
+    double *line = f->node_line + (size_t)id * HS_NODE_LINES * f->snx + HS_GHOST;
+    return (node_rows){line, line + f->snx, line + 2 * f->snx, line + 3 * f->snx,
+                       line + 4 * f->snx};
+}
+
 /* Both velocity components carried across the dual faces, in one pass
  * for the fluxes and one for the update (u and v share the face's mass
  * flux, donor mass and Courant number, and the node masses): the momentum
@@ -673,14 +681,9 @@ void hs_sweep_momentum(hs_solver *s, const hs_sweep *w)
 #endif
             /* more threads than the fields were made for: the mesh's arrays */
             const bool own = nt <= f->line_threads;
-            double *line = own ? f->node_line + (size_t)id * HS_NODE_LINES * f->snx : NULL;
 #pragma omp for schedule(static)
             for (long o = 0; o <= nx; ++o) {
-                const node_rows r =
-                    own ? (node_rows){line + HS_GHOST, line + f->snx + HS_GHOST,
-                                      line + 2 * f->snx + HS_GHOST, line + 3 * f->snx + HS_GHOST,
-                                      line + 4 * f->snx + HS_GHOST}
-                        : mesh_rows(f, o);
+                const node_rows r = own ? line_rows(f, id) : mesh_rows(f, o);
                 flux_mass_row(f, w, &r, o, -1, nl + 1);
                 carry_flux_row(f, w, &r, second_order, o, -1, nl);
                 carry_update_row(s, w, &r, o, 0, nl);
