@@ -86,6 +86,20 @@ static void volumes(hs_solver *s, const hs_sweep *w, bool first)
     }
 }
 
+/* How many of the n fractions from vf are mixed (neither void nor pure;
+ * NaN counts, as in mixed()), branch-free so that it vectorises: most rows have none, and a row
+ * without one needs no interface. A count, not a bool, as in face_row. */
+static inline long count_mixed(long n, const double *restrict vf)
+{
+    long n_mixed = 0;
+    for (long i = 0; i < n; ++i)
+        n_mixed += !(vf[i] <= HS_VF_MIN) & !(vf[i] >= 1.0 - HS_VF_MIN); /* NaN: mixed */
+    return n_mixed;
+}
+
+/* Each mixed cell's PLIC interface (normal and alpha), memory row by
+ * memory row; a row without a mixed cell is passed over after one
+ * vectorised count. */
 static void interfaces(hs_solver *s, const hs_sweep *w)
 {
     hs_fields *f = &s->f;
@@ -93,7 +107,9 @@ static void interfaces(hs_solver *s, const hs_sweep *w)
     const long lo = -HS_GHOST, hi_a = w->n_along + HS_GHOST - 1;
     const sweep_box box2 = sweep_box_of(w, lo, hi_a, -1, w->n_across);
 #pragma omp parallel for schedule(static)
-    for (long o = box2.o0; o <= box2.o1; ++o)
+    for (long o = box2.o0; o <= box2.o1; ++o) {
+        if (count_mixed(box2.i1 - box2.i0 + 1, f->vf_1 + hs_c(f, box2.i0, o)) == 0)
+            continue;
         for (long in = box2.i0; in <= box2.i1; ++in) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
@@ -117,6 +133,7 @@ static void interfaces(hs_solver *s, const hs_sweep *w)
             f->normal_y[k] = nb;
             f->alpha[k] = hs_plic_alpha(na, nb, f->pre_vol[k] / dx, dx, phi);
         }
+    }
 }
 
 static inline long clamp_cell(long a, long n)
