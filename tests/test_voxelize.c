@@ -1,5 +1,6 @@
 /* Voxelization accuracy (DESIGN §7): one circle's area error converges at
- * second order; the total void of pores >= 4 cells across is within 0.5% of
+ * second order; a pore over OpenVDB's default largest radius keeps its
+ * area; the total void of pores >= 4 cells across is within 0.5% of
  * sum pi r^2; a pore across the periodic edge is split correctly; pores
  * under the resolution are deposited exactly. */
 #include <math.h>
@@ -53,6 +54,16 @@ int main(void)
             CHECK(order > 1.7, "observed order %.2f, expected about 2", order);
         }
         err_prev = e;
+    }
+
+    /* Pores over 100 voxels in radius (60 and 128 cells across at 4
+     * voxels a cell), which OpenVDB's rasterizer skips unless told: each
+     * keeps its area. */
+    for (int k = 0; k < 2; ++k) {
+        const double d = k == 0 ? 60.0 : 128.0;
+        const double e = voxel_area(d, offsets[k][0], offsets[k][1], &st);
+        printf("d = %4.0f cells: area error = %.3e\n", d, e);
+        CHECK(st.n_resolved == 1 && fabs(e) < 1e-4, "a %.0f-cell pore's area error %.3e", d, e);
     }
 
     /* Many resolved pores (4 to 40 cells across) and a periodic straddler. */

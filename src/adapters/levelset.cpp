@@ -3,8 +3,11 @@
 // Spheres centred in z = 0 give the exact circle signed distance on that
 // slice, so the 2D voxelizer samples one slice; a 3D pore model later uses
 // the same grid. ParticlesToLevelSet ignores particles under Rmin voxels
-// (1.5 by default) and leaves the interior unsigned, hence the radius check
-// below and the explicit signedFloodFill. OpenVDB rejects transforms with
+// (1.5 by default) and, silently, over Rmax voxels (100 by default: a pore
+// over 50 cells across at the default supersampling, which then vanished
+// from the slab), and leaves the interior unsigned, hence the radius
+// check, Rmax set above the largest pore, the two counts checked, and the
+// explicit signedFloodFill. OpenVDB rejects transforms with
 // voxel sizes near 1e-8, so the grid works in voxel units (voxel = 1) and
 // this file converts to and from metres; the exported file is in micrometres.
 // Reference: K. Museth, "VDB: High-resolution sparse volumes with dynamic
@@ -57,6 +60,7 @@ extern "C" hs_status hs_levelset_build(const double *xyr, size_t n, double voxel
         DiskList disks;
         disks.pos.reserve(n);
         disks.rad.reserve(n);
+        double r_max = 1.5;
         for (size_t k = 0; k < n; ++k) {
             const double x = xyr[3 * k] / voxel, y = xyr[3 * k + 1] / voxel;
             const double r = xyr[3 * k + 2] / voxel, w = width / voxel;
@@ -64,6 +68,7 @@ extern "C" hs_status hs_levelset_build(const double *xyr, size_t n, double voxel
                 return hs_fail(err, HS_ERUN,
                                "levelset: pore %zu has radius %.3g m, under 1.5 voxels of %.3g m",
                                k, r * voxel, voxel);
+            r_max = r > r_max ? r : r_max;
             disks.pos.emplace_back(x, y, 0.0);
             disks.rad.push_back(r);
             if (periodic_x && x - r - band < 0.0) {
@@ -79,11 +84,15 @@ extern "C" hs_status hs_levelset_build(const double *xyr, size_t n, double voxel
         grid->setName("pores");
         openvdb::tools::ParticlesToLevelSet<openvdb::FloatGrid> raster(*grid);
         raster.setRmin(1.5);
+        raster.setRmax(2.0 * r_max);
         raster.rasterizeSpheres(disks);
         raster.finalize(true);
         if (raster.getMinCount() > 0)
             return hs_fail(err, HS_ERUN, "levelset: OpenVDB dropped %zu pores under Rmin",
                            raster.getMinCount());
+        if (raster.getMaxCount() > 0)
+            return hs_fail(err, HS_ERUN, "levelset: OpenVDB dropped %zu pores over Rmax (%.4g voxels)",
+                           raster.getMaxCount(), raster.getRmax());
         openvdb::tools::signedFloodFill(grid->tree());
         *out = new hs_levelset{grid, voxel};
         return HS_OK;
