@@ -91,7 +91,8 @@ extern "C" hs_status hs_levelset_build(const double *xyr, size_t n, double voxel
             return hs_fail(err, HS_ERUN, "levelset: OpenVDB dropped %zu pores under Rmin",
                            raster.getMinCount());
         if (raster.getMaxCount() > 0)
-            return hs_fail(err, HS_ERUN, "levelset: OpenVDB dropped %zu pores over Rmax (%.4g voxels)",
+            return hs_fail(err, HS_ERUN,
+                           "levelset: OpenVDB dropped %zu pores over Rmax (%.4g voxels)",
                            raster.getMaxCount(), raster.getRmax());
         openvdb::tools::signedFloodFill(grid->tree());
         *out = new hs_levelset{grid, voxel};
