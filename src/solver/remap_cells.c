@@ -86,14 +86,20 @@ static void volumes(hs_solver *s, const hs_sweep *w, bool first)
     }
 }
 
-/* How many of the n fractions from vf are mixed (neither void nor pure;
- * NaN counts, as in mixed()), branch-free so that it vectorises: most rows have none, and a row
- * without one needs no interface. A count, not a bool, as in face_row. */
+/* Neither void nor pure (NaN counts as mixed, as in face_flux). */
+static inline bool mixed(double phi)
+{
+    return !(phi <= HS_VF_MIN) && !(phi >= 1.0 - HS_VF_MIN);
+}
+
+/* How many of the n fractions from vf are mixed, in a loop that
+ * vectorises: most rows have none, and a row without one needs no
+ * interface. A count, not a bool, as in face_row. */
 static inline long count_mixed(long n, const double *restrict vf)
 {
     long n_mixed = 0;
     for (long i = 0; i < n; ++i)
-        n_mixed += !(vf[i] <= HS_VF_MIN) & !(vf[i] >= 1.0 - HS_VF_MIN); /* NaN: mixed */
+        n_mixed += mixed(vf[i]);
     return n_mixed;
 }
 
@@ -139,12 +145,6 @@ static void interfaces(hs_solver *s, const hs_sweep *w)
 static inline long clamp_cell(long a, long n)
 {
     return a < -HS_GHOST ? -HS_GHOST : a > n + 1 ? n + 1 : a;
-}
-
-/* Neither void nor pure (NaN counts as mixed, as in face_flux). */
-static inline bool mixed(double phi)
-{
-    return !(phi <= HS_VF_MIN) && !(phi >= 1.0 - HS_VF_MIN);
 }
 
 /* The material volume, mass and energy through face (a, b): the donor is
