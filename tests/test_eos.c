@@ -2,7 +2,8 @@
  * back its own Hugoniot, be thermodynamically consistent (Maxwell relation,
  * sound speed = isentropic derivative, long isentropes), reproduce the HNS
  * numbers of DESIGN §8, stay finite in tension, invert exactly, and match a
- * direct quadrature of the isentrope off the table's grid; the ideal gas must
+ * direct quadrature of the isentrope off the table's grid, and give the
+ * same temperature from the 0 K isentrope's table; the ideal gas must
  * satisfy the Rankine-Hugoniot jumps; bad parameters are named. */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
@@ -363,6 +364,46 @@ static void test_above_zero_kelvin(const hs_eos *eos)
     CHECK(below > total / 4, "the grid reaches below 0 K (%d of %d)", below, total);
 }
 
+/* The solver's temperature from the 0 K isentrope's table,
+ * hs_eos_temperature_cold, against hs_eos_temperature's (T): within 1e-12 of
+ * T + T0 inside the table (its Hermite error is ~1e-14 K there, an
+ * estimate; the e_s slopes alone, uncorrected for the exponential, put it
+ * ~0.1 K off) and outside, across densities from 0.6 rho0 to past the
+ * table's end and temperatures from 0 to 3000 K. */
+static void test_cold_temperature(const hs_eos *eos)
+{
+    int inside = 0, outside = 0, worst_k = -1;
+    double worst = 0.0;
+    for (int a = 0; a <= 400; ++a) {
+        const double eta = -0.7 + 1.19 * a / 400.0; /* -0.7 .. 0.49: both ends outside */
+        const double rho = eos->rho0 / (1.0 - eta);
+        const double t = (hs_eos_eta(eos, rho) - eos->eta_min) / eos->deta;
+        const bool in = t >= 0.0 && t < (double)(eos->n_table - 1);
+        inside += in;
+        outside += !in;
+        for (int b = 0; b <= 30; ++b) {
+            const double T = 100.0 * b;
+            const double e = hs_eos_energy_from_temperature(eos, rho, T);
+            const double d =
+                fabs(hs_eos_temperature_cold(eos, rho, e) - hs_eos_temperature(eos, rho, e)) /
+                (fabs(T) + eos->T0);
+            if (d > worst) {
+                worst = d;
+                worst_k = a;
+            }
+        }
+    }
+    CHECK(worst <= 1e-12, "cold-table temperature off by %.3g of T + T0 (density %d)", worst,
+          worst_k);
+    CHECK(inside > 300 && outside > 20, "densities inside / outside the table: %d / %d", inside,
+          outside);
+    const hs_eos gas = air_params();
+    CHECK(hs_eos_temperature_cold(&gas, 1.2, 2e5) == hs_eos_temperature(&gas, 1.2, 2e5),
+          "ideal gas: cold-table temperature differs");
+    printf("cold-table temperature: worst %.3g of T + T0 (%d densities inside, %d outside)\n",
+           worst, inside, outside);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -383,6 +424,7 @@ int main(void)
     test_table_vs_direct(&hns);
     test_above_zero_kelvin(&hns);
     test_state(&hns);
+    test_cold_temperature(&hns);
 
     hs_eos_free(&hns);
     return check_report("eos");

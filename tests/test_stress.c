@@ -4,7 +4,8 @@
  * density outside the melt curve's monotone range, a state outside the
  * isentrope's table) to the exact per-cell code. Whatever the row decides,
  * the fields must be bitwise those of the plain update cell by cell: the
- * exact temperature (hs_eos_temperature, with its exponential) and
+ * exact temperature (hs_eos_temperature, with its exponential; for SGL
+ * hs_eos_temperature_cold, from the 0 K isentrope's table) and
  * hs_strength_update, with the work terms in the same order. Random states:
  * void, mixed and full cells; still cells (no deviator, no motion);
  * temperatures up to 2000 K, one in five within 2 K of T_m0 and one in ten
@@ -61,7 +62,10 @@ static double plain_stress(hs_solver *s)
             if (S[0] == 0.0 && S[1] == 0.0 && S[2] == 0.0 && n_xx == 0.0 && n_xy == 0.0 &&
                 n_yx == 0.0 && n_yy == 0.0 && w_dev == 0.0)
                 continue;
-            const double T = hs_eos_temperature(&s->eos, rho_m, f->e_1[k]);
+            /* SGL's rows take the temperature from the 0 K isentrope's table */
+            const double T = s->par.strength == HS_STRENGTH_SGL
+                                 ? hs_eos_temperature_cold(&s->eos, rho_m, f->e_1[k])
+                                 : hs_eos_temperature(&s->eos, rho_m, f->e_1[k]);
             const hs_return r =
                 hs_strength_update(&s->str, S, n_xx, n_xy, n_yx, n_yy, dt, T, rho_m);
             f->sxx[k] = S[0];

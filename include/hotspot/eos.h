@@ -26,6 +26,10 @@ typedef struct {
     /* Hermite slopes at each interval's left and right node, (S) times deta,
      * evaluated where the interpolation always evaluated them */
     double *m_left, *m_right;
+    /* the 0 K isentrope e_c = e_s - cv T0 exp(Gamma0 eta) on the same grid,
+     * with its Hermite slopes (times deta): inside the table the temperature
+     * (e - e_c) / cv and the heat above 0 K e - e_c need no exponential */
+    double *e_c, *c_left, *c_right;
 } hs_eos;
 
 /* Check parameters and, for Mie-Grueneisen, tabulate the isentrope (GSL
@@ -38,6 +42,11 @@ double hs_eos_dp_de(const hs_eos *eos, double rho, double e);   /* at fixed rho 
 double hs_eos_dp_drho(const hs_eos *eos, double rho, double e); /* at fixed e */
 double hs_eos_sound_speed2(const hs_eos *eos, double rho, double e);
 double hs_eos_temperature(const hs_eos *eos, double rho, double e);
+/* The temperature that the solver's strips compute (the SGL stress
+ * update, src/solver/stress.c), for one cell: (e - e_c) / cv from the 0 K
+ * isentrope's table inside it, hs_eos_temperature's (T) with vmath.h's
+ * exponential outside. Within 1e-12 of hs_eos_temperature (tested). */
+double hs_eos_temperature_cold(const hs_eos *eos, double rho, double e);
 double hs_eos_energy_from_temperature(const hs_eos *eos, double rho, double T);
 /* hs_eos_temperature(rho, e) >= 0, decided without the exponential where
  * the energy is above the isentrope (the solver's guard, every cell every

@@ -35,16 +35,29 @@ static inline double hs_eos_isentrope_slope(const hs_eos *eos, double eta, doubl
     return eos->gamma0 * e_s + p_h / eos->rho0 - eos->gamma0 * hs_eos_hugoniot_e(eos, p_h, eta);
 }
 
-/* e_s(eta) inside the table, t = (eta - eta_min) / deta in [0, n_table - 1):
- * cubic Hermite with the slopes of (S) tabulated at the nodes. */
-static inline double hs_eos_isentrope_table(const hs_eos *eos, double t)
+/* A tabulated curve inside its table, t = (eta - eta_min) / deta in
+ * [0, n_table - 1): cubic Hermite with the slopes tabulated at the nodes. */
+static inline double hs_eos_hermite(const double *y, const double *m_left, const double *m_right,
+                                    double t)
 {
     const int k = (int)t;
     const double u = t - (double)k;
-    const double y0 = eos->e_s[k], y1 = eos->e_s[k + 1];
-    const double m0 = eos->m_left[k], m1 = eos->m_right[k];
+    const double y0 = y[k], y1 = y[k + 1];
+    const double m0 = m_left[k], m1 = m_right[k];
     const double v = 1.0 - u;
     return v * v * ((1.0 + 2.0 * u) * y0 + u * m0) + u * u * ((3.0 - 2.0 * u) * y1 - v * m1);
+}
+
+/* e_s(eta) inside the table, the slopes those of (S). */
+static inline double hs_eos_isentrope_table(const hs_eos *eos, double t)
+{
+    return hs_eos_hermite(eos->e_s, eos->m_left, eos->m_right, t);
+}
+
+/* e_c(eta) of the 0 K isentrope inside the table, in the same way. */
+static inline double hs_eos_cold_table(const hs_eos *eos, double t)
+{
+    return hs_eos_hermite(eos->e_c, eos->c_left, eos->c_right, t);
 }
 
 /* e_s(eta) anywhere: outside the table, the tangent line at the end node

@@ -30,6 +30,10 @@
 #include <stdbool.h>
 #include <stdlib.h>
 
+#include "hotspot/vmath.h"
+
+#pragma GCC diagnostic ignored "-Wpsabi" /* as in strength.c */
+
 enum { EOS_TABLE_POINTS = 4001, EOS_QUAD_LIMIT = 64 };
 static const double EOS_ETA_MIN = -0.5;      /* rho = rho0 / 1.5: deep tension */
 static const double EOS_ETA_MAX_S = 0.95;    /* eta_max = 0.95 / s, below the pole 1/s */
@@ -96,6 +100,16 @@ static hs_status fill_isentrope(hs_eos *eos, gsl_integration_workspace *w, hs_er
         eos->m_left[k] = hs_eos_isentrope_slope(eos, eta0, I[k]) * eos->deta;
         eos->m_right[k] = hs_eos_isentrope_slope(eos, eta0 + eos->deta, I[k + 1]) * eos->deta;
     }
+    /* the 0 K isentrope: e_s less the thermal part cv T0 exp(Gamma0 eta),
+     * its slope less that part's derivative, at the same nodes */
+    const double cT = eos->cv * eos->T0, g = eos->gamma0;
+    for (size_t k = 0; k < n; ++k)
+        eos->e_c[k] = I[k] - cT * exp(g * (eos->eta_min + (double)k * eos->deta));
+    for (size_t k = 0; k + 1 < n; ++k) {
+        const double eta0 = eos->eta_min + (double)k * eos->deta;
+        eos->c_left[k] = eos->m_left[k] - cT * g * exp(g * eta0) * eos->deta;
+        eos->c_right[k] = eos->m_right[k] - cT * g * exp(g * (eta0 + eos->deta)) * eos->deta;
+    }
     return st;
 }
 
@@ -108,8 +122,12 @@ static hs_status tabulate_isentrope(hs_eos *eos, hs_error *err)
     eos->e_s = malloc(eos->n_table * sizeof *eos->e_s);
     eos->m_left = malloc(eos->n_table * sizeof *eos->m_left);
     eos->m_right = malloc(eos->n_table * sizeof *eos->m_right);
+    eos->e_c = malloc(eos->n_table * sizeof *eos->e_c);
+    eos->c_left = malloc(eos->n_table * sizeof *eos->c_left);
+    eos->c_right = malloc(eos->n_table * sizeof *eos->c_right);
     gsl_integration_workspace *w = gsl_integration_workspace_alloc(EOS_QUAD_LIMIT);
-    if (!eos->e_s || !eos->m_left || !eos->m_right || !w) {
+    if (!eos->e_s || !eos->m_left || !eos->m_right || !eos->e_c || !eos->c_left || !eos->c_right ||
+        !w) {
         gsl_integration_workspace_free(w);
         hs_eos_free(eos);
         return hs_fail(err, HS_ERUN, "eos mie-gruneisen: out of memory for the isentrope table");
@@ -163,7 +181,8 @@ static hs_status check_ideal_gas(const hs_eos *eos, hs_error *err)
 
 hs_status hs_eos_init(hs_eos *eos, hs_error *err)
 {
-    eos->e_s = NULL;
+    eos->e_s = eos->m_left = eos->m_right = NULL;
+    eos->e_c = eos->c_left = eos->c_right = NULL;
     switch (eos->kind) {
     case HS_EOS_IDEAL_GAS:
         return check_ideal_gas(eos, err);
@@ -181,7 +200,11 @@ void hs_eos_free(hs_eos *eos)
     free(eos->e_s);
     free(eos->m_left);
     free(eos->m_right);
+    free(eos->e_c);
+    free(eos->c_left);
+    free(eos->c_right);
     eos->e_s = eos->m_left = eos->m_right = NULL;
+    eos->e_c = eos->c_left = eos->c_right = NULL;
 }
 
 /* ---- Mie-Grueneisen ------------------------------------------------------ */
@@ -298,6 +321,17 @@ bool hs_eos_above_zero_kelvin(const hs_eos *eos, double rho, double e)
     const double eta = hs_eos_eta(eos, rho);
     const double thermal = (e - hs_eos_isentrope_energy(eos, eta)) / eos->cv;
     return thermal >= 0.0 || eos->T0 * exp(eos->gamma0 * eta) + thermal >= 0.0;
+}
+
+double hs_eos_temperature_cold(const hs_eos *eos, double rho, double e)
+{
+    if (is_gas(eos))
+        return e / eos->cv;
+    const double eta = hs_eos_eta(eos, rho), t = (eta - eos->eta_min) / eos->deta;
+    if (t >= 0.0 && t < (double)(eos->n_table - 1))
+        return (e - hs_eos_cold_table(eos, t)) / eos->cv;
+    const double x = hs_v_exp(hs_v_set1(eos->gamma0 * eta))[0];
+    return eos->T0 * x + (e - hs_eos_isentrope_energy(eos, eta)) / eos->cv;
 }
 
 double hs_eos_energy_from_temperature(const hs_eos *eos, double rho, double T)

@@ -65,6 +65,29 @@ hs_isentrope_energy_sel(const hs_eos *eos, const hs_isentrope *c, double eta)
     return in_table ? inside : outside;
 }
 
+/* The 0 K isentrope's energy e_c(eta) from its table at t = (eta -
+ * eta_min) / deta, read at an index clamped into it as in
+ * hs_isentrope_energy_sel; the value holds where hs_isentrope_inside(t):
+ * outside, the caller takes e_s's tangent line and the exponential, a cell
+ * at a time (hs_eos_temperature_cold's order). */
+__attribute__((always_inline)) static inline double hs_isentrope_t(const hs_isentrope *c,
+                                                                   double eta)
+{
+    return (eta - c->eta_min) / c->deta;
+}
+
+__attribute__((always_inline)) static inline int hs_isentrope_inside(const hs_isentrope *c,
+                                                                     double t)
+{
+    return (t >= 0.0) & (t < c->last);
+}
+
+__attribute__((always_inline)) static inline double
+hs_isentrope_cold_sel(const hs_eos *eos, const hs_isentrope *c, double t)
+{
+    return hs_eos_cold_table(eos, hs_min(hs_max(t, 0.0), c->last_in));
+}
+
 /* exp(x[i]) in place for i < m, four lanes at a time; x has room for m
  * rounded up to whole vectors (the lanes past m are set to 0 first). */
 static inline void hs_isentrope_exp_strip(long m, double *x)

@@ -49,9 +49,9 @@ static inline double limited_velocity(double up, double donor, double down, doub
  * n - sa or n + 2 sa, downwind n + sa or n; all four read and the values
  * selected, so that the reads are contiguous (a selected index would be a
  * gather). */
-__attribute__((always_inline)) static inline double
-momentum_flux(const double *restrict vel, ptrdiff_t sa, bool pos, double F, double sigma,
-              bool second_order)
+__attribute__((always_inline)) static inline double momentum_flux(const double *restrict vel,
+                                                                  ptrdiff_t sa, bool pos, double F,
+                                                                  double sigma, bool second_order)
 {
     const double v_m = vel[-sa], v_0 = vel[0], v_1 = vel[sa], v_2 = vel[2 * sa];
     const double donor = pos ? v_0 : v_1;
@@ -150,10 +150,20 @@ typedef struct {
     bool wall_a0, wall_a1, wall_b0, wall_b1; /* low and high edges */
 } sweep_edges;
 
+/* The Mie-Grueneisen heat above the 0 K isentrope at eta outside the
+ * table: hs_eos_energy_from_temperature at 0 K with isentrope.h's
+ * exponential. */
+static inline double heat_outside(const hs_eos *eos, double eta, double e)
+{
+    const double cold = hs_eos_isentrope_energy(eos, eta) +
+                        eos->cv * (0.0 - eos->T0 * hs_isentrope_exp1(eos->gamma0 * eta));
+    return hs_max(0.0, e - cold);
+}
+
 /* Specific thermal energy above the 0 K isentrope of material cell k (the
  * share a node that gained kinetic energy may take back); 0 in void. For
- * Mie-Grueneisen, hs_eos_energy_from_temperature at 0 K with isentrope.h's
- * exponential, as heat_strip has it. */
+ * Mie-Grueneisen, e - e_c from the 0 K isentrope's table inside it, as
+ * heat_strip has it, heat_outside elsewhere. */
 static inline double cell_heat(const hs_solver *s, size_t k)
 {
     const hs_fields *f = &s->f;
@@ -163,10 +173,10 @@ static inline double cell_heat(const hs_solver *s, size_t k)
     const double rho_m = f->rho_1[k] / f->vf_1[k];
     if (eos->kind != HS_EOS_MIE_GRUNEISEN)
         return hs_max(0.0, f->e_1[k] - hs_eos_energy_from_temperature(eos, rho_m, 0.0));
-    const double eta = 1.0 - eos->rho0 / rho_m;
-    const double cold =
-        hs_eos_isentrope_energy(eos, eta) + eos->cv * (0.0 - eos->T0 * hs_isentrope_exp1(eos->gamma0 * eta));
-    return hs_max(0.0, f->e_1[k] - cold);
+    const double eta = 1.0 - eos->rho0 / rho_m, t = (eta - eos->eta_min) / eos->deta;
+    if (t >= 0.0 && t < (double)(eos->n_table - 1))
+        return hs_max(0.0, f->e_1[k] - hs_eos_cold_table(eos, t));
+    return heat_outside(eos, eta, f->e_1[k]);
 }
 
 /* Sum over the material cells around node (a, b) of their mass, or (given
@@ -304,9 +314,12 @@ heat_row(long len, ptrdiff_t sa, ptrdiff_t sb, double *restrict heat, const doub
 }
 
 /* cell_heat for the Mie-Grueneisen cells of a row that heat_row marked,
- * in strips of vectorised passes: the isentrope's energy and the exponent,
- * the exponential four lanes at a time, then the heat (isentrope.h). The
- * same operations in the same order as cell_heat: bitwise its result. */
+ * in strips: a vectorised pass of the heat above the 0 K isentrope's table
+ * (isentrope.h), then heat_outside for the marked cells outside the table
+ * (rare: material expanded below rho0 / 1.5 or compressed past the table's
+ * end). The same operations in the same order as cell_heat: bitwise its
+ * result. With the exponential in every cell (vmath.h's, four lanes at a
+ * time) the pass took 3-4 ns more per stepped cell in midrun. */
 enum { HEAT_STRIP = 256 };
 
 __attribute__((always_inline)) static inline void
@@ -314,19 +327,29 @@ heat_strip(long m, const hs_eos *eos_p, const hs_isentrope c, double *restrict h
            const double *restrict rho, const double *restrict vf, const double *restrict e)
 {
     const hs_eos eos = *eos_p; /* a local copy: its table pointers stay in registers */
-    double e_s[HEAT_STRIP], x[HEAT_STRIP];
+    /* the table's reads in a loop of their own: GCC does not vectorise
+     * gathers in a loop that stores to heat (it cannot rule out an alias) */
+    double cold[HEAT_STRIP];
+    long outside[HEAT_STRIP]; /* longs, as wide as the doubles: the loop vectorises */
     for (long i = 0; i < m; ++i) {
-        const double eta = 1.0 - c.rho0 / (rho[i] / vf[i]);
-        e_s[i] = hs_isentrope_energy_sel(&eos, &c, eta);
-        x[i] = c.gamma0 * eta;
+        const double t = hs_isentrope_t(&c, 1.0 - c.rho0 / (rho[i] / vf[i]));
+        outside[i] = hs_isentrope_inside(&c, t) ^ 1;
+        cold[i] = hs_isentrope_cold_sel(&eos, &c, t);
     }
-    hs_isentrope_exp_strip(m, x);
+    long n_outside = 0; /* a count, not a bool, as in face_row */
     for (long i = 0; i < m; ++i) {
-        const double cold = e_s[i] + c.cv * (0.0 - c.T0 * x[i]);
-        const double h = hs_max(0.0, e[i] - cold);
-        const double kept = vf[i] > HS_VF_MIN ? h : 0.0;
-        heat[i] = heat[i] == TAKES ? kept : heat[i];
+        const double h = hs_max(0.0, e[i] - cold[i]);
+        const long material = vf[i] > HS_VF_MIN, marked = heat[i] == TAKES;
+        heat[i] = marked ? (material ? h : 0.0) : heat[i];
+        const long redo = marked & material & outside[i];
+        outside[i] = redo;
+        n_outside += redo;
     }
+    if (n_outside == 0)
+        return;
+    for (long i = 0; i < m; ++i)
+        if (outside[i])
+            heat[i] = heat_outside(eos_p, 1.0 - c.rho0 / (rho[i] / vf[i]), e[i]);
 }
 
 static void heat_marked_row(long len, const hs_eos *eos, const hs_isentrope c, double *heat,
@@ -359,8 +382,8 @@ gather_row(long len, ptrdiff_t sa, ptrdiff_t sb, double *restrict e, double *res
 
 /* The per-node and per-cell code of return_kinetic_energy, for any node or
  * cell (those at the edges; the kernels above do the others). */
-static void node_lost(hs_solver *s, const hs_sweep *w, const node_rows *r, long in, long a,
-                      long b, const sweep_edges *e, double *gain, double *take)
+static void node_lost(hs_solver *s, const hs_sweep *w, const node_rows *r, long in, long a, long b,
+                      const sweep_edges *e, double *gain, double *take)
 {
     const hs_fields *f = &s->f;
     const size_t n = sweep_node(f, w, a, b);

@@ -29,6 +29,7 @@
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 #include "hotspot/strength.h"
+#include "isentrope.h"
 
 /* Jump threading duplicates the row's blocks of selects into paths, and
  * if-conversion then turns their stores into masked stores (slow on AMD's
@@ -276,22 +277,58 @@ stress_rows(hs_solver *s, const stress_const *c, hs_eos_kind kind, bool hourglas
     return sum;
 }
 
-/* SGL row j in strips: every cell's trial (trial_row), then the
- * temperatures of the cells that move and their returns together
+/* SGL row j in strips: every cell's trial (trial_row) and temperature
+ * (temperature_strip), then the returns of the cells that move together
  * (hs_strength_returns, which solves the iterative ones many at a time),
  * then each finished as stress_cell finishes it: bitwise stress_cell's
- * result (test_stress). Returns the row's plastic work, in cell order. */
+ * result with hs_eos_temperature_cold's temperature (test_stress). Returns
+ * the row's plastic work, in cell order. */
 enum { SGL_STRIP = 256 };
 
+/* The temperature of m cells from their material density and energy,
+ * bitwise hs_eos_temperature_cold: (e - e_c) / cv from the 0 K isentrope's
+ * table in one vectorised pass (isentrope.h), then the cells that move
+ * (trial_row's moves) outside the table (rare) one at a time. The other
+ * cells outside it get a value that no one keeps.
+ * Cell by cell with libm's exponential, this took 3-4 ns more per stepped
+ * cell in midrun. */
+__attribute__((always_inline)) static inline void
+temperature_strip(long m, const hs_eos *eos_p, const hs_isentrope *ic, const double *restrict rho_m,
+                  const double *restrict e, const unsigned char *restrict moves, double *restrict T)
+{
+    const hs_eos eos = *eos_p; /* a local copy: its table pointers stay in registers */
+    if (eos.kind != HS_EOS_MIE_GRUNEISEN) {
+        for (long i = 0; i < m; ++i)
+            T[i] = e[i] / eos.cv;
+        return;
+    }
+    const hs_isentrope c = *ic;
+    unsigned char outside[SGL_STRIP];
+    long n_outside = 0; /* a count, not a bool, as in face_row */
+    for (long i = 0; i < m; ++i) {
+        const double t = hs_isentrope_t(&c, 1.0 - c.rho0 / rho_m[i]);
+        const int inside = hs_isentrope_inside(&c, t);
+        T[i] = (e[i] - hs_isentrope_cold_sel(&eos, &c, t)) / c.cv;
+        const int redo = moves[i] & (inside ^ 1);
+        outside[i] = (unsigned char)redo;
+        n_outside += redo;
+    }
+    if (n_outside == 0)
+        return;
+    for (long i = 0; i < m; ++i)
+        if (outside[i])
+            T[i] = hs_eos_temperature_cold(eos_p, rho_m[i], e[i]);
+}
+
 __attribute__((always_inline)) static inline double
-stress_sgl_row(hs_solver *s, const stress_const *c, bool hourglass, long j)
+stress_sgl_row(hs_solver *s, const stress_const *c, const hs_isentrope *ic, bool hourglass, long j)
 {
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx;
     double txx[SGL_STRIP], tyy[SGL_STRIP], txy[SGL_STRIP], q_tr[SGL_STRIP], rho_m[SGL_STRIP];
     double w_e[SGL_STRIP], w_hg[SGL_STRIP];
     unsigned char moves[SGL_STRIP];
-    double q_m[SGL_STRIP], T_m[SGL_STRIP], rho_mm[SGL_STRIP];
+    double T[SGL_STRIP], q_m[SGL_STRIP], T_m[SGL_STRIP], rho_mm[SGL_STRIP];
     long at[SGL_STRIP];
     hs_return r[SGL_STRIP];
     double sum = 0.0;
@@ -302,6 +339,7 @@ stress_sgl_row(hs_solver *s, const stress_const *c, bool hourglass, long j)
                   f->v_1 + n0, f->vf_1 + k0, f->rho_1 + k0, f->rho + k0, f->hg_u + k0, f->hg_v + k0,
                   f->sxx + k0, f->syy + k0, f->sxy + k0, txx, tyy, txy, q_tr, rho_m, w_e, w_hg,
                   moves);
+        temperature_strip(m, &s->eos, ic, rho_m, f->e_1 + k0, moves, T);
         long n = 0;
         for (long i = 0; i < m; ++i) {
             const size_t k = k0 + (size_t)i;
@@ -312,7 +350,7 @@ stress_sgl_row(hs_solver *s, const stress_const *c, bool hourglass, long j)
             if (!moves[i])
                 continue; /* unstressed and undeformed */
             q_m[n] = q_tr[i];
-            T_m[n] = hs_eos_temperature(&s->eos, rho_m[i], f->e_1[k]);
+            T_m[n] = T[i];
             rho_mm[n] = rho_m[i];
             at[n++] = i;
         }
@@ -372,13 +410,15 @@ void hs_stress(hs_solver *s)
                             /* the last t in the table (its node k + 1 exists) */
                             .last_in = nextafter(last, 0.0),
                             .rho0_eos = eos->rho0};
+    const hs_isentrope ic = gas ? (hs_isentrope){0} : hs_isentrope_of(eos);
     /* the cost of a row varies (elastic, plastic returns, void): rows are
      * handed out in small chunks, and the plastic work summed by row */
 #pragma omp parallel for schedule(dynamic, 4)
     for (long j = 0; j < ny; ++j) {
         double w = 0.0;
         if (sgl)
-            w = hourglass ? stress_sgl_row(s, &c, true, j) : stress_sgl_row(s, &c, false, j);
+            w = hourglass ? stress_sgl_row(s, &c, &ic, true, j)
+                          : stress_sgl_row(s, &c, &ic, false, j);
         else if (gas)
             w = hourglass ? stress_rows(s, &c, HS_EOS_IDEAL_GAS, true, j)
                           : stress_rows(s, &c, HS_EOS_IDEAL_GAS, false, j);
