@@ -1,13 +1,15 @@
-/* Internal to the solver: the 0 K isentrope's temperature term T0 exp(Gamma0
- * eta) and energy e_s(eta) of the Mie-Grueneisen EOS, written for strips of
- * cells that vectorise, and the exponential for one cell. Two passes read
- * them: DeBar's return takes heat above the 0 K isentrope every step
- * (remap_momentum.c), and heat conduction needs every cell's temperature
- * (conduction.c, when it is on). The exponential is vmath.h's (within 1 ulp of
- * libm's), four lanes at a time in a strip and in one lane for one cell, so
- * that a cell gets bitwise the same value either way; e_s is
- * hs_eos_isentrope_energy's, the table or its tangent lines, chosen by
- * selects. */
+/* Internal to the solver: the Mie-Grueneisen EOS's isentropes for strips of
+ * cells that vectorise. The 0 K isentrope's energy e_c(eta) from its own
+ * table (hs_eos's e_c): DeBar's return takes the heat above it, e - e_c,
+ * every step (remap_momentum.c), and SGL's stress update the temperature
+ * (e - e_c) / cv (stress.c), with no exponential inside the table; the
+ * caller takes the cells outside it one at a time. The isentrope through
+ * (rho0, T0), e_s(eta), and its temperature term T0 exp(Gamma0 eta): heat
+ * conduction's temperatures (conduction.c, when it is on). The exponential
+ * is vmath.h's (within 1 ulp of libm's), four lanes at a time in a strip and
+ * in one lane for one cell, so that a cell gets bitwise the same value
+ * either way; e_s is hs_eos_isentrope_energy's, the table or its tangent
+ * lines, chosen by selects. */
 #ifndef HOTSPOT_SOLVER_ISENTROPE_H
 #define HOTSPOT_SOLVER_ISENTROPE_H
 

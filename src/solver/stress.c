@@ -339,7 +339,11 @@ stress_sgl_row(hs_solver *s, const stress_const *c, const hs_isentrope *ic, bool
                   f->v_1 + n0, f->vf_1 + k0, f->rho_1 + k0, f->rho + k0, f->hg_u + k0, f->hg_v + k0,
                   f->sxx + k0, f->syy + k0, f->sxy + k0, txx, tyy, txy, q_tr, rho_m, w_e, w_hg,
                   moves);
-        temperature_strip(m, &s->eos, ic, rho_m, f->e_1 + k0, moves, T);
+        long n_moves = 0; /* a strip with none (still material) needs no temperature */
+        for (long i = 0; i < m; ++i)
+            n_moves += moves[i];
+        if (n_moves > 0)
+            temperature_strip(m, &s->eos, ic, rho_m, f->e_1 + k0, moves, T);
         long n = 0;
         for (long i = 0; i < m; ++i) {
             const size_t k = k0 + (size_t)i;
