@@ -123,16 +123,16 @@ typedef struct {
     double inv_y_p;
 } return_problem;
 
-__attribute__((always_inline)) static inline void return_residual(const return_problem *p, hs_vd v,
-                                                                  hs_vd *f, hs_vd *df, hs_vd *u_out)
+__attribute__((always_inline)) static inline void
+return_residual(const return_problem *p, hs_vd v, hs_vd *f, hs_vd *df, hs_vd *u_out)
 {
     const hs_vd u = hs_v_exp(v), s = u / (1.0 + u);
     const hs_vd y = p->R / (1.0 + u) * p->inv_y_p, om = 1.0 - y, kom2 = p->k * om * om;
     /* e^d = R/(C1 C2) e^{k om^2} / (1 + u) directly where it cannot
      * overflow: one exponential instead of a log and softplus's exponential */
     const hs_vi small = kom2 < SGL_EXP_MAX;
-    const hs_vd ed =
-        hs_v_sel(small, p->r_c1c2 * hs_v_exp(kom2) / (1.0 + u), hs_v_set1(__builtin_inf()));
+    const hs_vd ed = hs_v_sel(small, p->r_c1c2 * hs_v_exp(kom2) / (1.0 + u),
+                                hs_v_set1(__builtin_inf()));
     const hs_vi direct = ed < 1e300;
     hs_vd sp = hs_v_log1p(ed), w = ed / (1.0 + ed);
     if (hs_v_any(~direct)) {
@@ -145,7 +145,7 @@ __attribute__((always_inline)) static inline void return_residual(const return_p
         w = hs_v_sel(direct, w, w_l);
     }
     *u_out = u;
-    *f = v - p->c + sp;                              /* (C) */
+    *f = v - p->c + sp;                                 /* (C) */
     *df = 1.0 + w * s * (2.0 * p->k * y * om - 1.0); /* (C') */
 }
 
@@ -238,7 +238,7 @@ __attribute__((always_inline)) static inline hs_vi lanes_step(return_lanes *z)
     hs_vd f, df, u;
     return_residual(&z->p, x, &f, &df, &u);
     z->u_last = hs_v_sel(active, u, z->u_last);
-    const hs_vi neg = f<0.0, pos = f> 0.0, root = ~(neg | pos);
+    const hs_vi neg = f < 0.0, pos = f > 0.0, root = ~(neg | pos);
     const hs_vd lo = hs_v_sel(active & neg, x, lo0), hi = hs_v_sel(active & pos, x, hi0);
     const hs_vd newton = -f / df, dx_old = z->dx, xn = x + newton;
     const hs_vi is_newton =

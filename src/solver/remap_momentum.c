@@ -49,9 +49,9 @@ static inline double limited_velocity(double up, double donor, double down, doub
  * n - sa or n + 2 sa, downwind n + sa or n; all four read and the values
  * selected, so that the reads are contiguous (a selected index would be a
  * gather). */
-__attribute__((always_inline)) static inline double momentum_flux(const double *restrict vel,
-                                                                  ptrdiff_t sa, bool pos, double F,
-                                                                  double sigma, bool second_order)
+__attribute__((always_inline)) static inline double
+momentum_flux(const double *restrict vel, ptrdiff_t sa, bool pos, double F, double sigma,
+              bool second_order)
 {
     const double v_m = vel[-sa], v_0 = vel[0], v_1 = vel[sa], v_2 = vel[2 * sa];
     const double donor = pos ? v_0 : v_1;
@@ -382,8 +382,8 @@ gather_row(long len, ptrdiff_t sa, ptrdiff_t sb, double *restrict e, double *res
 
 /* The per-node and per-cell code of return_kinetic_energy, for any node or
  * cell (those at the edges; the kernels above do the others). */
-static void node_lost(hs_solver *s, const hs_sweep *w, const node_rows *r, long in, long a, long b,
-                      const sweep_edges *e, double *gain, double *take)
+static void node_lost(hs_solver *s, const hs_sweep *w, const node_rows *r, long in, long a,
+                      long b, const sweep_edges *e, double *gain, double *take)
 {
     const hs_fields *f = &s->f;
     const size_t n = sweep_node(f, w, a, b);
