@@ -290,8 +290,8 @@ enum { SGL_STRIP = 256 };
  * table in one vectorised pass (isentrope.h), then the cells that move
  * (trial_row's moves) outside the table (rare) one at a time. The other
  * cells outside it get a value that no one keeps.
- * Cell by cell with libm's exponential, this took 3-4 ns more per stepped
- * cell in midrun. */
+ * Cell by cell with libm's exponential, the stage took 6-7 ns more per
+ * stepped cell in midrun. */
 __attribute__((always_inline)) static inline void
 temperature_strip(long m, const hs_eos *eos_p, const hs_isentrope *ic, const double *restrict rho_m,
                   const double *restrict e, const unsigned char *restrict moves, double *restrict T)
