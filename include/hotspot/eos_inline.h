@@ -60,13 +60,25 @@ static inline double hs_eos_cold_table(const hs_eos *eos, double t)
     return hs_eos_hermite(eos->e_c, eos->c_left, eos->c_right, t);
 }
 
+/* The tables' coordinate t of eta, and whether eta lies inside them (NaN
+ * does not). */
+static inline double hs_eos_table_t(const hs_eos *eos, double eta)
+{
+    return (eta - eos->eta_min) / eos->deta;
+}
+
+static inline bool hs_eos_in_table(const hs_eos *eos, double t)
+{
+    return t >= 0.0 && t < (double)(eos->n_table - 1);
+}
+
 /* e_s(eta) anywhere: outside the table, the tangent line at the end node
  * (finite, C1 at the joint). */
 static inline double hs_eos_isentrope_energy(const hs_eos *eos, double eta)
 {
-    const double t = (eta - eos->eta_min) / eos->deta;
+    const double t = hs_eos_table_t(eos, eta);
     const size_t last = eos->n_table - 1;
-    if (!(t >= 0.0) || t >= (double)last) {
+    if (!hs_eos_in_table(eos, t)) {
         const size_t k = t >= (double)last ? last : 0;
         const double eta_k = eos->eta_min + (double)k * eos->deta;
         return eos->e_s[k] + hs_eos_isentrope_slope(eos, eta_k, eos->e_s[k]) * (eta - eta_k);

@@ -327,8 +327,8 @@ double hs_eos_temperature_cold(const hs_eos *eos, double rho, double e)
 {
     if (is_gas(eos))
         return e / eos->cv;
-    const double eta = hs_eos_eta(eos, rho), t = (eta - eos->eta_min) / eos->deta;
-    if (t >= 0.0 && t < (double)(eos->n_table - 1))
+    const double eta = hs_eos_eta(eos, rho), t = hs_eos_table_t(eos, eta);
+    if (hs_eos_in_table(eos, t))
         return (e - hs_eos_cold_table(eos, t)) / eos->cv;
     const double x = hs_v_exp(hs_v_set1(eos->gamma0 * eta))[0];
     return eos->T0 * x + (e - hs_eos_isentrope_energy(eos, eta)) / eos->cv;

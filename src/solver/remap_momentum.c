@@ -173,8 +173,8 @@ static inline double cell_heat(const hs_solver *s, size_t k)
     const double rho_m = f->rho_1[k] / f->vf_1[k];
     if (eos->kind != HS_EOS_MIE_GRUNEISEN)
         return hs_max(0.0, f->e_1[k] - hs_eos_energy_from_temperature(eos, rho_m, 0.0));
-    const double eta = 1.0 - eos->rho0 / rho_m, t = (eta - eos->eta_min) / eos->deta;
-    if (t >= 0.0 && t < (double)(eos->n_table - 1))
+    const double eta = 1.0 - eos->rho0 / rho_m, t = hs_eos_table_t(eos, eta);
+    if (hs_eos_in_table(eos, t))
         return hs_max(0.0, f->e_1[k] - hs_eos_cold_table(eos, t));
     return heat_outside(eos, eta, f->e_1[k]);
 }
