@@ -151,6 +151,39 @@ static void test_return_vs_brent(void)
            err_dep, err_rate, max_it);
 }
 
+/* (1b) Cold material, T = 4 K (2 U_K / T = 788): as Y_T at the drag root
+ * falls from 0.18 to 0.08 Y_P, k om0^2 passes 600 and the return leaves
+ * its vector form (Cu) for the log form (C) (strength.c, lanes_fit); rates
+ * of 1e-270..1e-230 / s, where Brent's reference overflows. Both forms
+ * must satisfy the rate law itself: dep / dt = rate(q - Y_A) and q = q_trial -
+ * 3 G dep. */
+static void test_cold_return(void)
+{
+    const hs_strength m = hns(HS_STRENGTH_SGL);
+    const double T = 4.0, dt = 1e-12, G = m.G0, k = 2.0 * m.U_K / T;
+    const double uc = 3.0 * G * dt / m.C2;
+    int n_vector = 0, n_log = 0, max_it = 0;
+    double err = 0.0;
+    for (int j = 0; j <= 40; ++j) {
+        const double y0 = 0.18 - 0.0025 * j, R = y0 * m.Y_P * (1.0 + uc);
+        const double om0 = 1.0 - R / (m.Y_P * (1.0 + uc));
+        *(k * om0 * om0 < 600.0 ? &n_vector : &n_log) += 1;
+        const double q_trial = m.Y_A + R;
+        const hs_return r = hs_strength_return(&m, q_trial, G, dt, T, m.rho0);
+        const double rate = hs_sgl_rate(&m, r.q - m.Y_A, T);
+        CHECK(rate > 1e-280 && rate < 1e-200, "rate %g at y0 %g", rate, y0);
+        CHECK_REL(r.dep / dt, rate, 1e-9);
+        CHECK_REL(r.q, q_trial - 3.0 * G * r.dep, 1e-12);
+        err = fmax(err, rel(r.dep / dt, rate));
+        max_it = r.iterations > max_it ? r.iterations : max_it;
+    }
+    CHECK(n_vector > 5 && n_log > 5, "points in each form: %d vector, %d log", n_vector, n_log);
+    CHECK(max_it <= 8, "max Newton iterations %d", max_it);
+    printf("cold return (4 K): %d points in (Cu), %d in log form, max rel err rate %.2e, max "
+           "iterations %d\n",
+           n_vector, n_log, err, max_it);
+}
+
 /* (2) The inverse both ways: rates 1e-30..1e9, Y_T/Y_P 1e-6..0.99. */
 static void test_inverse(void)
 {
@@ -472,6 +505,7 @@ int main(void)
 {
     gsl_set_error_handler_off();
     test_return_vs_brent();
+    test_cold_return();
     test_inverse();
     test_drag_limit();
     test_saturation();

@@ -110,43 +110,57 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, double *z
     return it > SGL_MAX_ITER ? SGL_MAX_ITER : it;
 }
 
-/* ---- the return: (C) in v = ln u, many points at a time --------------------- */
+/* ---- the return: (C) multiplied out, in u, many points at a time ------------ */
+
+/* With u_c = 3 G dt / C2 (the drag-only root) and
+ * e^d = (R / (C1 C2)) e^{k om^2} / (1 + u), e^F times u_c, less u_c, is
+ *   H(u) = u (1 + e^d) - u_c = 0                                          (Cu)
+ *   H'(u) = 1 + e^d (1/(1 + u) + 2 k y om u/(1 + u))                      (Cu')
+ * H = u_c (e^F - 1): (C)'s root, and strictly increasing (H' > 0 for
+ * 0 <= y <= 1). One exponential an evaluation against (C)'s three (e^v,
+ * e^{k om^2}, sp), and nearly linear in u at both ends (u << 1: e^d is
+ * fixed; u >> 1: u e^d is), so that Newton from u_c needs fewer steps. The
+ * bracket: u_c above (H(u_c) = u_c e^d > 0); below, u where Y_T = Y_P,
+ * (R - Y_P)/Y_P, where R > Y_P, and u_c / (1 + R/(C1 C2) e^{k om0^2}),
+ * om0 = 1 - y at u_c, since the root has 0 <= om <= om0 and so
+ * e^d <= R/(C1 C2) e^{k om0^2}. Bisection, where Newton leaves it, at the
+ * geometric mean, since the bracket can span many decades. (Cu)'s terms are
+ * finite and normal only where e^d is bounded (lanes_fit); elsewhere (T
+ * under about 5 K, R or dt far outside any shock) the point takes (C) in
+ * log form, one at a time (log_return). */
 
 /* Past this exponent e^d is taken in log form (softplus). */
 static const double SGL_EXP_MAX = 600.0;
 
-/* The residual (C) and its slope (C') at v, lane by lane; *u_out = e^v. The
- * arithmetic is the scalar derivation's, lane by lane, with vmath.h's exp,
- * log and log1p, so a lane's result is independent of the others. */
+/* Whether (Cu) holds no overflow for a point: k om0^2 < SGL_EXP_MAX bounds
+ * e^{k om^2} by 3.8e260, R/(C1 C2) < 1e20 e^d u by 3.8e280 and H' by 1e286
+ * (k om <= (k SGL_EXP_MAX)^(1/2)), and R/(C1 C2) < 1e19 u_c keeps the
+ * bracket's bottom above 1e-280. */
+static bool lanes_fit(const hs_strength *m, double R, double k, double uc)
+{
+    const double om0 = 1.0 - R / (m->Y_P * (1.0 + uc)), r = R / (m->C1 * m->C2);
+    return k * om0 * om0 < SGL_EXP_MAX && k < 1e6 && r < 1e20 && r < 1e19 * uc && uc < 1e200;
+}
+
+/* The residual (Cu) and its slope (Cu') at u, lane by lane, with vmath.h's
+ * exp, so a lane's result is independent of the others: return_om gives om
+ * at u, return_residual H and H' from E = e^{k om^2}. */
 typedef struct {
-    hs_vd R, k, ln_r_c1c2, c, r_c1c2; /* c = ln(3 G dt / C2), r_c1c2 = R/(C1 C2) */
+    hs_vd R, k, r_c1c2, uc; /* r_c1c2 = R/(C1 C2) */
     double inv_y_p;
 } return_problem;
 
-__attribute__((always_inline)) static inline void
-return_residual(const return_problem *p, hs_vd v, hs_vd *f, hs_vd *df, hs_vd *u_out)
+__attribute__((always_inline)) static inline hs_vd return_om(const return_problem *p, hs_vd u)
 {
-    const hs_vd u = hs_v_exp(v), s = u / (1.0 + u);
-    const hs_vd y = p->R / (1.0 + u) * p->inv_y_p, om = 1.0 - y, kom2 = p->k * om * om;
-    /* e^d = R/(C1 C2) e^{k om^2} / (1 + u) directly where it cannot
-     * overflow: one exponential instead of a log and softplus's exponential */
-    const hs_vi small = kom2 < SGL_EXP_MAX;
-    const hs_vd ed = hs_v_sel(small, p->r_c1c2 * hs_v_exp(kom2) / (1.0 + u),
-                                hs_v_set1(__builtin_inf()));
-    const hs_vi direct = ed < 1e300;
-    hs_vd sp = hs_v_log1p(ed), w = ed / (1.0 + ed);
-    if (hs_v_any(~direct)) {
-        /* (L): sp(d) = max(d, 0) + ln(1 + e^-|d|), w = e^d / (1 + e^d) */
-        const hs_vd d = kom2 + p->ln_r_c1c2 - hs_v_log1p(u);
-        const hs_vd e = hs_v_exp(-hs_v_abs(d));
-        const hs_vd w_l = hs_v_sel(d > 0.0, 1.0 / (1.0 + e), e / (1.0 + e));
-        const hs_vd sp_l = hs_v_sel(d > 0.0, d, hs_v_set1(0.0)) + hs_v_log1p(e);
-        sp = hs_v_sel(direct, sp, sp_l);
-        w = hs_v_sel(direct, w, w_l);
-    }
-    *u_out = u;
-    *f = v - p->c + sp;                                 /* (C) */
-    *df = 1.0 + w * s * (2.0 * p->k * y * om - 1.0); /* (C') */
+    return 1.0 - p->R / (1.0 + u) * p->inv_y_p;
+}
+
+__attribute__((always_inline)) static inline void
+return_residual(const return_problem *p, hs_vd u, hs_vd om, hs_vd E, hs_vd *h, hs_vd *dh)
+{
+    const hs_vd inv = 1.0 / (1.0 + u), y = 1.0 - om, ed = p->r_c1c2 * E * inv;
+    *h = (u - p->uc) + u * ed;                                /* (Cu) */
+    *dh = 1.0 + ed * (inv + 2.0 * p->k * y * om * (u * inv)); /* (Cu') */
 }
 
 static inline hs_return plastic(double q, double dep, int iterations)
@@ -154,151 +168,192 @@ static inline hs_return plastic(double q, double dep, int iterations)
     return (hs_return){.dep = dep, .q = q, .work = q * dep, .iterations = iterations};
 }
 
-/* The points of one call past hs_strength_return's early exits (R = q_tr -
- * Y_A > 0, 0 < 2 U_K / T < SGL_K_FROZEN, dt > 0, not saturated), with one
- * G and dt: each point's problem and the bottom of its bracket (the top,
- * c, is the drag-only root and the same for all). */
-enum { SGL_CHUNK = 256 };
-
-typedef struct {
-    double c;
-    double R[SGL_CHUNK], k[SGL_CHUNK], r_c1c2[SGL_CHUNK], ln_r_c1c2[SGL_CHUNK], lo[SGL_CHUNK];
-} return_points;
-
-/* Points [i, i + HS_VLANES) of pts from their R and T (lanes past n
- * repeat the last point, for the logs' sake). */
-static void points_setup(const hs_strength *m, double G, double dt, long i, long n,
-                         const double *T_in, return_points *pts)
-{
-    const double g3 = 3.0 * G;
-    hs_vd R, T;
-    for (int l = 0; l < HS_VLANES; ++l) {
-        const long at = i + l < n ? i + l : n - 1;
-        R[l] = pts->R[at];
-        T[l] = T_in[at];
-    }
-    const hs_vd k = 2.0 * m->U_K / T, r_c1c2 = R / (m->C1 * m->C2);
-    const hs_vd ln_r_c1c2 = hs_v_log(r_c1c2);
-    /* lo: Y_T = Y_P where R > Y_P (F < 0 as not saturated), else from
-     * sp(d) <= max(d, 0) + ln 2 at the drag root */
-    const hs_vi above = R > m->Y_P;
-    /* its logarithm only where a lane needs it (rarely: most points are
-     * saturated there, an early exit) */
-    const hs_vd lo_above = hs_v_any(above) ? hs_v_log((R - m->Y_P) / m->Y_P) : hs_v_set1(0.0);
-    const hs_vd om0 = 1.0 - R / (m->Y_P * (1.0 + g3 * dt / m->C2)); /* 1 - y at the drag root */
-    const hs_vd d0 = k * om0 * om0 + ln_r_c1c2;
-    const hs_vd lo_below = pts->c - hs_v_sel(d0 > 0.0, d0, hs_v_set1(0.0)) - 1.0;
-    const hs_vd lo = hs_v_sel(above, lo_above, lo_below);
-    for (int l = 0; l < HS_VLANES && i + l < n; ++l) {
-        pts->k[i + l] = k[l];
-        pts->r_c1c2[i + l] = r_c1c2[l];
-        pts->ln_r_c1c2[i + l] = ln_r_c1c2[l];
-        pts->lo[i + l] = lo[l];
-    }
-}
-
-/* One vector of lanes in flight: each lane's point, problem and Newton
- * state. A lane whose point has stopped takes the next point. */
+/* Newton's state for HS_VLANES points: each lane's point, problem and
+ * iterate. In solve_points a lane whose point has stopped takes the next
+ * point. */
 typedef struct {
     return_problem p;
-    hs_vd x, lo, hi, dx, last_newton, u_last;
-    hs_vi active;
+    hs_vd x, lo, hi, dx, last_newton;
+    hs_vi active, lo_seen; /* lo_seen: lo is a point evaluated, not the bound */
     long at[HS_VLANES];
     int it[HS_VLANES];
 } return_lanes;
 
-/* Lane l starts point i: Newton from the bracket's top. */
-static inline void lane_load(return_lanes *z, int l, const return_points *pts, long i)
-{
-    z->p.R[l] = pts->R[i];
-    z->p.k[l] = pts->k[i];
-    z->p.r_c1c2[l] = pts->r_c1c2[i];
-    z->p.ln_r_c1c2[l] = pts->ln_r_c1c2[i];
-    z->lo[l] = pts->lo[i];
-    z->hi[l] = z->x[l] = pts->c;
-    z->dx[l] = pts->c - pts->lo[i];
-    z->last_newton[l] = z->u_last[l] = 0.0;
-    z->active[l] = -1;
-    z->at[l] = i;
-    z->it[l] = 0;
-}
-
-/* One iteration of safeguarded Newton on (C) in each active lane's
- * bracket: solve_bracketed's step and stops as selects, and one more stop:
- * after two Newton steps in a row, the error left after this one is about
- * C dx^2 with C = dx / dx_prev^2 (quadratic convergence), so a lane stops
- * when that is below the tolerance (and the step small enough to be in
- * that regime). That spares the evaluation that would only confirm it: the
- * return's accuracy against Brent is unchanged (test_strength), in 2.2
- * evaluations instead of 2.7. Returns the lanes that stopped. */
-__attribute__((always_inline)) static inline hs_vi lanes_step(return_lanes *z)
+/* One step of safeguarded Newton on (Cu) in each active lane's bracket from
+ * H and H' at its iterate, with tolerances relative to u: solve_bracketed's
+ * step and stops as selects, the bisection at the geometric mean, and one
+ * more stop: after two Newton steps in a row, the error left after this one
+ * is about C dx^2 with C = dx / dx_prev^2 (quadratic convergence), so a lane
+ * stops when that is below the tolerance (and the step small enough to be
+ * in that regime). That spares the evaluation that would only confirm it.
+ * Returns the lanes that stopped. */
+__attribute__((always_inline)) static inline hs_vi lanes_advance(return_lanes *z, hs_vd h,
+                                                                 hs_vd dh)
 {
     const hs_vi active = z->active;
-    const hs_vd x = z->x, lo0 = z->lo, hi0 = z->hi;
-    hs_vd f, df, u;
-    return_residual(&z->p, x, &f, &df, &u);
-    z->u_last = hs_v_sel(active, u, z->u_last);
-    const hs_vi neg = f < 0.0, pos = f > 0.0, root = ~(neg | pos);
-    const hs_vd lo = hs_v_sel(active & neg, x, lo0), hi = hs_v_sel(active & pos, x, hi0);
-    const hs_vd newton = -f / df, dx_old = z->dx, xn = x + newton;
+    const hs_vd x = z->x;
+    const hs_vi neg = h < 0.0, pos = h > 0.0, root = ~(neg | pos);
+    const hs_vd lo = hs_v_sel(active & neg, x, z->lo), hi = hs_v_sel(active & pos, x, z->hi);
+    const hs_vi lo_seen = z->lo_seen | (active & neg);
+    const hs_vd newton = -h / dh, dx_old = z->dx, xn = x + newton, tol = SGL_TOL * x;
     const hs_vi is_newton =
-        (hs_v_abs(newton) <= SGL_TOL) | /* converged, even where x + newton rounds to x */
-        ((xn > lo) & (xn < hi) & (hs_v_abs(2.0 * f) <= hs_v_abs(dx_old * df)));
-    const hs_vd step = hs_v_sel(is_newton, newton, lo + 0.5 * (hi - lo) - x);
+        (hs_v_abs(newton) <= tol) | /* converged, even where x + newton rounds to x */
+        ((xn > lo) & (xn < hi) & (hs_v_abs(2.0 * h) <= hs_v_abs(dx_old * dh)));
+    /* Newton past a bottom not yet evaluated: the root is close to it (H is
+     * concave there, and the bound tight), so the next point is the bottom
+     * itself, from which Newton climbs to the root */
+    const hs_vi to_lo = ~is_newton & (xn <= lo) & ~lo_seen;
+    hs_vd step = hs_v_sel(to_lo, lo - x, newton);
+    if (hs_v_any(active & ~is_newton & ~to_lo)) { /* rare: bisection */
+        hs_vd mid;
+        for (int l = 0; l < HS_VLANES; ++l)
+            mid[l] = sqrt(lo[l]) * sqrt(hi[l]);
+        step = hs_v_sel(is_newton | to_lo, step, mid - x);
+    }
     const hs_vd adx = hs_v_abs(step), last = z->last_newton;
-    const hs_vi converged = (adx <= SGL_TOL) | (hi - lo <= SGL_TOL);
+    const hs_vi converged = (adx <= tol) | (hi - lo <= SGL_TOL * hi);
     const hs_vd ratio = step / last; /* the early stop */
-    const hs_vi early = is_newton & (last != 0.0) & (adx < hs_v_abs(last)) & (adx <= 1e-6) &
-                        (adx * ratio * ratio <= SGL_TOL);
+    const hs_vi early = is_newton & (last != 0.0) & (adx < hs_v_abs(last)) & (adx <= 1e-6 * x) &
+                        (adx * ratio * ratio <= tol);
     const hs_vi moves = active & ~root;
     z->lo = lo;
     z->hi = hi;
+    z->lo_seen = lo_seen;
     z->dx = hs_v_sel(active & root, hs_v_set1(0.0), hs_v_sel(moves, step, dx_old));
     z->x = hs_v_sel(moves, x + step, x);
     z->last_newton = hs_v_sel(moves, hs_v_sel(is_newton, step, hs_v_set1(0.0)), last);
     return active & (root | converged | early);
 }
 
-/* Lane l's point has stopped: its return, from e^x at the last evaluation
- * and the step after it (|step| <= 1e-6). */
+/* The return of lane l's point from u after its last step. */
 static inline hs_return lane_result(const hs_strength *m, double G, const return_lanes *z, int l)
 {
-    const double dx = z->dx[l], u = z->u_last[l] * (1.0 + dx * (1.0 + 0.5 * dx));
-    const double y_t = z->p.R[l] / (1.0 + u);
+    const double u = z->x[l], y_t = z->p.R[l] / (1.0 + u);
     return plastic(m->Y_A + y_t, y_t * u / (3.0 * G), z->it[l]);
 }
 
-/* The returns of pts' n points: SGL_GROUPS vectors of lanes stepped
- * together, so that the latency of one vector's chain of exponentials and
- * logarithms (each evaluation waits on the one before) is filled by the
- * other's work, and each lane refilled with the next point as soon as its
- * own stops, so that no lane idles while another converges. A point's
- * iterations and result are what it gets alone. */
+/* The points of one call past hs_strength_return's early exits (R = q_tr -
+ * Y_A > 0, 0 < 2 U_K / T < SGL_K_FROZEN, dt > 0, not saturated, lanes_fit),
+ * with one G and dt, after their first Newton step (points_setup). */
+enum { SGL_CHUNK = 256 };
+
+typedef struct {
+    double uc;
+    double R[SGL_CHUNK], k[SGL_CHUNK], r_c1c2[SGL_CHUNK];
+    double x[SGL_CHUNK], lo[SGL_CHUNK], hi[SGL_CHUNK], dx[SGL_CHUNK], last_newton[SGL_CHUNK];
+    unsigned char lo_seen[SGL_CHUNK], stopped[SGL_CHUNK];
+} return_points;
+
+/* Points [i, i + HS_VLANES) of pts from their R and T (lanes past n repeat
+ * the last point): each one's problem, its bracket, and the first step of
+ * Newton from u_c. That step's exponential, e^{k om0^2}, is also the one
+ * that the bracket's bottom needs, so the first evaluation costs a few
+ * products, and it runs here, where the points are independent and
+ * their exponentials overlap, not in solve_points' chains, which wait on
+ * each one. A point that stops at once has its result in out. */
+static void points_setup(const hs_strength *m, double G, long i, long n, const double *T_in,
+                         return_points *pts, hs_return *out)
+{
+    return_lanes z;
+    for (int l = 0; l < HS_VLANES; ++l) {
+        const long at = i + l < n ? i + l : n - 1;
+        z.p.R[l] = pts->R[at];
+        z.p.k[l] = 2.0 * m->U_K / T_in[at];
+        z.it[l] = 1;
+    }
+    z.p.uc = hs_v_set1(pts->uc);
+    z.p.inv_y_p = 1.0 / m->Y_P;
+    z.p.r_c1c2 = z.p.R / (m->C1 * m->C2);
+    const hs_vd om0 = return_om(&z.p, z.p.uc), E0 = hs_v_exp(z.p.k * om0 * om0);
+    const hs_vd lo_below = z.p.uc / (1.0 + z.p.r_c1c2 * E0);
+    const hs_vd lo_above = (z.p.R - m->Y_P) / m->Y_P; /* negative where R < Y_P */
+    z.lo = hs_v_sel(lo_above > lo_below, lo_above, lo_below);
+    z.x = z.hi = z.p.uc;
+    z.dx = hs_v_set1(__builtin_inf()); /* the first step may cross the bracket */
+    z.last_newton = hs_v_set1(0.0);
+    z.active = z.p.uc == z.p.uc; /* all */
+    z.lo_seen = ~z.active;
+    hs_vd h, dh;
+    return_residual(&z.p, z.x, om0, E0, &h, &dh);
+    const hs_vi stops = lanes_advance(&z, h, dh);
+    for (int l = 0; l < HS_VLANES && i + l < n; ++l) {
+        const long at = i + l;
+        pts->k[at] = z.p.k[l];
+        pts->r_c1c2[at] = z.p.r_c1c2[l];
+        pts->x[at] = z.x[l];
+        pts->lo[at] = z.lo[l];
+        pts->hi[at] = z.hi[l];
+        pts->dx[at] = z.dx[l];
+        pts->last_newton[at] = z.last_newton[l];
+        pts->lo_seen[at] = (unsigned char)(z.lo_seen[l] != 0);
+        pts->stopped[at] = (unsigned char)(stops[l] != 0);
+        if (stops[l])
+            out[at] = lane_result(m, G, &z, l);
+    }
+}
+
+/* Lane l takes point i where points_setup left it. */
+static inline void lane_load(return_lanes *z, int l, const return_points *pts, long i)
+{
+    z->p.R[l] = pts->R[i];
+    z->p.k[l] = pts->k[i];
+    z->p.r_c1c2[l] = pts->r_c1c2[i];
+    z->x[l] = pts->x[i];
+    z->lo[l] = pts->lo[i];
+    z->hi[l] = pts->hi[i];
+    z->dx[l] = pts->dx[i];
+    z->last_newton[l] = pts->last_newton[i];
+    z->lo_seen[l] = pts->lo_seen[i] ? -1 : 0;
+    z->active[l] = -1;
+    z->at[l] = i;
+    z->it[l] = 1;
+}
+
+/* The next point that has not stopped in points_setup, from *next. */
+static inline long next_point(const return_points *pts, long n, long *next)
+{
+    while (*next < n && pts->stopped[*next])
+        ++*next;
+    return *next < n ? (*next)++ : -1;
+}
+
+/* The returns of pts' n points after points_setup: SGL_GROUPS vectors of
+ * lanes stepped together, so that the latency of one vector's chain (each
+ * evaluation waits on the one before) is filled by the other's work, and
+ * each lane refilled with the next point as soon as its own stops, so that
+ * no lane idles while another converges. A point's iterations and result
+ * are what it gets alone. */
 enum { SGL_GROUPS = 2 };
 
 static void solve_points(const hs_strength *m, double G, long n, const return_points *pts,
                          hs_return *out)
 {
     return_lanes z[SGL_GROUPS];
-    long next = 0;
+    long next = 0, last = -1;
     for (int g = 0; g < SGL_GROUPS; ++g) {
-        z[g].p.c = hs_v_set1(pts->c);
+        z[g].p.uc = hs_v_set1(pts->uc);
         z[g].p.inv_y_p = 1.0 / m->Y_P;
         for (int l = 0; l < HS_VLANES; ++l) {
-            lane_load(&z[g], l, pts, next < n ? next : n - 1); /* idle lanes copy a point */
-            if (next < n)
-                ++next;
-            else
+            const long i = next_point(pts, n, &next);
+            if (i >= 0)
+                last = i;
+            lane_load(&z[g], l, pts, i >= 0 ? i : last >= 0 ? last : 0); /* idle lanes copy one */
+            if (i < 0)
                 z[g].active[l] = 0;
         }
     }
+    if (last < 0)
+        return; /* every point stopped at its first step */
     for (;;) {
         int busy = 0;
         for (int g = 0; g < SGL_GROUPS; ++g) {
             if (!hs_v_any(z[g].active))
                 continue;
             busy = 1;
-            const hs_vi stops = lanes_step(&z[g]);
+            hs_vd h, dh;
+            const hs_vd om = return_om(&z[g].p, z[g].x);
+            return_residual(&z[g].p, z[g].x, om, hs_v_exp(z[g].p.k * om * om), &h, &dh);
+            const hs_vi stops = lanes_advance(&z[g], h, dh);
             for (int l = 0; l < HS_VLANES; ++l) {
                 if (!z[g].active[l])
                     continue;
@@ -307,8 +362,9 @@ static void solve_points(const hs_strength *m, double G, long n, const return_po
                 if (stops[l])
                     ++z[g].it[l];
                 out[z[g].at[l]] = lane_result(m, G, &z[g], l);
-                if (next < n)
-                    lane_load(&z[g], l, pts, next++);
+                const long i = next_point(pts, n, &next);
+                if (i >= 0)
+                    lane_load(&z[g], l, pts, i);
                 else
                     z[g].active[l] = 0;
             }
@@ -316,6 +372,43 @@ static void solve_points(const hs_strength *m, double G, long n, const return_po
         if (!busy)
             return;
     }
+}
+
+/* ---- the return in log form, one point: where (Cu) could overflow ---------- */
+
+typedef struct {
+    double R, k, ln_r_c1c2, c, inv_y_p; /* c = ln(3 G dt / C2) = ln u_c */
+} log_problem;
+
+/* (C) and (C') at v = ln u, with softplus for sp(d) (L). */
+static sgl_residual log_residual(void *ctx, double v)
+{
+    const log_problem *p = ctx;
+    const double u = exp(v), s = u / (1.0 + u);
+    const double y = p->R / (1.0 + u) * p->inv_y_p, om = 1.0 - y;
+    double w;
+    const double sp = softplus(p->k * om * om + p->ln_r_c1c2 - log1p(u), &w);
+    return (sgl_residual){v - p->c + sp, 1.0 + w * s * (2.0 * p->k * y * om - 1.0)};
+}
+
+/* Safeguarded Newton on (C). The bracket's bottom: Y_T = Y_P where R > Y_P
+ * (F < 0 there, as not saturated), else from sp(d) <= max(d, 0) + ln 2,
+ * d <= d0 = d at u_c: F(c - max(d0, 0) - 1) < 0. The start: v = c -
+ * max(d0, 0), the root where u << 1 (then d is d0) and sp(d) is d or 0. */
+static hs_return log_return(const hs_strength *m, double R, double G, double dt, double k)
+{
+    const double uc = 3.0 * G * dt / m->C2;
+    log_problem p = {.R = R,
+                     .k = k,
+                     .ln_r_c1c2 = log(R / (m->C1 * m->C2)),
+                     .c = log(uc),
+                     .inv_y_p = 1.0 / m->Y_P};
+    const double om0 = 1.0 - R / (m->Y_P * (1.0 + uc)), d0 = k * om0 * om0 + p.ln_r_c1c2;
+    const double lo = R > m->Y_P ? log((R - m->Y_P) / m->Y_P) : p.c - hs_max(d0, 0.0) - 1.0;
+    double v = hs_max(lo, p.c - hs_max(d0, 0.0));
+    const int it = solve_bracketed(log_residual, &p, lo, p.c, &v);
+    const double u = exp(v), y_t = R / (1.0 + u);
+    return plastic(m->Y_A + y_t, y_t * u / (3.0 * G), it);
 }
 
 /* R = q_tr - Y_A > 0: the return's early exits, or true (the Newton solve
@@ -332,6 +425,10 @@ static bool sgl_return_exits(const hs_strength *m, double R, double G, double dt
     }
     if (R - m->Y_P >= g3 * dt * saturation_rate(m)) { /* g(Y_P) >= 0: saturated */
         *r = plastic(m->Y_A + m->Y_P, (R - m->Y_P) / g3, 0);
+        return false;
+    }
+    if (!lanes_fit(m, R, k, g3 * dt / m->C2)) {
+        *r = log_return(m, R, G, dt, k);
         return false;
     }
     return true;
@@ -443,12 +540,12 @@ static bool return_exits(const hs_strength *m, double q_trial, double G, double 
 }
 
 /* The gathered points' returns: setup in vectors, then solve_points. */
-static void solve_gathered(const hs_strength *m, double G, double dt, long k, const double *T,
+static void solve_gathered(const hs_strength *m, double G, long k, const double *T,
                            return_points *pts, const long *at, hs_return *out)
 {
     hs_return r[SGL_CHUNK];
     for (long i = 0; i < k; i += HS_VLANES)
-        points_setup(m, G, dt, i, k, T, pts);
+        points_setup(m, G, i, k, T, pts, r);
     solve_points(m, G, k, pts, r);
     for (long i = 0; i < k; ++i)
         out[at[i]] = r[i];
@@ -458,7 +555,7 @@ void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, do
                          const double *T, const double *rho, hs_return *out)
 {
     return_points pts;
-    pts.c = log(3.0 * G * dt / m->C2);
+    pts.uc = 3.0 * G * dt / m->C2;
     double T_k[SGL_CHUNK];
     long at[SGL_CHUNK], k = 0;
     for (long i = 0; i < n; ++i) {
@@ -467,12 +564,12 @@ void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, do
         T_k[k] = T[i];
         at[k++] = i;
         if (k == SGL_CHUNK) {
-            solve_gathered(m, G, dt, k, T_k, &pts, at, out);
+            solve_gathered(m, G, k, T_k, &pts, at, out);
             k = 0;
         }
     }
     if (k > 0)
-        solve_gathered(m, G, dt, k, T_k, &pts, at, out);
+        solve_gathered(m, G, k, T_k, &pts, at, out);
 }
 
 hs_return hs_strength_return(const hs_strength *m, double q_trial, double G, double dt, double T,
