@@ -9,8 +9,8 @@
  * (R) adds a thermally activated (Peierls) resistance and a phonon drag. In
  * log form, with d the log of the ratio of the two terms,
  *   d = k (1 - y)^2 + ln(Y_T / (C1 C2)),   ln rate = ln(Y_T/C2) - sp(d)   (L)
- * where sp(d) = ln(1 + e^d) is evaluated without overflow: rates from 1e-300
- * to 1e10 cost the same. A huge exponent means a tiny rate (the Peierls term
+ * where sp(d) = ln(1 + e^d) is evaluated without overflow, for rates from
+ * 1e-300 to 1e10. A huge exponent means a tiny rate (the Peierls term
  * dominates), not the drag limit; the drag limit Y_T = C2 rate is e^d << 1.
  *
  * Return (backward Euler, radial, von Mises): q = q_tr - 3 G dep = Y(dep/dt).
@@ -22,8 +22,11 @@
  * F is strictly increasing (F' > 0 for y <= 1). sp >= 0 bounds v above by
  * the drag-only root ln(3 G dt/C2); below, by Y_T = Y_P when R > Y_P (after
  * the saturation test g(Y_P) = R - Y_P - 3 G dt rate(Y_P) >= 0), else by
- * sp(d) <= max(d, 0) + ln 2. Safeguarded Newton on (C) in that bracket
- * (Numerical Recipes' rtsafe), bisection when a step leaves it.
+ * sp(d) <= max(d, 0) + ln 2. The solver takes (C) multiplied out, in u
+ * ((Cu) below: one exponential an evaluation instead of three), wherever
+ * its terms cannot overflow, and (C) itself elsewhere; safeguarded Newton
+ * (Numerical Recipes' rtsafe) in the bracket either way, bisection when a
+ * step leaves it.
  *
  * Jaumann, plane strain: S_dot = 2 G d' + W S - S W with w = (l_yx - l_xy)/2,
  *   sxx_dot = 2G d'xx - 2 w sxy,  syy_dot = 2G d'yy + 2 w sxy,
