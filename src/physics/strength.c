@@ -44,6 +44,7 @@
 
 #include <math.h>
 #include <stdbool.h>
+#include <string.h>
 
 #include "hotspot/minmax.h"
 #include "hotspot/vmath.h"
@@ -237,33 +238,41 @@ static inline hs_return lane_result(const hs_strength *m, double G, const return
 
 /* The points of one call past hs_strength_return's early exits (R = q_tr -
  * Y_A > 0, 0 < 2 U_K / T < SGL_K_FROZEN, dt > 0, not saturated, lanes_fit),
- * with one G and dt, after their first Newton step (points_setup). */
-enum { SGL_CHUNK = 256 };
+ * with one G and dt, after their first Newton step (points_setup). The
+ * arrays hold whole vectors: past the last point, copies of it. */
+enum { SGL_CHUNK = 256, SGL_PAD = SGL_CHUNK + HS_VLANES };
 
 typedef struct {
     double uc;
-    double R[SGL_CHUNK], k[SGL_CHUNK], r_c1c2[SGL_CHUNK];
-    double x[SGL_CHUNK], lo[SGL_CHUNK], hi[SGL_CHUNK], dx[SGL_CHUNK], last_newton[SGL_CHUNK];
-    unsigned char lo_seen[SGL_CHUNK], stopped[SGL_CHUNK];
+    double R[SGL_PAD], T[SGL_PAD], k[SGL_PAD], r_c1c2[SGL_PAD];
+    double x[SGL_PAD], lo[SGL_PAD], hi[SGL_PAD], dx[SGL_PAD], last_newton[SGL_PAD];
+    int64_t lo_seen[SGL_PAD], stopped[SGL_PAD];
 } return_points;
 
-/* Points [i, i + HS_VLANES) of pts from their R and T (lanes past n repeat
- * the last point): each one's problem, its bracket, and the first step of
- * Newton from u_c. That step's exponential, e^{k om0^2}, is also the one
- * that the bracket's bottom needs, so the first evaluation costs a few
- * products, and it runs here, where the points are independent and
- * their exponentials overlap, not in solve_points' chains, which wait on
- * each one. A point that stops at once has its result in out. */
-static void points_setup(const hs_strength *m, double G, long i, long n, const double *T_in,
-                         return_points *pts, hs_return *out)
+__attribute__((always_inline)) static inline hs_vd load_vd(const double *a)
+{
+    hs_vd v;
+    memcpy(&v, a, sizeof v);
+    return v;
+}
+
+__attribute__((always_inline)) static inline void store_vd(double *a, hs_vd v)
+{
+    memcpy(a, &v, sizeof v);
+}
+
+/* Points [i, i + HS_VLANES) of pts: each one's problem, its bracket, and
+ * the first step of Newton from u_c. That step's exponential, e^{k om0^2},
+ * is also the one that the bracket's bottom needs, so the first evaluation
+ * costs a few products, and it runs here, where the points are independent
+ * and their exponentials overlap, not in solve_points' chains, which wait
+ * on each one. A point that stops at once has its result in out. */
+static void points_setup(const hs_strength *m, double G, long i, long n, return_points *pts,
+                         hs_return *out)
 {
     return_lanes z;
-    for (int l = 0; l < HS_VLANES; ++l) {
-        const long at = i + l < n ? i + l : n - 1;
-        z.p.R[l] = pts->R[at];
-        z.p.k[l] = 2.0 * m->U_K / T_in[at];
-        z.it[l] = 1;
-    }
+    z.p.R = load_vd(pts->R + i);
+    z.p.k = 2.0 * m->U_K / load_vd(pts->T + i);
     z.p.uc = hs_v_set1(pts->uc);
     z.p.inv_y_p = 1.0 / m->Y_P;
     z.p.r_c1c2 = z.p.R / (m->C1 * m->C2);
@@ -279,20 +288,21 @@ static void points_setup(const hs_strength *m, double G, long i, long n, const d
     hs_vd h, dh;
     return_residual(&z.p, z.x, om0, E0, &h, &dh);
     const hs_vi stops = lanes_advance(&z, h, dh);
-    for (int l = 0; l < HS_VLANES && i + l < n; ++l) {
-        const long at = i + l;
-        pts->k[at] = z.p.k[l];
-        pts->r_c1c2[at] = z.p.r_c1c2[l];
-        pts->x[at] = z.x[l];
-        pts->lo[at] = z.lo[l];
-        pts->hi[at] = z.hi[l];
-        pts->dx[at] = z.dx[l];
-        pts->last_newton[at] = z.last_newton[l];
-        pts->lo_seen[at] = (unsigned char)(z.lo_seen[l] != 0);
-        pts->stopped[at] = (unsigned char)(stops[l] != 0);
-        if (stops[l])
-            out[at] = lane_result(m, G, &z, l);
-    }
+    store_vd(pts->k + i, z.p.k);
+    store_vd(pts->r_c1c2 + i, z.p.r_c1c2);
+    store_vd(pts->x + i, z.x);
+    store_vd(pts->lo + i, z.lo);
+    store_vd(pts->hi + i, z.hi);
+    store_vd(pts->dx + i, z.dx);
+    store_vd(pts->last_newton + i, z.last_newton);
+    memcpy(pts->lo_seen + i, &z.lo_seen, sizeof z.lo_seen);
+    memcpy(pts->stopped + i, &stops, sizeof stops);
+    if (hs_v_any(stops))
+        for (int l = 0; l < HS_VLANES && i + l < n; ++l)
+            if (stops[l]) {
+                z.it[l] = 1;
+                out[i + l] = lane_result(m, G, &z, l);
+            }
 }
 
 /* Lane l takes point i where points_setup left it. */
@@ -306,7 +316,7 @@ static inline void lane_load(return_lanes *z, int l, const return_points *pts, l
     z->hi[l] = pts->hi[i];
     z->dx[l] = pts->dx[i];
     z->last_newton[l] = pts->last_newton[i];
-    z->lo_seen[l] = pts->lo_seen[i] ? -1 : 0;
+    z->lo_seen[l] = pts->lo_seen[i];
     z->active[l] = -1;
     z->at[l] = i;
     z->it[l] = 1;
@@ -543,12 +553,16 @@ static bool return_exits(const hs_strength *m, double q_trial, double G, double 
 }
 
 /* The gathered points' returns: setup in vectors, then solve_points. */
-static void solve_gathered(const hs_strength *m, double G, long k, const double *T,
-                           return_points *pts, const long *at, hs_return *out)
+static void solve_gathered(const hs_strength *m, double G, long k, return_points *pts,
+                           const long *at, hs_return *out)
 {
     hs_return r[SGL_CHUNK];
+    for (long i = k; i < k + HS_VLANES - 1; ++i) { /* whole vectors */
+        pts->R[i] = pts->R[k - 1];
+        pts->T[i] = pts->T[k - 1];
+    }
     for (long i = 0; i < k; i += HS_VLANES)
-        points_setup(m, G, i, k, T, pts, r);
+        points_setup(m, G, i, k, pts, r);
     solve_points(m, G, k, pts, r);
     for (long i = 0; i < k; ++i)
         out[at[i]] = r[i];
@@ -559,20 +573,19 @@ void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, do
 {
     return_points pts;
     pts.uc = 3.0 * G * dt / m->C2;
-    double T_k[SGL_CHUNK];
     long at[SGL_CHUNK], k = 0;
     for (long i = 0; i < n; ++i) {
         if (!return_exits(m, q_trial[i], G, dt, T[i], rho[i], &out[i], &pts.R[k]))
             continue;
-        T_k[k] = T[i];
+        pts.T[k] = T[i];
         at[k++] = i;
         if (k == SGL_CHUNK) {
-            solve_gathered(m, G, k, T_k, &pts, at, out);
+            solve_gathered(m, G, k, &pts, at, out);
             k = 0;
         }
     }
     if (k > 0)
-        solve_gathered(m, G, k, T_k, &pts, at, out);
+        solve_gathered(m, G, k, &pts, at, out);
 }
 
 hs_return hs_strength_return(const hs_strength *m, double q_trial, double G, double dt, double T,
