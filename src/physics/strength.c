@@ -68,12 +68,6 @@ static inline double softplus(double d, double *w)
     return hs_max(d, 0.0) + log1p(e);
 }
 
-/* (R) at Y_T = Y_P, where the exponential is 1 whatever T. */
-static inline double saturation_rate(const hs_strength *m)
-{
-    return m->C1 * m->Y_P / (m->Y_P + m->C1 * m->C2);
-}
-
 /* ---- safeguarded Newton for a strictly increasing residual ----------------- */
 
 typedef struct {
@@ -136,14 +130,41 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, double *z
 /* Past this exponent e^d is taken in log form (softplus). */
 static const double SGL_EXP_MAX = 600.0;
 
+/* What the early exits of one call (one G and dt) compare with, once: the
+ * saturation test's threshold, the frozen test's T, and lanes_fit's bounds
+ * as products, so that no point needs a division. */
+typedef struct {
+    double g3, uc, saturated, T_frozen, T_fit, W, fit_a, R_fit;
+} exit_bounds;
+
+/* (R) at Y_T = Y_P, where the exponential is 1 whatever T. */
+static inline double saturation_rate(const hs_strength *m)
+{
+    return m->C1 * m->Y_P / (m->Y_P + m->C1 * m->C2);
+}
+
+static exit_bounds exits_of(const hs_strength *m, double G, double dt)
+{
+    const double g3 = 3.0 * G, uc = g3 * dt / m->C2, W = m->Y_P * (1.0 + uc);
+    return (exit_bounds){.g3 = g3,
+                         .uc = uc,
+                         .saturated = g3 * dt * saturation_rate(m),
+                         .T_frozen = 2.0 * m->U_K / SGL_K_FROZEN,
+                         .T_fit = 2.0 * m->U_K / 1e6,
+                         .W = W,
+                         .fit_a = SGL_EXP_MAX * W * W / (2.0 * m->U_K),
+                         .R_fit = uc < 1e200 ? fmin(1e20, 1e19 * uc) * (m->C1 * m->C2) : 0.0};
+}
+
 /* Whether (Cu) holds no overflow for a point: k om0^2 < SGL_EXP_MAX bounds
  * e^{k om^2} by 3.8e260, R/(C1 C2) < 1e20 e^d u by 3.8e280 and H' by 1e286
- * (k om <= (k SGL_EXP_MAX)^(1/2)), and R/(C1 C2) < 1e19 u_c keeps the
- * bracket's bottom above 1e-280. */
-static bool lanes_fit(const hs_strength *m, double R, double k, double uc)
+ * (k om <= (k SGL_EXP_MAX)^(1/2), k < 1e6), and R/(C1 C2) < 1e19 u_c keeps
+ * the bracket's bottom above 1e-280. With om0 = (W - R)/W, W = Y_P (1 +
+ * u_c), and k = 2 U_K / T, the first test is (W - R)^2 < fit_a T. */
+static bool lanes_fit(const exit_bounds *b, double R, double T)
 {
-    const double om0 = 1.0 - R / (m->Y_P * (1.0 + uc)), r = R / (m->C1 * m->C2);
-    return k * om0 * om0 < SGL_EXP_MAX && k < 1e6 && r < 1e20 && r < 1e19 * uc && uc < 1e200;
+    const double w = b->W - R;
+    return w * w < b->fit_a * T && T > b->T_fit && R < b->R_fit;
 }
 
 /* The residual (Cu) and its slope (Cu') at u, lane by lane, with vmath.h's
@@ -426,22 +447,21 @@ static hs_return log_return(const hs_strength *m, double R, double G, double dt,
 
 /* R = q_tr - Y_A > 0: the return's early exits, or true (the Newton solve
  * is needed). */
-static bool sgl_return_exits(const hs_strength *m, double R, double G, double dt, double T,
-                             hs_return *r)
+static bool sgl_return_exits(const hs_strength *m, const exit_bounds *b, double R, double G,
+                             double dt, double T, hs_return *r)
 {
-    const double g3 = 3.0 * G, k = T > 0.0 ? 2.0 * m->U_K / T : INFINITY;
-    if (!(k < SGL_K_FROZEN) || !(dt > 0.0)) {
+    if (!(T > b->T_frozen) || !(dt > 0.0)) { /* 2 U_K / T >= SGL_K_FROZEN */
         /* T -> 0+ or dt -> 0: rate(Y_T < Y_P) -> 0, so plastic flow only at Y_P */
         const double y_t = hs_min(R, m->Y_P);
-        *r = plastic(m->Y_A + y_t, (R - y_t) / g3, 0);
+        *r = plastic(m->Y_A + y_t, (R - y_t) / b->g3, 0);
         return false;
     }
-    if (R - m->Y_P >= g3 * dt * saturation_rate(m)) { /* g(Y_P) >= 0: saturated */
-        *r = plastic(m->Y_A + m->Y_P, (R - m->Y_P) / g3, 0);
+    if (R - m->Y_P >= b->saturated) { /* g(Y_P) >= 0: saturated */
+        *r = plastic(m->Y_A + m->Y_P, (R - m->Y_P) / b->g3, 0);
         return false;
     }
-    if (!lanes_fit(m, R, k, g3 * dt / m->C2)) {
-        *r = log_return(m, R, G, dt, k);
+    if (!lanes_fit(b, R, T)) {
+        *r = log_return(m, R, G, dt, 2.0 * m->U_K / T);
         return false;
     }
     return true;
@@ -529,8 +549,8 @@ double hs_strength_flow_stress(const hs_strength *m, double rate, double T, doub
 
 /* One point up to the SGL Newton solve: true (and *R = q_trial - Y_A) when
  * it is needed, else false with the return in *r. */
-static bool return_exits(const hs_strength *m, double q_trial, double G, double dt, double T,
-                         double rho, hs_return *r, double *R)
+static bool return_exits(const hs_strength *m, const exit_bounds *b, double q_trial, double G,
+                         double dt, double T, double rho, hs_return *r, double *R)
 {
     if (m->model == HS_STRENGTH_NONE) {
         *r = (hs_return){0};
@@ -549,7 +569,7 @@ static bool return_exits(const hs_strength *m, double q_trial, double G, double 
         return false;
     }
     *R = q_trial - m->Y_A;
-    return sgl_return_exits(m, *R, G, dt, T, r);
+    return sgl_return_exits(m, b, *R, G, dt, T, r);
 }
 
 /* The gathered points' returns: setup in vectors, then solve_points. */
@@ -571,11 +591,12 @@ static void solve_gathered(const hs_strength *m, double G, long k, return_points
 void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, double G, double dt,
                          const double *T, const double *rho, hs_return *out)
 {
+    const exit_bounds b = exits_of(m, G, dt);
     return_points pts;
-    pts.uc = 3.0 * G * dt / m->C2;
+    pts.uc = b.uc;
     long at[SGL_CHUNK], k = 0;
     for (long i = 0; i < n; ++i) {
-        if (!return_exits(m, q_trial[i], G, dt, T[i], rho[i], &out[i], &pts.R[k]))
+        if (!return_exits(m, &b, q_trial[i], G, dt, T[i], rho[i], &out[i], &pts.R[k]))
             continue;
         pts.T[k] = T[i];
         at[k++] = i;
