@@ -184,6 +184,38 @@ static void test_cold_return(void)
            n_vector, n_log, err, max_it);
 }
 
+/* (1c) The rate law itself over states far from a shock's: T 6..580 K,
+ * dt 1e-15..1e-10 s, R = q_trial - Y_A from 1e-8 to 10 Y_P (81 a decade
+ * set): every iterative return must satisfy dep / dt = rate(q - Y_A) and q =
+ * q_trial - 3 G dep. Where the bracket spans decades (cold, long steps) the
+ * solve bisects; a bisection that lost its point to rounding once returned
+ * dep = 0 here. */
+static void test_return_sweep(void)
+{
+    const hs_strength m = hns(HS_STRENGTH_SGL);
+    const double temps[] = {6.0, 20.0, 100.0, 300.0, 580.0}, dts[] = {1e-15, 1e-12, 1e-10};
+    double err = 0.0;
+    int n = 0, max_it = 0;
+    for (size_t a = 0; a < 3; ++a)
+        for (size_t b = 0; b < 5; ++b)
+            for (int j = 0; j <= 80; ++j) {
+                const double R = m.Y_P * pow(10.0, -8.0 + 0.1125 * j), q_trial = m.Y_A + R;
+                const hs_return r = hs_strength_return(&m, q_trial, m.G0, dts[a], temps[b],
+                                                       3.0 * m.rho0);
+                if (r.iterations == 0)
+                    continue; /* an early exit: saturated, elastic */
+                const double rate = hs_sgl_rate(&m, r.q - m.Y_A, temps[b]);
+                CHECK_REL(r.dep / dts[a], rate, 1e-8);
+                CHECK_REL(r.q, q_trial - 3.0 * m.G0 * r.dep, 1e-12);
+                err = fmax(err, rel(r.dep / dts[a], rate));
+                max_it = r.iterations > max_it ? r.iterations : max_it;
+                ++n;
+            }
+    CHECK(n > 1000, "%d iterative returns", n);
+    CHECK(max_it <= 20, "max Newton iterations %d", max_it);
+    printf("return sweep: %d points, max rel err rate %.2e, max iterations %d\n", n, err, max_it);
+}
+
 /* (2) The inverse both ways: rates 1e-30..1e9, Y_T/Y_P 1e-6..0.99. */
 static void test_inverse(void)
 {
@@ -506,6 +538,7 @@ int main(void)
     gsl_set_error_handler_off();
     test_return_vs_brent();
     test_cold_return();
+    test_return_sweep();
     test_inverse();
     test_drag_limit();
     test_saturation();

@@ -129,12 +129,17 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, double *z
 
 /* Past this exponent e^d is taken in log form (softplus). */
 static const double SGL_EXP_MAX = 600.0;
+/* (Cu) only where k om^2 varies by less than this over the bracket: where
+ * it varies more, H is an exponential wall in u, which Newton descends a
+ * unit of its logarithm a step, and (C) in log form is the faster. */
+static const double SGL_EXP_RANGE = 4.0;
 
 /* What the early exits of one call (one G and dt) compare with, once: the
  * saturation test's threshold, the frozen test's T, and lanes_fit's bounds
  * as products, so that no point needs a division. */
 typedef struct {
     double g3, uc, saturated, T_frozen, T_fit, W, fit_a, R_fit;
+    double inv_w2, inv_y_p2, range_a; /* 1/W^2, 1/Y_P^2, SGL_EXP_RANGE / (2 U_K) */
 } exit_bounds;
 
 /* (R) at Y_T = Y_P, where the exponential is 1 whatever T. */
@@ -153,18 +158,24 @@ static exit_bounds exits_of(const hs_strength *m, double G, double dt)
                          .T_fit = 2.0 * m->U_K / 1e6,
                          .W = W,
                          .fit_a = SGL_EXP_MAX * W * W / (2.0 * m->U_K),
-                         .R_fit = uc < 1e200 ? fmin(1e20, 1e19 * uc) * (m->C1 * m->C2) : 0.0};
+                         .R_fit = uc < 1e200 ? fmin(1e20, 1e19 * uc) * (m->C1 * m->C2) : 0.0,
+                         .inv_w2 = 1.0 / (W * W),
+                         .inv_y_p2 = 1.0 / (m->Y_P * m->Y_P),
+                         .range_a = SGL_EXP_RANGE / (2.0 * m->U_K)};
 }
 
 /* Whether (Cu) holds no overflow for a point: k om0^2 < SGL_EXP_MAX bounds
  * e^{k om^2} by 3.8e260, R/(C1 C2) < 1e20 e^d u by 3.8e280 and H' by 1e286
  * (k om <= (k SGL_EXP_MAX)^(1/2), k < 1e6), and R/(C1 C2) < 1e19 u_c keeps
  * the bracket's bottom above 1e-280. With om0 = (W - R)/W, W = Y_P (1 +
- * u_c), and k = 2 U_K / T, the first test is (W - R)^2 < fit_a T. */
-static bool lanes_fit(const exit_bounds *b, double R, double T)
+ * u_c), and k = 2 U_K / T, the first test is (W - R)^2 < fit_a T. And the
+ * exponent's range: k (om0^2 - om_lo^2) < SGL_EXP_RANGE, om_lo = 1 - R/Y_P
+ * (u -> 0; 0 where R > Y_P, the bracket then ending at Y_T = Y_P). */
+static bool lanes_fit(const exit_bounds *b, const hs_strength *m, double R, double T)
 {
-    const double w = b->W - R;
-    return w * w < b->fit_a * T && T > b->T_fit && R < b->R_fit;
+    const double w = b->W - R, w_lo = hs_max(m->Y_P - R, 0.0);
+    const double range = w * w * b->inv_w2 - w_lo * w_lo * b->inv_y_p2; /* om0^2 - om_lo^2 */
+    return w * w < b->fit_a * T && T > b->T_fit && R < b->R_fit && range < b->range_a * T;
 }
 
 /* The residual (Cu) and its slope (Cu') at u, lane by lane, with vmath.h's
@@ -228,12 +239,15 @@ __attribute__((always_inline)) static inline hs_vi lanes_advance(return_lanes *z
      * concave there, and the bound tight), so the next point is the bottom
      * itself, from which Newton climbs to the root */
     const hs_vi to_lo = ~is_newton & (xn <= lo) & ~lo_seen;
-    hs_vd step = hs_v_sel(to_lo, lo - x, newton);
+    /* the next iterate: Newton's x + step, else a point set directly (x +
+     * (mid - x) can round to 0 where mid << x) */
+    hs_vd step = hs_v_sel(to_lo, lo - x, newton), next = hs_v_sel(to_lo, lo, xn);
     if (hs_v_any(active & ~is_newton & ~to_lo)) { /* rare: bisection */
         hs_vd mid;
         for (int l = 0; l < HS_VLANES; ++l)
             mid[l] = sqrt(lo[l]) * sqrt(hi[l]);
         step = hs_v_sel(is_newton | to_lo, step, mid - x);
+        next = hs_v_sel(is_newton | to_lo, next, mid);
     }
     const hs_vd adx = hs_v_abs(step), last = z->last_newton;
     const hs_vi converged = (adx <= tol) | (hi - lo <= SGL_TOL * hi);
@@ -245,7 +259,7 @@ __attribute__((always_inline)) static inline hs_vi lanes_advance(return_lanes *z
     z->hi = hi;
     z->lo_seen = lo_seen;
     z->dx = hs_v_sel(active & root, hs_v_set1(0.0), hs_v_sel(moves, step, dx_old));
-    z->x = hs_v_sel(moves, x + step, x);
+    z->x = hs_v_sel(moves, next, x);
     z->last_newton = hs_v_sel(moves, hs_v_sel(is_newton, step, hs_v_set1(0.0)), last);
     return active & (root | converged | early);
 }
@@ -460,7 +474,7 @@ static bool sgl_return_exits(const hs_strength *m, const exit_bounds *b, double 
         *r = plastic(m->Y_A + m->Y_P, (R - m->Y_P) / b->g3, 0);
         return false;
     }
-    if (!lanes_fit(b, R, T)) {
+    if (!lanes_fit(b, m, R, T)) {
         *r = log_return(m, R, G, dt, 2.0 * m->U_K / T);
         return false;
     }
