@@ -117,15 +117,17 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, double *z
  * H = u_c (e^F - 1): (C)'s root, and strictly increasing (H' > 0 for
  * 0 <= y <= 1). One exponential an evaluation against (C)'s three (e^v,
  * e^{k om^2}, sp), and nearly linear in u at both ends (u << 1: e^d is
- * fixed; u >> 1: u e^d is), so that Newton from u_c needs fewer steps. The
+ * fixed; u >> 1: u e^d is) while k om^2 varies little across the bracket:
+ * in a run, Newton from u_c takes as many steps as on (C). The
  * bracket: u_c above (H(u_c) = u_c e^d > 0); below, u where Y_T = Y_P,
  * (R - Y_P)/Y_P, where R > Y_P, and u_c / (1 + R/(C1 C2) e^{k om0^2}),
  * om0 = 1 - y at u_c, since the root has 0 <= om <= om0 and so
  * e^d <= R/(C1 C2) e^{k om0^2}. Bisection, where Newton leaves it, at the
  * geometric mean, since the bracket can span many decades. (Cu)'s terms are
- * finite and normal only where e^d is bounded (lanes_fit); elsewhere (T
- * under about 5 K, R or dt far outside any shock) the point takes (C) in
- * log form, one at a time (log_return). */
+ * finite and normal only where e^d is bounded, and Newton on it is fast
+ * only where k om^2 varies little (lanes_fit); elsewhere (T under about 5
+ * K, R or dt far outside a shock's) the point takes (C) in log form, one at
+ * a time (log_return). */
 
 /* Past this exponent e^d is taken in log form (softplus). */
 static const double SGL_EXP_MAX = 600.0;
