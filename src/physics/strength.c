@@ -320,8 +320,8 @@ static void points_setup(const hs_strength *m, double G, long i, long n, return_
     z.x = z.hi = z.p.uc;
     z.dx = hs_v_set1(__builtin_inf()); /* the first step may cross the bracket */
     z.last_newton = hs_v_set1(0.0);
-    z.active = z.p.uc == z.p.uc; /* all */
-    z.lo_seen = ~z.active;
+    z.active = ~(hs_vi){0}; /* all */
+    z.lo_seen = (hs_vi){0};
     hs_vd h, dh;
     return_residual(&z.p, z.x, om0, E0, &h, &dh);
     const hs_vi stops = lanes_advance(&z, h, dh);
@@ -378,22 +378,21 @@ enum { SGL_GROUPS = 2 };
 static void solve_points(const hs_strength *m, double G, long n, const return_points *pts,
                          hs_return *out)
 {
+    long next = 0;
+    const long first = next_point(pts, n, &next);
+    if (first < 0)
+        return; /* every point stopped at its first step */
     return_lanes z[SGL_GROUPS];
-    long next = 0, last = -1;
     for (int g = 0; g < SGL_GROUPS; ++g) {
         z[g].p.uc = hs_v_set1(pts->uc);
         z[g].p.inv_y_p = 1.0 / m->Y_P;
         for (int l = 0; l < HS_VLANES; ++l) {
-            const long i = next_point(pts, n, &next);
-            if (i >= 0)
-                last = i;
-            lane_load(&z[g], l, pts, i >= 0 ? i : last >= 0 ? last : 0); /* idle lanes copy one */
+            const long i = g == 0 && l == 0 ? first : next_point(pts, n, &next);
+            lane_load(&z[g], l, pts, i >= 0 ? i : first); /* idle lanes copy a point */
             if (i < 0)
                 z[g].active[l] = 0;
         }
     }
-    if (last < 0)
-        return; /* every point stopped at its first step */
     for (;;) {
         int busy = 0;
         for (int g = 0; g < SGL_GROUPS; ++g) {
