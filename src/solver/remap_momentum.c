@@ -485,6 +485,106 @@ static inline void lost_pass_row(hs_solver *s, const hs_sweep *w, const node_row
     f->row_active[o] = n_active > 0;
 }
 
+/* Where DeBar's return takes place, for the row functions below: the
+ * sweep's extents, strides and work arrays. */
+typedef struct {
+    long na, nb, last_a, last_b, last_y;
+    ptrdiff_t sa, sb, ca, cb;
+    double *gain, *take;
+    const unsigned char *active;
+    bool mg;
+    hs_isentrope hc;
+} return_rows;
+
+/* The heat of cell row o's cells next to a node that takes (0 elsewhere),
+ * once per cell: heat_row marks those cells away from the edges and
+ * zeroes the others, then only the marked ones and the edges get
+ * cell_heat. Reads the takes of node rows o and o + 1 before take_pass_row
+ * turns them into shares. */
+static void heat_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q, long o)
+{
+    hs_fields *f = &s->f;
+    if (!near_active(q->active, o, q->last_y))
+        return;
+    const sweep_box box5 = sweep_box_of(w, 0, q->na - 1, 0, q->nb - 1);
+    long c0, c1;
+    const bool inner = kernel_columns(w, o, 0, q->last_a - 1, 0, q->last_b - 1, &c0, &c1);
+    if (inner) {
+        const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
+        heat_row(c1 - c0 + 1, q->sa, q->sb, f->heat + k, q->take + n);
+        if (q->mg)
+            heat_marked_row(c1 - c0 + 1, &s->eos, q->hc, f->heat + k, f->rho_1 + k, f->vf_1 + k,
+                            f->e_1 + k);
+    }
+    for (long in = box5.i0; in <= box5.i1; ++in) {
+        long a, b;
+        sweep_ab(w, o, in, &a, &b);
+        const size_t k = sweep_cell(f, w, a, b);
+        if (inner && in >= c0 && in <= c1) {
+            if (f->heat[k] == TAKES)
+                f->heat[k] = cell_heat(s, k);
+            continue;
+        }
+        size_t nodes[4];
+        cell_nodes(f, w, a, b, q->last_a, q->last_b, nodes);
+        bool takes = false;
+        for (int m = 0; m < 4; ++m)
+            takes = takes || q->take[nodes[m]] < 0.0;
+        f->heat[k] = takes ? cell_heat(s, k) : 0.0;
+    }
+}
+
+/* Node row o's takes made shares of its cells' heat (cell rows o - 1 and
+ * o): a node that gained kinetic energy takes it from its cells' heat,
+ * each in proportion; an eighth at most per node, so a cell (four nodes)
+ * keeps at least half its heat. */
+static void take_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q,
+                          const sweep_edges *edges, long o)
+{
+    hs_fields *f = &s->f;
+    if (!q->active[o])
+        return;
+    const sweep_box box4 = sweep_box_of(w, 0, q->last_a, 0, q->last_b);
+    long c0, c1;
+    const bool inner = kernel_columns(w, o, 1, q->na - 1, 1, q->nb - 1, &c0, &c1);
+    if (inner) {
+        const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
+        take_row(c1 - c0 + 1, q->ca, q->cb, q->take + n, f->vf_1 + k, f->post_mass + k,
+                 f->heat + k);
+    }
+    for (long in = box4.i0; in <= box4.i1; ++in)
+        if (!inner || in < c0 || in > c1) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
+            node_take(s, w, a, b, edges, q->take);
+        }
+}
+
+/* Cell row o's cells gather from their four nodes (node rows o and o + 1,
+ * their shares made). */
+static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q, long o)
+{
+    hs_fields *f = &s->f;
+    if (!near_active(q->active, o, q->last_y))
+        return;
+    const sweep_box box5 = sweep_box_of(w, 0, q->na - 1, 0, q->nb - 1);
+    long c0, c1;
+    /* cells whose nodes need no wrap: a in 0 .. last_a - 1, b in 0 ..
+     * last_b - 1 */
+    const bool inner = kernel_columns(w, o, 0, q->last_a - 1, 0, q->last_b - 1, &c0, &c1);
+    if (inner) {
+        const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
+        gather_row(c1 - c0 + 1, q->sa, q->sb, f->e_1 + k, f->heat_visc + k, f->vf_1 + k,
+                   f->heat + k, q->gain + n, q->take + n);
+    }
+    for (long in = box5.i0; in <= box5.i1; ++in)
+        if (!inner || in < c0 || in > c1) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
+            cell_gather(s, w, a, b, q->last_a, q->last_b, q->gain, q->take);
+        }
+}
+
 /* Return the kinetic energy the sweep dissipated at each node to its cells:
  * per node the energy per unit mass to add (gain) or the share of heat to
  * take (take: lost_pass_row, fused into the sweep's passes), then each
@@ -497,98 +597,74 @@ static inline void lost_pass_row(hs_solver *s, const hs_sweep *w, const node_row
  * evaluated only next to a node that takes. A skipped node or cell would
  * have added exactly zero. Each pass runs its row kernel over the nodes or
  * cells away from the edges and the per-node or per-cell code over the
- * rest. */
+ * rest.
+ *
+ * The three passes (heat, take, gather) run fused, as a pipeline over
+ * each thread's block of cell rows [r0, r1], so that a row's arrays are
+ * still in cache when the next pass reads them: at row t, the heat of cell
+ * row t (it reads the takes of node rows t and t + 1 before they become
+ * shares), the shares of node row t (the heats of cell rows t - 1 and t),
+ * and the gathering of cell row t - 1 (the shares of node rows t - 1 and
+ * t). Each cell's heat is evaluated before its energy changes, as in
+ * separate passes. Across the blocks: the heat of each block's last row,
+ * which reads the next block's takes, comes first, before a barrier; the
+ * gathering of each block's last row, which reads the next block's shares
+ * (row 0's where the mesh is periodic in y), comes last, after one. The
+ * node row past the last cell row (a mesh not periodic in y) is the last
+ * block's. The results are those of the separate passes. */
 static void return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges *edges)
 {
     hs_fields *f = &s->f;
-    const bool per_a = edges->per_a, per_b = edges->per_b;
     const long na = w->n_along, nb = w->n_across;
-    const long last_a = per_a ? na - 1 : na;
-    const long last_b = per_b ? nb - 1 : nb;
-    const ptrdiff_t sa = sweep_node_along(f, w), sb = sweep_node_across(f, w);
-    const ptrdiff_t ca = sweep_cell_along(f, w), cb = sweep_cell_across(f, w);
-    double *gain = f->node_mass_pre, *take = w->mat_flux;
-    unsigned char *active = f->row_active;
-    const sweep_box box4 = sweep_box_of(w, 0, last_a, 0, last_b);
     /* node rows: the cells of row j gather from rows j and j + 1 (the last
      * wraps to 0 when periodic in y) */
     const bool per_y = s->par.bc_bottom == HS_BC_PERIODIC;
     const long ny = s->rows, last_y = per_y ? ny - 1 : ny;
-    /* the heat of the cells next to a node that takes, once per cell:
-     * heat_row marks those cells (away from the edges) and zeroes the
-     * others, then only the marked ones and the edges get cell_heat */
-    const sweep_box box5 = sweep_box_of(w, 0, na - 1, 0, nb - 1);
     const bool mg = s->eos.kind == HS_EOS_MIE_GRUNEISEN;
-    const hs_isentrope hc = mg ? hs_isentrope_of(&s->eos) : (hs_isentrope){0};
-#pragma omp parallel for schedule(static)
-    for (long o = box5.o0; o <= box5.o1; ++o) {
-        if (!near_active(active, o, last_y))
-            continue;
-        long c0, c1;
-        const bool inner = kernel_columns(w, o, 0, last_a - 1, 0, last_b - 1, &c0, &c1);
-        if (inner) {
-            const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
-            heat_row(c1 - c0 + 1, sa, sb, f->heat + k, take + n);
-            if (mg)
-                heat_marked_row(c1 - c0 + 1, &s->eos, hc, f->heat + k, f->rho_1 + k, f->vf_1 + k,
-                                f->e_1 + k);
+    const return_rows q = {
+        .na = na,
+        .nb = nb,
+        .last_a = edges->per_a ? na - 1 : na,
+        .last_b = edges->per_b ? nb - 1 : nb,
+        .last_y = last_y,
+        .sa = sweep_node_along(f, w),
+        .sb = sweep_node_across(f, w),
+        .ca = sweep_cell_along(f, w),
+        .cb = sweep_cell_across(f, w),
+        .gain = f->node_mass_pre,
+        .take = w->mat_flux,
+        .active = f->row_active,
+        .mg = mg,
+        .hc = mg ? hs_isentrope_of(&s->eos) : (hs_isentrope){0},
+    };
+#pragma omp parallel
+    {
+        long r0 = 0, r1 = ny - 1; /* this thread's cell rows */
+        bool last = true;
+#ifdef _OPENMP
+        const long nt = omp_get_num_threads(), id = omp_get_thread_num();
+        r0 = ny * id / nt;
+        r1 = ny * (id + 1) / nt - 1;
+        last = id == nt - 1;
+#endif
+        if (r0 <= r1)
+            heat_pass_row(s, w, &q, r1);
+#pragma omp barrier
+        for (long t = r0; t <= r1; ++t) {
+            if (t < r1)
+                heat_pass_row(s, w, &q, t);
+            take_pass_row(s, w, &q, edges, t);
+            if (t > r0)
+                gather_pass_row(s, w, &q, t - 1);
         }
-        for (long in = box5.i0; in <= box5.i1; ++in) {
-            long a, b;
-            sweep_ab(w, o, in, &a, &b);
-            const size_t k = sweep_cell(f, w, a, b);
-            if (inner && in >= c0 && in <= c1) {
-                if (f->heat[k] == TAKES)
-                    f->heat[k] = cell_heat(s, k);
-                continue;
-            }
-            size_t nodes[4];
-            cell_nodes(f, w, a, b, last_a, last_b, nodes);
-            bool takes = false;
-            for (int q = 0; q < 4; ++q)
-                takes = takes || take[nodes[q]] < 0.0;
-            f->heat[k] = takes ? cell_heat(s, k) : 0.0;
+        const bool tail = last && last_y == ny; /* node row ny: this block's */
+        if (tail) {
+            take_pass_row(s, w, &q, edges, ny);
+            gather_pass_row(s, w, &q, r1);
         }
-    }
-    /* a node that gained kinetic energy takes it from its cells' heat, each
-     * in proportion; an eighth at most per node, so a cell (four nodes)
-     * keeps at least half its heat */
-#pragma omp parallel for schedule(static)
-    for (long o = box4.o0; o <= box4.o1; ++o) {
-        if (!active[o])
-            continue;
-        long c0, c1;
-        const bool inner = kernel_columns(w, o, 1, na - 1, 1, nb - 1, &c0, &c1);
-        if (inner) {
-            const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
-            take_row(c1 - c0 + 1, ca, cb, take + n, f->vf_1 + k, f->post_mass + k, f->heat + k);
-        }
-        for (long in = box4.i0; in <= box4.i1; ++in)
-            if (!inner || in < c0 || in > c1) {
-                long a, b;
-                sweep_ab(w, o, in, &a, &b);
-                node_take(s, w, a, b, edges, take);
-            }
-    }
-    /* cells whose nodes need no wrap: a in 0 .. last_a - 1, b in 0 ..
-     * last_b - 1 */
-#pragma omp parallel for schedule(static)
-    for (long o = box5.o0; o <= box5.o1; ++o) {
-        if (!near_active(active, o, last_y))
-            continue;
-        long c0, c1;
-        const bool inner = kernel_columns(w, o, 0, last_a - 1, 0, last_b - 1, &c0, &c1);
-        if (inner) {
-            const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
-            gather_row(c1 - c0 + 1, sa, sb, f->e_1 + k, f->heat_visc + k, f->vf_1 + k, f->heat + k,
-                       gain + n, take + n);
-        }
-        for (long in = box5.i0; in <= box5.i1; ++in)
-            if (!inner || in < c0 || in > c1) {
-                long a, b;
-                sweep_ab(w, o, in, &a, &b);
-                cell_gather(s, w, a, b, last_a, last_b, gain, take);
-            }
+#pragma omp barrier
+        if (r0 <= r1 && !tail)
+            gather_pass_row(s, w, &q, r1);
     }
 }
 
