@@ -43,6 +43,12 @@ add_project_link_arguments(isa_args, language : ['c', 'cpp'])
 add_project_arguments('-DHOTSPOT_ISA="' + (isa_args.length() > 0 ? isa : 'baseline') + '"',
                       language : ['c', 'cpp'])
 
+# The AVX-512 copies of some row kernels (include/hotspot/wide.h), chosen at
+# run time where the CPU has it; x86-64 only.
+if get_option('avx512') and host_machine.cpu_family() == 'x86_64'
+  add_project_arguments('-DHOTSPOT_AVX512', language : ['c', 'cpp'])
+endif
+
 if get_option('sanitize')
   san_args = ['-fsanitize=address,undefined', '-fno-sanitize-recover=undefined',
               '-fno-omit-frame-pointer']
@@ -86,6 +92,7 @@ core_src = files(
   'src/core/mesh.c',
   'src/core/textfile.c',
   'src/core/gsl_errors.c',
+  'src/core/wide.c',
 )
 micro_src = files(
   'src/micro/distribution.c',

@@ -4,13 +4,16 @@
  * strength model. Three threads give each middle block of rows two
  * neighbours (the momentum sweep's pipelines, remap_momentum.c), and a
  * solver made for one thread but run on three takes the x sweep's work
- * rows from the mesh's arrays instead of its threads' buffers. */
+ * rows from the mesh's arrays instead of its threads' buffers. Where the
+ * CPU runs the AVX-512 copies of the row kernels (include/hotspot/wide.h),
+ * the build's own copies give bitwise the same fields too. */
 #include <stdlib.h>
 #include <string.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
+#include "hotspot/wide.h"
 #include "solver_scene.h"
 
 /* A run made with made_for threads and stepped on threads. */
@@ -54,6 +57,15 @@ int main(void)
     for (int k = 0; k < 3; ++k) {
         double *a = run(2, 2, models[k]), *b = run(2, 2, models[k]), *c = run(1, 1, models[k]);
         double *d = run(3, 3, models[k]), *e = run(1, 3, models[k]);
+        const bool wide = hs_wide;
+        hs_wide = false; /* the build's copies */
+        double *g = wide ? run(2, 2, models[k]) : NULL;
+        hs_wide = wide;
+        if (wide) {
+            CHECK(g && memcmp(a, g, bytes) == 0,
+                  "%s, AVX-512 and the build's row kernels: bitwise identical", models[k]);
+            free(g);
+        }
         CHECK(a && b && c && d && e, "%s: runs completed", models[k]);
         if (a && b && c && d && e) {
             CHECK(memcmp(a, b, bytes) == 0, "%s, same threads: bitwise identical", models[k]);

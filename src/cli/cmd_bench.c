@@ -14,6 +14,7 @@
 #include "cli.h"
 #include "hotspot/clock.h"
 #include "hotspot/solver.h"
+#include "hotspot/wide.h"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -297,9 +298,9 @@ static int bench_solver(int argc, char **argv)
         if (hs_cli_config(NULL, over[c], n_over[c], &cases[c].cfg, &err) != HS_OK)
             return hs_cli_fail("bench", &err);
     }
-    printf("hotspot bench solver (%s): %ld steps after 3 warm-up steps; ns per stepped cell "
-           "per step (threads)\n",
-           HOTSPOT_ISA, steps);
+    printf("hotspot bench solver (%s, AVX-512 rows %s): %ld steps after 3 warm-up steps; ns per "
+           "stepped cell per step (threads)\n",
+           HOTSPOT_ISA, hs_wide_name(), steps);
     printf("memory (triad, 24 B per element):");
     for (int k = 0; k < n_threads; ++k)
         printf(" %.1f GB/s (%d)", 1e-9 * triad_bandwidth(threads[k]), threads[k]);

@@ -15,6 +15,7 @@
 #include "hotspot/gsl_errors.h"
 #include "hotspot/io/h5.h"
 #include "hotspot/io/outputs.h"
+#include "hotspot/wide.h"
 #include "revision.h"
 
 typedef struct {
@@ -54,8 +55,8 @@ static void print_version(void)
     char pl[80] = "", mpi[256];
     plgver(pl);
     hs_cli_mpi_version(mpi, sizeof mpi);
-    printf("hotspot %s (revision %s), built for %s\n", HOTSPOT_VERSION, HOTSPOT_REVISION,
-           HOTSPOT_ISA);
+    printf("hotspot %s (revision %s), built for %s, AVX-512 row kernels %s\n", HOTSPOT_VERSION,
+           HOTSPOT_REVISION, HOTSPOT_ISA, hs_wide_name());
     printf("  GSL %s, HDF5 %u.%u.%u, CGAL %s, OpenVDB %s, inih r%s, PLplot %s, cJSON %s,\n"
            "  OpenMP %d, %s\n",
            gsl_version, h5[0], h5[1], h5[2], hs_cgal_version(), hs_openvdb_version(),

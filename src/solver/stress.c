@@ -29,6 +29,7 @@
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 #include "hotspot/strength.h"
+#include "hotspot/wide.h"
 #include "isentrope.h"
 
 /* Jump threading duplicates the row's blocks of selects into paths, and
@@ -382,6 +383,25 @@ stress_sgl_row(hs_solver *s, const stress_const *c, const hs_isentrope *ic, bool
     return sum;
 }
 
+/* Row j's update for the run's model, EOS and hourglass control (each a
+ * constant within the row functions), and its plastic work. */
+__attribute__((always_inline)) static inline double
+stress_row_of(hs_solver *s, const stress_const *c, const hs_isentrope *ic, long j)
+{
+    const bool hourglass = s->par.hourglass > 0.0; /* as in hs_accelerate */
+    if (s->par.strength == HS_STRENGTH_SGL)
+        return hourglass ? stress_sgl_row(s, c, ic, true, j) : stress_sgl_row(s, c, ic, false, j);
+    if (s->eos.kind == HS_EOS_IDEAL_GAS)
+        return hourglass ? stress_rows(s, c, HS_EOS_IDEAL_GAS, true, j)
+                         : stress_rows(s, c, HS_EOS_IDEAL_GAS, false, j);
+    return hourglass ? stress_rows(s, c, HS_EOS_MIE_GRUNEISEN, true, j)
+                     : stress_rows(s, c, HS_EOS_MIE_GRUNEISEN, false, j);
+}
+
+/* the row twice (include/hotspot/wide.h) */
+HS_WIDE_PAIR(double, stress_row_pair, stress_row_of,
+             (hs_solver * s, const stress_const *c, const hs_isentrope *ic, long j), (s, c, ic, j))
+
 void hs_stress(hs_solver *s)
 {
     if (s->par.strength == HS_STRENGTH_NONE)
@@ -390,8 +410,6 @@ void hs_stress(hs_solver *s)
     const hs_strength *m = &s->str;
     const hs_eos *eos = &s->eos;
     const long ny = s->rows;
-    const bool hourglass = s->par.hourglass > 0.0; /* as in hs_accelerate */
-    const bool sgl = s->par.strength == HS_STRENGTH_SGL;
     const bool gas = eos->kind == HS_EOS_IDEAL_GAS;
     const double last = (double)(eos->n_table - 1);
     const stress_const c = {.h = 0.5 / f->mesh.dx,
@@ -419,16 +437,7 @@ void hs_stress(hs_solver *s)
      * handed out in small chunks, and the plastic work summed by row */
 #pragma omp parallel for schedule(dynamic, 4)
     for (long j = 0; j < ny; ++j) {
-        double w = 0.0;
-        if (sgl)
-            w = hourglass ? stress_sgl_row(s, &c, &ic, true, j)
-                          : stress_sgl_row(s, &c, &ic, false, j);
-        else if (gas)
-            w = hourglass ? stress_rows(s, &c, HS_EOS_IDEAL_GAS, true, j)
-                          : stress_rows(s, &c, HS_EOS_IDEAL_GAS, false, j);
-        else
-            w = hourglass ? stress_rows(s, &c, HS_EOS_MIE_GRUNEISEN, true, j)
-                          : stress_rows(s, &c, HS_EOS_MIE_GRUNEISEN, false, j);
+        const double w = HS_WIDE_CALL(stress_row_pair, (s, &c, &ic, j));
         f->row_sum[j] = w;
     }
     for (long j = 0; j < ny; ++j)

@@ -26,6 +26,7 @@
 
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
+#include "hotspot/wide.h"
 
 /* the relative density span above rho_min over which a mixed cell's
  * pressure ramps up from zero */
@@ -61,14 +62,28 @@ static inline void thermo_row(const hs_solver *s, hs_eos_kind kind, long j,
     }
 }
 
-void hs_thermo_row(hs_solver *s, long j, const double *restrict rho, const double *restrict vf,
-                   const double *restrict e)
+__attribute__((always_inline)) static inline void thermo_row_kind(hs_solver *s, long j,
+                                                                  const double *restrict rho,
+                                                                  const double *restrict vf,
+                                                                  const double *restrict e)
 {
     hs_fields *f = &s->f;
     if (s->eos.kind == HS_EOS_IDEAL_GAS)
         thermo_row(s, HS_EOS_IDEAL_GAS, j, rho, vf, e, f->p, f->c);
     else
         thermo_row(s, HS_EOS_MIE_GRUNEISEN, j, rho, vf, e, f->p, f->c);
+}
+
+/* the row twice (include/hotspot/wide.h) */
+HS_WIDE_PAIR_VOID(thermo_rows, thermo_row_kind,
+                  (hs_solver * s, long j, const double *restrict rho, const double *restrict vf,
+                   const double *restrict e),
+                  (s, j, rho, vf, e))
+
+void hs_thermo_row(hs_solver *s, long j, const double *restrict rho, const double *restrict vf,
+                   const double *restrict e)
+{
+    HS_WIDE_CALL(thermo_rows, (s, j, rho, vf, e));
 }
 
 void hs_thermo(hs_solver *s, const double *restrict rho, const double *restrict vf,

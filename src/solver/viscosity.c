@@ -16,6 +16,7 @@
 
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
+#include "hotspot/wide.h"
 
 static inline double limiter(double left, double centre, double right)
 {
@@ -61,7 +62,7 @@ viscosity_row(long n, ptrdiff_t sn, double dx, double dt, double shear, double q
     }
 }
 
-void hs_viscosity_row(hs_solver *s, long j)
+__attribute__((always_inline)) static inline void viscosity_row_of(hs_solver *s, long j)
 {
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx;
@@ -69,4 +70,12 @@ void hs_viscosity_row(hs_solver *s, long j)
     const size_t k = hs_c(f, 0, j), nd = hs_n(f, 0, j);
     viscosity_row(nx, (ptrdiff_t)f->snx, f->mesh.dx, s->dt_prev, shear, s->par.q_quad, s->par.q_lin,
                   f->q + k, f->rho + k, f->vf + k, f->c + k, f->u_0 + nd, f->v_0 + nd);
+}
+
+/* the row twice (include/hotspot/wide.h) */
+HS_WIDE_PAIR_VOID(viscosity_rows, viscosity_row_of, (hs_solver * s, long j), (s, j))
+
+void hs_viscosity_row(hs_solver *s, long j)
+{
+    HS_WIDE_CALL(viscosity_rows, (s, j));
 }
