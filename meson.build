@@ -114,6 +114,7 @@ physics_src = files(
   'src/physics/eos.c',
   'src/physics/riemann_exact.c',
   'src/physics/strength.c',
+  'src/physics/strength_wide.c',
 )
 solver_src = files(
   'src/solver/fields.c',

@@ -9,11 +9,13 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_roots.h>
+#include <string.h>
 
 #include "check.h"
 #include "hotspot/clock.h"
 #include "hotspot/rng.h"
 #include "hotspot/strength.h"
+#include "hotspot/wide.h"
 
 /* |a - b| <= tol |b| */
 #define CHECK_REL(a, b, tol)                                                                       \
@@ -214,6 +216,51 @@ static void test_return_sweep(void)
     CHECK(n > 1000, "%d iterative returns", n);
     CHECK(max_it <= 20, "max Newton iterations %d", max_it);
     printf("return sweep: %d points, max rel err rate %.2e, max iterations %d\n", n, err, max_it);
+}
+
+/* (1d) The sweep's points in one call per dt (405 points, past one chunk
+ * of 256; lanes refilled from many points): each return bitwise what the
+ * point gets alone, and, where the CPU runs the AVX-512 copy (8 lanes,
+ * include/hotspot/wide.h), what the build's own copy (4 lanes) gives. */
+static int same_return(const hs_return *a, const hs_return *b)
+{
+    return memcmp(&a->dep, &b->dep, sizeof a->dep) == 0 && memcmp(&a->q, &b->q, sizeof a->q) == 0 &&
+           memcmp(&a->work, &b->work, sizeof a->work) == 0 && a->iterations == b->iterations;
+}
+
+static void test_returns_batched(void)
+{
+    const hs_strength m = hns(HS_STRENGTH_SGL);
+    const double temps[] = {6.0, 20.0, 100.0, 300.0, 580.0}, dts[] = {1e-15, 1e-12, 1e-10};
+    enum { N = 5 * 81 };
+    static double q_trial[N], T[N], rho[N];
+    static hs_return out[N], narrow[N];
+    int same_alone = 1, same_copies = 1;
+    const bool wide = hs_wide;
+    for (size_t a = 0; a < 3; ++a) {
+        long n = 0;
+        for (size_t b = 0; b < 5; ++b)
+            for (int j = 0; j <= 80; ++j, ++n) {
+                q_trial[n] = m.Y_A + m.Y_P * pow(10.0, -8.0 + 0.1125 * j);
+                T[n] = temps[b];
+                rho[n] = 3.0 * m.rho0;
+            }
+        hs_strength_returns(&m, N, q_trial, m.G0, dts[a], T, rho, out);
+        for (long i = 0; i < N; ++i) {
+            const hs_return r = hs_strength_return(&m, q_trial[i], m.G0, dts[a], T[i], rho[i]);
+            same_alone &= same_return(&r, &out[i]);
+        }
+        hs_wide = false;
+        hs_strength_returns(&m, N, q_trial, m.G0, dts[a], T, rho, narrow);
+        hs_wide = wide;
+        for (long i = 0; i < N; ++i)
+            same_copies &= same_return(&out[i], &narrow[i]);
+    }
+    CHECK(same_alone, "returns in one call: bitwise those of one point a call");
+    CHECK(same_copies, "returns of the AVX-512 copy (%s) and the build's: bitwise the same",
+          wide ? "ran" : "not on this CPU");
+    printf("batched returns: 3 x %d points, bitwise alone and across copies (AVX-512 %s)\n", N,
+           hs_wide_name());
 }
 
 /* (2) The inverse both ways: rates 1e-30..1e9, Y_T/Y_P 1e-6..0.99. */
@@ -539,6 +586,7 @@ int main(void)
     test_return_vs_brent();
     test_cold_return();
     test_return_sweep();
+    test_returns_batched();
     test_inverse();
     test_drag_limit();
     test_saturation();

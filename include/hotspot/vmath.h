@@ -34,8 +34,12 @@
 
 /* Lanes per vector: 4, one AVX2 register. GCC turns the comparisons of
  * wider vectors into scalar code on AVX2; strength.c keeps two vectors in
- * flight instead (src/solver/README.md). */
-enum { HS_VLANES = 4 };
+ * flight instead (src/solver/README.md). A file compiled for AVX-512 may
+ * ask for 8 (HS_VMATH_LANES before this header: strength_wide.c). */
+#ifndef HS_VMATH_LANES
+#define HS_VMATH_LANES 4
+#endif
+enum { HS_VLANES = HS_VMATH_LANES };
 typedef double hs_vd __attribute__((vector_size(8 * HS_VLANES)));
 typedef int64_t hs_vi __attribute__((vector_size(8 * HS_VLANES))); /* comparisons: -1 or 0 */
 

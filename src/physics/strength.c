@@ -48,6 +48,20 @@
 
 #include "hotspot/minmax.h"
 #include "hotspot/vmath.h"
+#include "hotspot/wide.h"
+
+/* This file is compiled twice where the AVX-512 copies are built: as
+ * itself, and by strength_wide.c for AVX-512 with 8 lanes a vector, which
+ * keeps only the returns (hs_strength_returns_wide); hs_strength_returns
+ * picks one (include/hotspot/wide.h). Each lane's arithmetic is the same
+ * in both: bitwise the same returns. */
+void hs_strength_returns_wide(const hs_strength *m, long n, const double *q_trial, double G,
+                              double dt, const double *T, const double *rho, hs_return *out);
+#ifdef HS_STRENGTH_WIDE_COPY
+#define RETURNS_IN_LANES void hs_strength_returns_wide
+#else
+#define RETURNS_IN_LANES static void returns_in_lanes
+#endif
 
 /* On a baseline (SSE2) build vmath.h's vectors are wider than a register;
  * GCC warns, where they are inlined, that passing one would change the
@@ -497,6 +511,7 @@ static sgl_residual inverse_residual(void *ctx, double x)
     return (sgl_residual){x - p->ln_c2_rate - sp, 1.0 - w * (1.0 - 2.0 * p->k * y * om)};
 }
 
+#ifndef HS_STRENGTH_WIDE_COPY
 double hs_sgl_thermal_stress(const hs_strength *m, double rate, double T)
 {
     if (!(rate > 0.0))
@@ -519,9 +534,11 @@ double hs_sgl_thermal_stress(const hs_strength *m, double rate, double T)
     solve_bracketed(inverse_residual, &p, x, log(m->Y_P), &x);
     return hs_min(exp(x), m->Y_P);
 }
+#endif
 
 /* ---- public ---------------------------------------------------------------- */
 
+#ifndef HS_STRENGTH_WIDE_COPY
 double hs_strength_melt_temperature(const hs_strength *m, double rho)
 {
     if (!(rho > 0.0))
@@ -542,6 +559,7 @@ double hs_sgl_rate(const hs_strength *m, double y_t, double T)
     const double t = m->C1 * exp(-2.0 * m->U_K / T * om * om); /* 1/Peierls term: underflows */
     return t * y_t / (y_t + m->C2 * t);                        /* (R) */
 }
+#endif
 
 /* At or above T_m the material is a fluid. T_m grows with rho on [rho0,
  * 3 Gamma0 rho0] (d ln T_m / d ln rho = 2 Gamma0 rho0 / rho - 2/3 >= 0), so
@@ -553,6 +571,7 @@ static bool melted(const hs_strength *m, double T, double rho)
     return !(T < hs_strength_melt_temperature(m, rho));
 }
 
+#ifndef HS_STRENGTH_WIDE_COPY
 double hs_strength_flow_stress(const hs_strength *m, double rate, double T, double rho)
 {
     if (m->model == HS_STRENGTH_NONE || melted(m, T, rho))
@@ -561,6 +580,7 @@ double hs_strength_flow_stress(const hs_strength *m, double rate, double T, doub
         return m->Y_A;
     return m->Y_A + hs_sgl_thermal_stress(m, rate, T); /* (Y) */
 }
+#endif
 
 /* One point up to the SGL Newton solve: true (and *R = q_trial - Y_A) when
  * it is needed, else false with the return in *r. */
@@ -603,8 +623,10 @@ static void solve_gathered(const hs_strength *m, double G, long k, return_points
         out[at[i]] = r[i];
 }
 
-void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, double G, double dt,
-                         const double *T, const double *rho, hs_return *out)
+/* The returns themselves, in this file's copy: HS_VLANES lanes, for the
+ * build's instruction set, or (strength_wide.c) 8 lanes for AVX-512. */
+RETURNS_IN_LANES(const hs_strength *m, long n, const double *q_trial, double G, double dt,
+                 const double *T, const double *rho, hs_return *out)
 {
     const exit_bounds b = exits_of(m, G, dt);
     return_points pts;
@@ -622,6 +644,19 @@ void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, do
     }
     if (k > 0)
         solve_gathered(m, G, k, &pts, at, out);
+}
+
+#ifndef HS_STRENGTH_WIDE_COPY
+void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, double G, double dt,
+                         const double *T, const double *rho, hs_return *out)
+{
+#if HS_WIDE_KERNELS
+    if (hs_wide) {
+        hs_strength_returns_wide(m, n, q_trial, G, dt, T, rho, out);
+        return;
+    }
+#endif
+    returns_in_lanes(m, n, q_trial, G, dt, T, rho, out);
 }
 
 hs_return hs_strength_return(const hs_strength *m, double q_trial, double G, double dt, double T,
@@ -653,3 +688,4 @@ hs_return hs_strength_update(const hs_strength *m, double S[3], double l_xx, dou
     S[2] = sxy;
     return r;
 }
+#endif
