@@ -39,6 +39,12 @@ foreach a : isa_args
   endif
 endforeach
 add_project_arguments(isa_args, language : ['c', 'cpp'])
+# Below x86-64-v3, vmath.h's 4-lane vectors are wider than a register and
+# GCC warns, wherever one of its functions is inlined, that passing one
+# would change the ABI; they are always inline, and no vector is passed.
+if isa_args.length() == 0 or isa == 'x86-64-v2'
+  add_project_arguments('-Wno-psabi', language : ['c', 'cpp'])
+endif
 add_project_link_arguments(isa_args, language : ['c', 'cpp'])
 add_project_arguments('-DHOTSPOT_ISA="' + (isa_args.length() > 0 ? isa : 'baseline') + '"',
                       language : ['c', 'cpp'])
