@@ -7,8 +7,10 @@
  * lane by lane, with no fused multiply-add (-ffp-contract=off) and nothing
  * reassociated.
  *
- * A kernel is written once, as a static inline function body(params),
- * and HS_WIDE_PAIR(ret, name, body, params, args) defines its two copies,
+ * A kernel is written once, as an always_inline function body(params)
+ * (a plain inline one may stay out of line, and both copies then call the
+ * build's: so it was with the stress rows), and
+ * HS_WIDE_PAIR(ret, name, body, params, args) defines its two copies,
  * name_wide and name_narrow; HS_WIDE_CALL(name, args) calls the one that
  * runs.
  * hs_wide is set before main: the CPU supports x86-64-v4 and the
