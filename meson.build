@@ -139,6 +139,7 @@ solver_src = files(
   'src/solver/plic.c',
   'src/solver/remap_cells.c',
   'src/solver/remap_momentum.c',
+  'src/solver/remap_return.c',
   'src/solver/remap.c',
   'src/solver/guard.c',
   'src/solver/diagnostics.c',

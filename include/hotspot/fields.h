@@ -59,7 +59,7 @@ typedef struct {
      * level's: hs_fields_remap_in_old_level), normal_y node_mass_post's,
      * alpha mom_flux's, pre_vol mom_flux_u's */
     double *pre_vol, *post_vol, *pre_mass, *post_mass;
-    double *heat; /* a cell's heat above 0 K next to a node that takes (remap_momentum.c) */
+    double *heat; /* a cell's heat above 0 K next to a node that takes (remap_return.c) */
     double *rho_m; /* material density rho_1 / vf_1 before a sweep (0 in void) */
     double *normal_x, *normal_y, *alpha; /* PLIC line per mixed cell */
 

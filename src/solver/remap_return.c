@@ -1,0 +1,400 @@
+/* DeBar's return of the kinetic energy that the momentum remap dissipates
+ * (Benson 1992 sec. 6.4; remap_momentum.c finds what each node lost or
+ * gained): a node that lost kinetic energy adds it to the internal energy
+ * of its material cells in proportion to their mass; a node that gained
+ * some takes it from its cells' heat above the 0 K isentrope, an eighth of
+ * that heat at most, so that a cell (four nodes) keeps at least half. What
+ * is returned is tallied as viscous heat. */
+#include <math.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "hotspot/minmax.h"
+#include "isentrope.h"
+#include "remap_return.h"
+
+/* as in remap_momentum.c: no sinking of reads under selects, no jump
+ * threading (src/solver/README.md) */
+#pragma GCC optimize("no-tree-sink", "no-thread-jumps")
+
+#pragma GCC diagnostic ignored "-Wpsabi" /* as in strength.c */
+
+/* The Mie-Grueneisen heat above the 0 K isentrope at eta outside the
+ * table: hs_eos_energy_from_temperature at 0 K with isentrope.h's
+ * exponential. */
+static inline double heat_outside(const hs_eos *eos, double eta, double e)
+{
+    const double cold = hs_eos_isentrope_energy(eos, eta) +
+                        eos->cv * (0.0 - eos->T0 * hs_isentrope_exp1(eos->gamma0 * eta));
+    return hs_max(0.0, e - cold);
+}
+
+/* Specific thermal energy above the 0 K isentrope of material cell k (the
+ * share a node that gained kinetic energy may take back); 0 in void. For
+ * Mie-Grueneisen, e - e_c from the 0 K isentrope's table inside it, as
+ * heat_strip has it, heat_outside elsewhere. */
+static inline double cell_heat(const hs_solver *s, size_t k)
+{
+    const hs_fields *f = &s->f;
+    const hs_eos *eos = &s->eos;
+    if (f->vf_1[k] <= HS_VF_MIN)
+        return 0.0;
+    const double rho_m = f->rho_1[k] / f->vf_1[k];
+    if (eos->kind != HS_EOS_MIE_GRUNEISEN)
+        return hs_max(0.0, f->e_1[k] - hs_eos_energy_from_temperature(eos, rho_m, 0.0));
+    const double eta = 1.0 - eos->rho0 / rho_m, t = hs_eos_table_t(eos, eta);
+    if (hs_eos_in_table(eos, t))
+        return hs_max(0.0, f->e_1[k] - hs_eos_cold_table(eos, t));
+    return heat_outside(eos, eta, f->e_1[k]);
+}
+
+/* The four nodes of cell (ca, cb) in gathering order, the last along or
+ * across wrapped to 0 where the mesh is periodic (last_a, last_b: the last
+ * node of each direction that is not an image). */
+static inline void cell_nodes(const hs_fields *f, const hs_sweep *w, long ca, long cb, long last_a,
+                              long last_b, size_t nodes[4])
+{
+    for (int q = 0; q < 4; ++q) {
+        const long na = ca + (q & 1), nb = cb + (q >> 1);
+        nodes[q] = sweep_node(f, w, na > last_a ? 0 : na, nb > last_b ? 0 : nb);
+    }
+}
+
+/* Does cell row o touch a flagged node row (o or o + 1, the last wrapping
+ * to 0 when periodic in y)? */
+static inline bool near_active(const unsigned char *active, long o, long last_y)
+{
+    return active[o] || active[o + 1 > last_y ? 0 : o + 1];
+}
+
+/* The row kernels for the nodes and cells away from the mesh's edges (no
+ * edge to map, no wrap): the arrays as restrict parameters offset to the
+ * row's first node (n) or cell (k), selects for the cells that are void,
+ * ivdep for the strides along and across (sa, sb in the node arrays, ca,
+ * cb in the cell arrays; as in remap_cells.c's face_row), so that they
+ * vectorise. Each gives exactly what the per-node or per-cell code
+ * (node_take, cell_gather) gives. */
+
+/* A node that gained kinetic energy: its share of its cells' heat. */
+__attribute__((always_inline)) static inline void
+take_row(long len, ptrdiff_t ca, ptrdiff_t cb, double *restrict take, const double *restrict vf,
+         const double *restrict post_mass, const double *restrict heat)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < len; ++i) {
+        const double thermal =
+            (((0.0 + material_term(vf[i - ca - cb], post_mass[i - ca - cb] * heat[i - ca - cb])) +
+              material_term(vf[i - cb], post_mass[i - cb] * heat[i - cb])) +
+             material_term(vf[i - ca], post_mass[i - ca] * heat[i - ca])) +
+            material_term(vf[i], post_mass[i] * heat[i]);
+        const double share = thermal > 0.0 ? hs_max(take[i], -0.125 * thermal) / thermal : 0.0;
+        take[i] = take[i] == 0.0 ? take[i] : share;
+    }
+}
+
+/* heat_row's mark of a cell next to a node that takes (a heat is never
+ * negative: cell_heat is a max with 0). */
+static const double TAKES = -1.0;
+
+/* Each cell's heat 0, or TAKES where one of its four nodes takes. */
+__attribute__((always_inline)) static inline void
+heat_row(long len, ptrdiff_t sa, ptrdiff_t sb, double *restrict heat, const double *restrict take)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < len; ++i) {
+        const bool takes = (take[i] < 0.0) | (take[i + sa] < 0.0) | (take[i + sb] < 0.0) |
+                           (take[i + sa + sb] < 0.0);
+        heat[i] = takes ? TAKES : 0.0;
+    }
+}
+
+/* cell_heat for the Mie-Grueneisen cells of a row that heat_row marked,
+ * in strips: a vectorised pass of the heat above the 0 K isentrope's table
+ * (isentrope.h), then heat_outside for the marked cells outside the table
+ * (rare: material expanded below rho0 / 1.5 or compressed past the table's
+ * end). The same operations in the same order as cell_heat: bitwise its
+ * result. With the exponential in every cell (vmath.h's, four lanes at a
+ * time) the pass took 3-4 ns more per stepped cell in midrun. */
+enum { HEAT_STRIP = 256 };
+
+__attribute__((always_inline)) static inline void
+heat_strip(long m, const hs_eos *eos_p, const hs_isentrope c, double *restrict heat,
+           const double *restrict rho, const double *restrict vf, const double *restrict e)
+{
+    const hs_eos eos = *eos_p; /* a local copy: its table pointers stay in registers */
+    /* the table's reads in a loop of their own: GCC does not vectorise
+     * gathers in a loop that stores to heat (it cannot rule out an alias) */
+    double cold[HEAT_STRIP];
+    long outside[HEAT_STRIP]; /* longs, as wide as the doubles: the loop vectorises */
+    for (long i = 0; i < m; ++i) {
+        const double t = hs_isentrope_t(&c, 1.0 - c.rho0 / (rho[i] / vf[i]));
+        outside[i] = hs_isentrope_inside(&c, t) ^ 1;
+        cold[i] = hs_isentrope_cold_sel(&eos, &c, t);
+    }
+    long n_outside = 0; /* a count, not a bool, as in face_row */
+    for (long i = 0; i < m; ++i) {
+        const double h = hs_max(0.0, e[i] - cold[i]);
+        const long material = vf[i] > HS_VF_MIN, marked = heat[i] == TAKES;
+        heat[i] = marked ? (material ? h : 0.0) : heat[i];
+        const long redo = marked & material & outside[i];
+        outside[i] = redo;
+        n_outside += redo;
+    }
+    if (n_outside == 0)
+        return;
+    for (long i = 0; i < m; ++i)
+        if (outside[i])
+            heat[i] = heat_outside(eos_p, 1.0 - c.rho0 / (rho[i] / vf[i]), e[i]);
+}
+
+static void heat_marked_row(long len, const hs_eos *eos, const hs_isentrope c, double *heat,
+                            const double *rho, const double *vf, const double *e)
+{
+    for (long i0 = 0; i0 < len; i0 += HEAT_STRIP) {
+        const long m = len - i0 < HEAT_STRIP ? len - i0 : HEAT_STRIP;
+        heat_strip(m, eos, c, heat + i0, rho + i0, vf + i0, e + i0);
+    }
+}
+
+/* Each material cell gathers from its four nodes, in cell_nodes' order. */
+__attribute__((always_inline)) static inline void
+gather_row(long len, ptrdiff_t sa, ptrdiff_t sb, double *restrict e, double *restrict heat_visc,
+           const double *restrict vf, const double *restrict heat, const double *restrict gain,
+           const double *restrict take)
+{
+#pragma GCC ivdep
+    for (long i = 0; i < len; ++i) {
+        const double h = heat[i];
+        const double add = (((0.0 + (gain[i] + take[i] * h)) + (gain[i + sa] + take[i + sa] * h)) +
+                            (gain[i + sb] + take[i + sb] * h)) +
+                           (gain[i + sa + sb] + take[i + sa + sb] * h);
+        const bool material = vf[i] > HS_VF_MIN;
+        e[i] = material ? e[i] + add : e[i];
+        /* the remap's share of shock and jet dissipation */
+        heat_visc[i] = material ? heat_visc[i] + add : heat_visc[i];
+    }
+}
+
+/* The per-node and per-cell code, for any node or cell (those at the
+ * edges; the kernels above do the others). */
+static void node_take(hs_solver *s, const hs_sweep *w, long a, long b, const sweep_edges *e,
+                      double *take)
+{
+    const size_t n = sweep_node(&s->f, w, a, b);
+    if (take[n] == 0.0)
+        return;
+    const double thermal = node_material_sum(s, w, a, b, e, s->f.heat);
+    take[n] = thermal > 0.0 ? hs_max(take[n], -0.125 * thermal) / thermal : 0.0;
+}
+
+static void cell_gather(hs_solver *s, const hs_sweep *w, long ca, long cb, long last_a, long last_b,
+                        const double *gain, const double *take)
+{
+    hs_fields *f = &s->f;
+    const size_t k = sweep_cell(f, w, ca, cb);
+    if (f->vf_1[k] <= HS_VF_MIN)
+        return;
+    size_t nodes[4];
+    cell_nodes(f, w, ca, cb, last_a, last_b, nodes);
+    const double heat = f->heat[k];
+    double add = 0.0;
+    for (int q = 0; q < 4; ++q)
+        add += gain[nodes[q]] + take[nodes[q]] * heat;
+    f->e_1[k] += add;
+    /* the remap's share of shock and jet dissipation */
+    f->heat_visc[k] += add;
+}
+
+/* Where DeBar's return takes place, for the row functions below: the
+ * sweep's extents, strides and work arrays. */
+typedef struct {
+    long na, nb, last_a, last_b, last_y;
+    ptrdiff_t sa, sb, ca, cb;
+    double *gain, *take;
+    const unsigned char *active;
+    bool mg;
+    hs_isentrope hc;
+} return_rows;
+
+/* The cells of row o that the cell passes visit (box), and those that the
+ * row kernels take (columns c0 .. c1, if inner): the cells whose nodes
+ * need no wrap, a in 0 .. last_a - 1 and b in 0 .. last_b - 1. */
+typedef struct {
+    sweep_box box;
+    long c0, c1;
+    bool inner;
+} cell_span;
+
+static inline cell_span cell_span_of(const hs_sweep *w, const return_rows *q, long o)
+{
+    cell_span c = {.box = sweep_box_of(w, 0, q->na - 1, 0, q->nb - 1)};
+    c.inner = kernel_columns(w, o, 0, q->last_a - 1, 0, q->last_b - 1, &c.c0, &c.c1);
+    return c;
+}
+
+/* The heat of cell row o's cells next to a node that takes (0 elsewhere),
+ * once per cell: heat_row marks those cells away from the edges and
+ * zeroes the others, then only the marked ones and the edges get
+ * cell_heat. Reads the takes of node rows o and o + 1 before take_pass_row
+ * turns them into shares. */
+static void heat_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q, long o)
+{
+    hs_fields *f = &s->f;
+    if (!near_active(q->active, o, q->last_y))
+        return;
+    const cell_span c = cell_span_of(w, q, o);
+    if (c.inner) {
+        const size_t n = hs_n(f, c.c0, o), k = hs_c(f, c.c0, o);
+        heat_row(c.c1 - c.c0 + 1, q->sa, q->sb, f->heat + k, q->take + n);
+        if (q->mg)
+            heat_marked_row(c.c1 - c.c0 + 1, &s->eos, q->hc, f->heat + k, f->rho_1 + k, f->vf_1 + k,
+                            f->e_1 + k);
+    }
+    for (long in = c.box.i0; in <= c.box.i1; ++in) {
+        long a, b;
+        sweep_ab(w, o, in, &a, &b);
+        const size_t k = sweep_cell(f, w, a, b);
+        if (c.inner && in >= c.c0 && in <= c.c1) {
+            if (f->heat[k] == TAKES)
+                f->heat[k] = cell_heat(s, k);
+            continue;
+        }
+        size_t nodes[4];
+        cell_nodes(f, w, a, b, q->last_a, q->last_b, nodes);
+        bool takes = false;
+        for (int m = 0; m < 4; ++m)
+            takes = takes || q->take[nodes[m]] < 0.0;
+        f->heat[k] = takes ? cell_heat(s, k) : 0.0;
+    }
+}
+
+/* Node row o's takes made shares of its cells' heat (cell rows o - 1 and
+ * o): a node that gained kinetic energy takes it from its cells' heat,
+ * each in proportion; an eighth at most per node, so a cell (four nodes)
+ * keeps at least half its heat. */
+static void take_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q,
+                          const sweep_edges *edges, long o)
+{
+    hs_fields *f = &s->f;
+    if (!q->active[o])
+        return;
+    const sweep_box box4 = sweep_box_of(w, 0, q->last_a, 0, q->last_b);
+    long c0, c1;
+    const bool inner = kernel_columns(w, o, 1, q->na - 1, 1, q->nb - 1, &c0, &c1);
+    if (inner) {
+        const size_t n = hs_n(f, c0, o), k = hs_c(f, c0, o);
+        take_row(c1 - c0 + 1, q->ca, q->cb, q->take + n, f->vf_1 + k, f->post_mass + k,
+                 f->heat + k);
+    }
+    for (long in = box4.i0; in <= box4.i1; ++in)
+        if (!inner || in < c0 || in > c1) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
+            node_take(s, w, a, b, edges, q->take);
+        }
+}
+
+/* Cell row o's cells gather from their four nodes (node rows o and o + 1,
+ * their shares made). */
+static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q, long o)
+{
+    hs_fields *f = &s->f;
+    if (!near_active(q->active, o, q->last_y))
+        return;
+    const cell_span c = cell_span_of(w, q, o);
+    if (c.inner) {
+        const size_t n = hs_n(f, c.c0, o), k = hs_c(f, c.c0, o);
+        gather_row(c.c1 - c.c0 + 1, q->sa, q->sb, f->e_1 + k, f->heat_visc + k, f->vf_1 + k,
+                   f->heat + k, q->gain + n, q->take + n);
+    }
+    for (long in = c.box.i0; in <= c.box.i1; ++in)
+        if (!c.inner || in < c.c0 || in > c.c1) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
+            cell_gather(s, w, a, b, q->last_a, q->last_b, q->gain, q->take);
+        }
+}
+
+/* Return the kinetic energy the sweep dissipated at each node to its cells:
+ * per node the energy per unit mass to add (gain) or the share of heat to
+ * take (take: remap_momentum.c's lost_pass_row, fused into the sweep's passes), then each
+ * cell gathers from its four nodes (no races). Sparse: a node whose
+ * kinetic energy balances exactly (a uniform flow; in a pore-free piston
+ * 99.5% of the nodes) has nothing to return, so the node rows that have
+ * something are flagged (row_active, by memory row j, which is the outer
+ * loop of every box whatever the sweep's direction) and the heat and
+ * gather passes visit only the rows next to them; the cells' heat is
+ * evaluated only next to a node that takes. A skipped node or cell would
+ * have added exactly zero. Each pass runs its row kernel over the nodes or
+ * cells away from the edges and the per-node or per-cell code over the
+ * rest.
+ *
+ * The three passes (heat, take, gather) run fused, as a pipeline over
+ * each thread's block of cell rows [r0, r1], so that a row's arrays are
+ * still in cache when the next pass reads them: at row t, the heat of cell
+ * row t (it reads the takes of node rows t and t + 1 before they become
+ * shares), the shares of node row t (the heats of cell rows t - 1 and t),
+ * and the gathering of cell row t - 1 (the shares of node rows t - 1 and
+ * t). Each cell's heat is evaluated before its energy changes, as in
+ * separate passes. Across the blocks: the heat of each block's last row,
+ * which reads the next block's takes, comes first, before a barrier; the
+ * gathering of each block's last row, which reads the next block's shares
+ * (row 0's where the mesh is periodic in y), comes last, after one. The
+ * node row past the last cell row (a mesh not periodic in y) is the last
+ * block's. The results are those of the separate passes. */
+void hs_return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges *edges)
+{
+    hs_fields *f = &s->f;
+    const long na = w->n_along, nb = w->n_across;
+    /* node rows: the cells of row j gather from rows j and j + 1 (the last
+     * wraps to 0 when periodic in y) */
+    const bool per_y = s->par.bc_bottom == HS_BC_PERIODIC;
+    const long ny = s->rows, last_y = per_y ? ny - 1 : ny;
+    const bool mg = s->eos.kind == HS_EOS_MIE_GRUNEISEN;
+    const return_rows q = {
+        .na = na,
+        .nb = nb,
+        .last_a = edges->per_a ? na - 1 : na,
+        .last_b = edges->per_b ? nb - 1 : nb,
+        .last_y = last_y,
+        .sa = sweep_node_along(f, w),
+        .sb = sweep_node_across(f, w),
+        .ca = sweep_cell_along(f, w),
+        .cb = sweep_cell_across(f, w),
+        .gain = f->node_mass_pre,
+        .take = w->mat_flux,
+        .active = f->row_active,
+        .mg = mg,
+        .hc = mg ? hs_isentrope_of(&s->eos) : (hs_isentrope){0},
+    };
+#pragma omp parallel
+    {
+        long r0 = 0, r1 = ny - 1; /* this thread's cell rows */
+        bool last = true;
+#ifdef _OPENMP
+        const long nt = omp_get_num_threads(), id = omp_get_thread_num();
+        r0 = ny * id / nt;
+        r1 = ny * (id + 1) / nt - 1;
+        last = id == nt - 1;
+#endif
+        if (r0 <= r1)
+            heat_pass_row(s, w, &q, r1);
+#pragma omp barrier
+        for (long t = r0; t <= r1; ++t) {
+            if (t < r1)
+                heat_pass_row(s, w, &q, t);
+            take_pass_row(s, w, &q, edges, t);
+            if (t > r0)
+                gather_pass_row(s, w, &q, t - 1);
+        }
+        const bool tail = last && last_y == ny; /* node row ny: this block's */
+        if (tail) {
+            take_pass_row(s, w, &q, edges, ny);
+            gather_pass_row(s, w, &q, r1);
+        }
+#pragma omp barrier
+        if (r0 <= r1 && !tail)
+            gather_pass_row(s, w, &q, r1);
+    }
+}
