@@ -231,19 +231,22 @@ static int same_return(const hs_return *a, const hs_return *b)
 static void test_returns_batched(void)
 {
     const hs_strength m = hns(HS_STRENGTH_SGL);
-    const double temps[] = {6.0, 20.0, 100.0, 300.0, 580.0}, dts[] = {1e-15, 1e-12, 1e-10};
-    enum { N = 5 * 81 };
+    /* cold to melting; rho in and outside melted()'s monotone range */
+    const double temps[] = {6.0, 20.0, 100.0, 300.0, 580.0, 700.0};
+    const double rhos[] = {0.8, 1.0, 1.7, 3.0 * m.gamma0 + 0.1}, dts[] = {1e-15, 1e-12, 1e-10};
+    enum { N = 6 * 81 };
     static double q_trial[N], T[N], rho[N];
-    static hs_return out[N], narrow[N];
-    int same_alone = 1, same_copies = 1;
+    static hs_return out[N], narrow[N], unsorted[N];
+    int same_alone = 1, same_copies = 1, same_unsorted = 1;
     const bool wide = hs_wide;
     for (size_t a = 0; a < 3; ++a) {
         long n = 0;
-        for (size_t b = 0; b < 5; ++b)
+        for (size_t b = 0; b < 6; ++b)
             for (int j = 0; j <= 80; ++j, ++n) {
                 q_trial[n] = m.Y_A + m.Y_P * pow(10.0, -8.0 + 0.1125 * j);
+                q_trial[n] = j % 9 == 4 ? 0.5 * m.Y_A : q_trial[n]; /* some elastic */
                 T[n] = temps[b];
-                rho[n] = 3.0 * m.rho0;
+                rho[n] = (j % 4 == 0 ? rhos[(b + (size_t)j / 4) % 4] : 3.0) * m.rho0;
             }
         hs_strength_returns(&m, N, q_trial, m.G0, dts[a], T, rho, out);
         for (long i = 0; i < N; ++i) {
@@ -255,11 +258,20 @@ static void test_returns_batched(void)
         hs_wide = wide;
         for (long i = 0; i < N; ++i)
             same_copies &= same_return(&out[i], &narrow[i]);
+        hs_strength_sort_points = false; /* every point through the full exits */
+        hs_strength_returns(&m, N, q_trial, m.G0, dts[a], T, rho, unsorted);
+        hs_strength_sort_points = true;
+        for (long i = 0; i < N; ++i)
+            same_unsorted &= same_return(&out[i], &unsorted[i]);
     }
     CHECK(same_alone, "returns in one call: bitwise those of one point a call");
+    CHECK(same_unsorted, "returns with the points sorted by vectorised tests and without: "
+                         "bitwise the same");
     CHECK(same_copies, "returns of the AVX-512 copy (%s) and the build's: bitwise the same",
           wide ? "ran" : "not on this CPU");
-    printf("batched returns: 3 x %d points, bitwise alone and across copies (AVX-512 %s)\n", N,
+    printf("batched returns: 3 x %d points, bitwise alone, unsorted and across copies (AVX-512 "
+           "%s)\n",
+           N,
            hs_wide_name());
 }
 

@@ -59,6 +59,10 @@ hs_return hs_strength_return(const hs_strength *m, double q_trial, double G, dou
 void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, double G, double dt,
                          const double *T, const double *rho, hs_return *out);
 
+/* Whether hs_strength_returns sorts SGL's points by vectorised tests
+ * before the full early exits (true; a test turns it off to compare). */
+extern bool hs_strength_sort_points;
+
 /* The elastic trial of one plane-strain step with shear modulus G0 (the
  * Jaumann rotation by the spin of the velocity gradient, as the
  * Hughes-Winget rotation of strength.c, then the increment 2 G0 dt d'), in

@@ -623,30 +623,82 @@ static void solve_gathered(const hs_strength *m, double G, long k, return_points
         out[at[i]] = r[i];
 }
 
+/* Which way each of n points goes (SGL, dt > 0): 0 elastic, 1 Newton on
+ * (Cu) (cls, with R = q_tr - Y_A in R), 2 return_exits in full (melting
+ * near, frozen, saturated, or log form). return_exits' tests on its fast
+ * path, in its order and with its expressions, as selects, so that the
+ * loop vectorises: a point is 0 or 1 exactly where return_exits would give
+ * the elastic return or ask for the Newton solve. */
+__attribute__((always_inline)) static inline void
+classify_points(const hs_strength *m, const exit_bounds *b, long n, const double *restrict q_trial,
+                const double *restrict T, const double *restrict rho, double *restrict R,
+                unsigned char *restrict cls)
+{
+    const double rho_hi = 3.0 * m->gamma0 * m->rho0; /* melted's monotone range */
+    for (long i = 0; i < n; ++i) {
+        const double q = q_trial[i], t = T[i], r = rho[i], dR = q - m->Y_A;
+        const int solid = (t < m->T_m0) & (r >= m->rho0) & (r <= rho_hi);
+        const int yields = q > m->Y_A;
+        /* lanes_fit's tests */
+        const double w = b->W - dR, w_lo = hs_max(m->Y_P - dR, 0.0);
+        const double range = w * w * b->inv_w2 - w_lo * w_lo * b->inv_y_p2;
+        const int fit = (w * w < b->fit_a * t) & (t > b->T_fit) & (dR < b->R_fit) &
+                        (range < b->range_a * t);
+        const int newton = yields & (t > b->T_frozen) & (dR - m->Y_P < b->saturated) & fit;
+        const int elastic = solid & (yields ^ 1), to_newton = solid & newton; /* exclusive */
+        cls[i] = (unsigned char)(2 - 2 * elastic - to_newton);
+        R[i] = dR;
+    }
+}
+
 /* The returns themselves, in this file's copy: HS_VLANES lanes, for the
- * build's instruction set, or (strength_wide.c) 8 lanes for AVX-512. */
+ * build's instruction set, or (strength_wide.c) 8 lanes for AVX-512. In
+ * chunks of SGL_CHUNK points: each classified (classify_points, or every
+ * point through return_exits for another model or dt), the Newton points
+ * gathered (branch-free: each point is written at k, which advances past
+ * those that go to Newton), the rest through return_exits, then the
+ * Newton solves. */
 RETURNS_IN_LANES(const hs_strength *m, long n, const double *q_trial, double G, double dt,
                  const double *T, const double *rho, hs_return *out)
 {
     const exit_bounds b = exits_of(m, G, dt);
     return_points pts;
     pts.uc = b.uc;
-    long at[SGL_CHUNK], k = 0;
-    for (long i = 0; i < n; ++i) {
-        if (!return_exits(m, &b, q_trial[i], G, dt, T[i], rho[i], &out[i], &pts.R[k]))
-            continue;
-        pts.T[k] = T[i];
-        at[k++] = i;
-        if (k == SGL_CHUNK) {
-            solve_gathered(m, G, k, &pts, at, out);
-            k = 0;
+    const bool fast = hs_strength_sort_points && m->model == HS_STRENGTH_SGL && dt > 0.0;
+    for (long c0 = 0; c0 < n; c0 += SGL_CHUNK) {
+        const long len = n - c0 < SGL_CHUNK ? n - c0 : SGL_CHUNK;
+        const double *q = q_trial + c0, *t = T + c0, *r = rho + c0;
+        double R[SGL_CHUNK];
+        unsigned char cls[SGL_CHUNK];
+        if (fast)
+            classify_points(m, &b, len, q, t, r, R, cls);
+        else
+            memset(cls, 2, (size_t)len);
+        long at[SGL_CHUNK], others[SGL_CHUNK], k = 0, n_others = 0;
+        for (long i = 0; i < len; ++i) {
+            out[c0 + i] = (hs_return){.q = q[i]}; /* elastic; the others overwrite it */
+            pts.R[k] = R[i];
+            pts.T[k] = t[i];
+            at[k] = i;
+            k += cls[i] == 1;
+            others[n_others] = i;
+            n_others += cls[i] == 2;
         }
+        for (long o = 0; o < n_others; ++o) {
+            const long i = others[o];
+            if (!return_exits(m, &b, q[i], G, dt, t[i], r[i], &out[c0 + i], &pts.R[k]))
+                continue;
+            pts.T[k] = t[i];
+            at[k++] = i;
+        }
+        if (k > 0)
+            solve_gathered(m, G, k, &pts, at, out + c0);
     }
-    if (k > 0)
-        solve_gathered(m, G, k, &pts, at, out);
 }
 
 #ifndef HS_STRENGTH_WIDE_COPY
+bool hs_strength_sort_points = true;
+
 void hs_strength_returns(const hs_strength *m, long n, const double *q_trial, double G, double dt,
                          const double *T, const double *rho, hs_return *out)
 {
