@@ -642,8 +642,8 @@ classify_points(const hs_strength *m, const exit_bounds *b, long n, const double
         /* lanes_fit's tests */
         const double w = b->W - dR, w_lo = hs_max(m->Y_P - dR, 0.0);
         const double range = w * w * b->inv_w2 - w_lo * w_lo * b->inv_y_p2;
-        const int fit = (w * w < b->fit_a * t) & (t > b->T_fit) & (dR < b->R_fit) &
-                        (range < b->range_a * t);
+        const int fit =
+            (w * w < b->fit_a * t) & (t > b->T_fit) & (dR < b->R_fit) & (range < b->range_a * t);
         const int newton = yields & (t > b->T_frozen) & (dR - m->Y_P < b->saturated) & fit;
         const int elastic = solid & (yields ^ 1), to_newton = solid & newton; /* exclusive */
         cls[i] = (unsigned char)(2 - 2 * elastic - to_newton);
@@ -670,10 +670,12 @@ RETURNS_IN_LANES(const hs_strength *m, long n, const double *q_trial, double G, 
         const double *q = q_trial + c0, *t = T + c0, *r = rho + c0;
         double R[SGL_CHUNK];
         unsigned char cls[SGL_CHUNK];
-        if (fast)
+        if (fast) {
             classify_points(m, &b, len, q, t, r, R, cls);
-        else
+        } else {
             memset(cls, 2, (size_t)len);
+            memset(R, 0, (size_t)len * sizeof R[0]); /* gathered below, then unused */
+        }
         long at[SGL_CHUNK], others[SGL_CHUNK], k = 0, n_others = 0;
         for (long i = 0; i < len; ++i) {
             out[c0 + i] = (hs_return){.q = q[i]}; /* elastic; the others overwrite it */
