@@ -217,19 +217,31 @@ typedef struct {
     hs_isentrope hc;
 } return_rows;
 
-/* The cells of row o that the cell passes visit (box), and those that the
- * row kernels take (columns c0 .. c1, if inner): the cells whose nodes
- * need no wrap, a in 0 .. last_a - 1 and b in 0 .. last_b - 1. */
+/* Cell row o as the cell passes take it: whether it is visited at all
+ * (next to a flagged node row), the cells they visit (box), and those that
+ * the row kernels take (columns c0 .. c1, len of them, from node n and
+ * cell k, if inner): the cells whose nodes need no wrap, a in 0 .. last_a
+ * - 1 and b in 0 .. last_b - 1. */
 typedef struct {
+    bool visit, inner;
     sweep_box box;
-    long c0, c1;
-    bool inner;
+    long c0, c1, len;
+    size_t n, k;
 } cell_span;
 
-static inline cell_span cell_span_of(const hs_sweep *w, const return_rows *q, long o)
+static inline cell_span cell_span_of(const hs_fields *f, const hs_sweep *w, const return_rows *q,
+                                     long o)
 {
-    cell_span c = {.box = sweep_box_of(w, 0, q->na - 1, 0, q->nb - 1)};
+    cell_span c = {.visit = near_active(q->active, o, q->last_y)};
+    if (!c.visit)
+        return c;
+    c.box = sweep_box_of(w, 0, q->na - 1, 0, q->nb - 1);
     c.inner = kernel_columns(w, o, 0, q->last_a - 1, 0, q->last_b - 1, &c.c0, &c.c1);
+    if (c.inner) {
+        c.len = c.c1 - c.c0 + 1;
+        c.n = hs_n(f, c.c0, o);
+        c.k = hs_c(f, c.c0, o);
+    }
     return c;
 }
 
@@ -241,15 +253,14 @@ static inline cell_span cell_span_of(const hs_sweep *w, const return_rows *q, lo
 static void heat_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q, long o)
 {
     hs_fields *f = &s->f;
-    if (!near_active(q->active, o, q->last_y))
+    const cell_span c = cell_span_of(f, w, q, o);
+    if (!c.visit)
         return;
-    const cell_span c = cell_span_of(w, q, o);
     if (c.inner) {
-        const size_t n = hs_n(f, c.c0, o), k = hs_c(f, c.c0, o);
-        heat_row(c.c1 - c.c0 + 1, q->sa, q->sb, f->heat + k, q->take + n);
+        heat_row(c.len, q->sa, q->sb, f->heat + c.k, q->take + c.n);
         if (q->mg)
-            heat_marked_row(c.c1 - c.c0 + 1, &s->eos, q->hc, f->heat + k, f->rho_1 + k, f->vf_1 + k,
-                            f->e_1 + k);
+            heat_marked_row(c.len, &s->eos, q->hc, f->heat + c.k, f->rho_1 + c.k, f->vf_1 + c.k,
+                            f->e_1 + c.k);
     }
     for (long in = c.box.i0; in <= c.box.i1; ++in) {
         long a, b;
@@ -300,14 +311,12 @@ static void take_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q,
 static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q, long o)
 {
     hs_fields *f = &s->f;
-    if (!near_active(q->active, o, q->last_y))
+    const cell_span c = cell_span_of(f, w, q, o);
+    if (!c.visit)
         return;
-    const cell_span c = cell_span_of(w, q, o);
-    if (c.inner) {
-        const size_t n = hs_n(f, c.c0, o), k = hs_c(f, c.c0, o);
-        gather_row(c.c1 - c.c0 + 1, q->sa, q->sb, f->e_1 + k, f->heat_visc + k, f->vf_1 + k,
-                   f->heat + k, q->gain + n, q->take + n);
-    }
+    if (c.inner)
+        gather_row(c.len, q->sa, q->sb, f->e_1 + c.k, f->heat_visc + c.k, f->vf_1 + c.k,
+                   f->heat + c.k, q->gain + c.n, q->take + c.n);
     for (long in = c.box.i0; in <= c.box.i1; ++in)
         if (!c.inner || in < c.c0 || in > c.c1) {
             long a, b;
