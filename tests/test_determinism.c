@@ -2,9 +2,10 @@
  * fields on a rerun with the same thread count, and (every loop writes its
  * own cells; sums run in a fixed order) with a different one; for each
  * strength model. Three threads give each middle block of rows two
- * neighbours (the momentum sweep's pipelines, remap_momentum.c), and a
- * solver made for one thread but run on three takes the x sweep's work
- * rows from the mesh's arrays instead of its threads' buffers. Where the
+ * neighbours (the momentum sweep's pipelines, remap_momentum.c and
+ * remap_return.c), and a solver made for one thread but run on three takes
+ * the x sweep's work rows from the mesh's arrays instead of its threads'
+ * buffers. Where the
  * CPU runs the AVX-512 copies of the row kernels (include/hotspot/wide.h),
  * the build's own copies give bitwise the same fields too. */
 #include <stdlib.h>

@@ -327,8 +327,8 @@ static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *
 
 /* Return the kinetic energy the sweep dissipated at each node to its cells:
  * per node the energy per unit mass to add (gain) or the share of heat to
- * take (take: remap_momentum.c's lost_pass_row, fused into the sweep's passes), then each
- * cell gathers from its four nodes (no races). Sparse: a node whose
+ * take (take: remap_momentum.c's lost_pass_row, fused into the sweep's
+ * passes), then each cell gathers from its four nodes (no races). Sparse: a node whose
  * kinetic energy balances exactly (a uniform flow; in a pore-free piston
  * 99.5% of the nodes) has nothing to return, so the node rows that have
  * something are flagged (row_active, by memory row j, which is the outer
