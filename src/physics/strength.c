@@ -187,11 +187,13 @@ static exit_bounds exits_of(const hs_strength *m, double G, double dt)
  * u_c), and k = 2 U_K / T, the first test is (W - R)^2 < fit_a T. And the
  * exponent's range: k (om0^2 - om_lo^2) < SGL_EXP_RANGE, om_lo = 1 - R/Y_P
  * (u -> 0; 0 where R > Y_P, the bracket then ending at Y_T = Y_P). */
-static bool lanes_fit(const exit_bounds *b, const hs_strength *m, double R, double T)
+__attribute__((always_inline)) static inline int lanes_fit(const exit_bounds *b,
+                                                           const hs_strength *m, double R, double T)
 {
     const double w = b->W - R, w_lo = hs_max(m->Y_P - R, 0.0);
     const double range = w * w * b->inv_w2 - w_lo * w_lo * b->inv_y_p2; /* om0^2 - om_lo^2 */
-    return w * w < b->fit_a * T && T > b->T_fit && R < b->R_fit && range < b->range_a * T;
+    /* & rather than &&: classify_points' loop vectorises */
+    return (w * w < b->fit_a * T) & (T > b->T_fit) & (R < b->R_fit) & (range < b->range_a * T);
 }
 
 /* The residual (Cu) and its slope (Cu') at u, lane by lane, with vmath.h's
@@ -564,9 +566,15 @@ double hs_sgl_rate(const hs_strength *m, double y_t, double T)
 /* At or above T_m the material is a fluid. T_m grows with rho on [rho0,
  * 3 Gamma0 rho0] (d ln T_m / d ln rho = 2 Gamma0 rho0 / rho - 2/3 >= 0), so
  * there T_m >= T_m0, and colder material is solid without the exponential. */
+__attribute__((always_inline)) static inline int cold_solid(const hs_strength *m, double T,
+                                                            double rho)
+{
+    return (T < m->T_m0) & (rho >= m->rho0) & (rho <= 3.0 * m->gamma0 * m->rho0);
+}
+
 static bool melted(const hs_strength *m, double T, double rho)
 {
-    if (T < m->T_m0 && rho >= m->rho0 && rho <= 3.0 * m->gamma0 * m->rho0)
+    if (cold_solid(m, T, rho))
         return false;
     return !(T < hs_strength_melt_temperature(m, rho));
 }
@@ -634,17 +642,11 @@ classify_points(const hs_strength *m, const exit_bounds *b, long n, const double
                 const double *restrict T, const double *restrict rho, double *restrict R,
                 unsigned char *restrict cls)
 {
-    const double rho_hi = 3.0 * m->gamma0 * m->rho0; /* melted's monotone range */
     for (long i = 0; i < n; ++i) {
         const double q = q_trial[i], t = T[i], r = rho[i], dR = q - m->Y_A;
-        const int solid = (t < m->T_m0) & (r >= m->rho0) & (r <= rho_hi);
-        const int yields = q > m->Y_A;
-        /* lanes_fit's tests */
-        const double w = b->W - dR, w_lo = hs_max(m->Y_P - dR, 0.0);
-        const double range = w * w * b->inv_w2 - w_lo * w_lo * b->inv_y_p2;
-        const int fit =
-            (w * w < b->fit_a * t) & (t > b->T_fit) & (dR < b->R_fit) & (range < b->range_a * t);
-        const int newton = yields & (t > b->T_frozen) & (dR - m->Y_P < b->saturated) & fit;
+        const int solid = cold_solid(m, t, r), yields = q > m->Y_A;
+        const int newton =
+            yields & (t > b->T_frozen) & (dR - m->Y_P < b->saturated) & lanes_fit(b, m, dR, t);
         const int elastic = solid & (yields ^ 1), to_newton = solid & newton; /* exclusive */
         cls[i] = (unsigned char)(2 - 2 * elastic - to_newton);
         R[i] = dR;
