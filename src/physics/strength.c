@@ -210,11 +210,16 @@ __attribute__((always_inline)) static inline hs_vd return_om(const return_proble
 }
 
 __attribute__((always_inline)) static inline void
-return_residual(const return_problem *p, hs_vd u, hs_vd om, hs_vd E, hs_vd *h, hs_vd *dh)
+return_residual(const return_problem *p, hs_vd u, hs_vd om, hs_vd E, hs_vd *h, hs_vd *dh,
+                hs_vd *d2h)
 {
     const hs_vd inv = 1.0 / (1.0 + u), y = 1.0 - om, ed = p->r_c1c2 * E * inv;
-    *h = (u - p->uc) + u * ed;                                /* (Cu) */
-    *dh = 1.0 + ed * (inv + 2.0 * p->k * y * om * (u * inv)); /* (Cu') */
+    const hs_vd k2 = 2.0 * p->k, g = inv + k2 * y * om * (u * inv);
+    *h = (u - p->uc) + u * ed; /* (Cu) */
+    *dh = 1.0 + ed * g;        /* (Cu') */
+    /* (Cu''): with a = 1/(1 + u), d om/du = y a, d e^d/du = e^d a (2 k om y - 1) */
+    const hs_vd a2 = inv * inv, dg = k2 * a2 * y * (om + u * (y - om)) - a2;
+    *d2h = ed * (inv * (k2 * om * y - 1.0) * g + dg);
 }
 
 static inline hs_return plastic(double q, double dep, int iterations)
@@ -227,58 +232,68 @@ static inline hs_return plastic(double q, double dep, int iterations)
  * point. */
 typedef struct {
     return_problem p;
-    hs_vd x, lo, hi, dx, last_newton;
+    hs_vd x, lo, hi, dx, last_step;
     hs_vi active, lo_seen; /* lo_seen: lo is a point evaluated, not the bound */
     long at[HS_VLANES];
     int it[HS_VLANES];
 } return_lanes;
 
-/* One step of safeguarded Newton on (Cu) in each active lane's bracket from
- * H and H' at its iterate, with tolerances relative to u: solve_bracketed's
- * step and stops as selects, the bisection at the geometric mean, and one
- * more stop: after two Newton steps in a row, the error left after this one
- * is about C dx^2 with C = dx / dx_prev^2 (quadratic convergence), so a lane
- * stops when that is below the tolerance (and the step small enough to be
- * in that regime). That spares the evaluation that would only confirm it.
- * Returns the lanes that stopped. */
+/* One step of safeguarded Halley on (Cu) in each active lane's bracket from
+ * H, H' and H'' at its iterate, with tolerances relative to u:
+ * solve_bracketed's step and stops as selects, with Halley's step for
+ * Newton's (a step is taken where it stays in the bracket and is at most
+ * half the one before, else the bracket is bisected: on an exponential wall
+ * Halley's steps shrink too slowly), the bisection at the geometric mean,
+ * and one more stop. Halley's
+ * step is Newton's n = -H/H' divided by 1 + n H''/(2 H') (written so, its
+ * products stay finite wherever (Cu)'s are), or Newton's itself where that
+ * factor is under 1/2 (far from the root, where the curvature's correction
+ * would more than double the step). Its error falls cubically: after two
+ * Halley steps in a row, the error left after this one is about C dx^3
+ * with C = dx / dx_prev^3, so a lane stops when that is below the
+ * tolerance (and the step small enough to be in that regime). That spares
+ * the evaluation that would only confirm it. Returns the lanes that
+ * stopped. */
 __attribute__((always_inline)) static inline hs_vi lanes_advance(return_lanes *z, hs_vd h,
-                                                                 hs_vd dh)
+                                                                 hs_vd dh, hs_vd d2h)
 {
     const hs_vi active = z->active;
     const hs_vd x = z->x;
     const hs_vi neg = h < 0.0, pos = h > 0.0, root = ~(neg | pos);
     const hs_vd lo = hs_v_sel(active & neg, x, z->lo), hi = hs_v_sel(active & pos, x, z->hi);
     const hs_vi lo_seen = z->lo_seen | (active & neg);
-    const hs_vd newton = -h / dh, dx_old = z->dx, xn = x + newton, tol = SGL_TOL * x;
-    const hs_vi is_newton =
-        (hs_v_abs(newton) <= tol) | /* converged, even where x + newton rounds to x */
-        ((xn > lo) & (xn < hi) & (hs_v_abs(2.0 * h) <= hs_v_abs(dx_old * dh)));
-    /* Newton past a bottom not yet evaluated: the root is close to it (H is
+    const hs_vd newton = -h / dh, bend = 1.0 + 0.5 * newton * (d2h / dh);
+    const hs_vd halley = hs_v_sel(bend >= 0.5, newton / bend, newton);
+    const hs_vd dx_old = z->dx, xn = x + halley, tol = SGL_TOL * x;
+    const hs_vi is_halley =
+        (hs_v_abs(halley) <= tol) | /* converged, even where x + step rounds to x */
+        ((xn > lo) & (xn < hi) & (hs_v_abs(2.0 * halley) <= hs_v_abs(dx_old)));
+    /* a step past a bottom not yet evaluated: the root is close to it (H is
      * concave there, and the bound tight), so the next point is the bottom
-     * itself, from which Newton climbs to the root */
-    const hs_vi to_lo = ~is_newton & (xn <= lo) & ~lo_seen;
-    /* the next iterate: Newton's x + step, else a point set directly (x +
+     * itself, from which the steps climb to the root */
+    const hs_vi to_lo = ~is_halley & (xn <= lo) & ~lo_seen;
+    /* the next iterate: Halley's x + step, else a point set directly (x +
      * (mid - x) can round to 0 where mid << x) */
-    hs_vd step = hs_v_sel(to_lo, lo - x, newton), next = hs_v_sel(to_lo, lo, xn);
-    if (hs_v_any(active & ~is_newton & ~to_lo)) { /* rare: bisection */
+    hs_vd step = hs_v_sel(to_lo, lo - x, halley), next = hs_v_sel(to_lo, lo, xn);
+    if (hs_v_any(active & ~is_halley & ~to_lo)) { /* rare: bisection */
         hs_vd mid;
         for (int l = 0; l < HS_VLANES; ++l)
             mid[l] = sqrt(lo[l]) * sqrt(hi[l]);
-        step = hs_v_sel(is_newton | to_lo, step, mid - x);
-        next = hs_v_sel(is_newton | to_lo, next, mid);
+        step = hs_v_sel(is_halley | to_lo, step, mid - x);
+        next = hs_v_sel(is_halley | to_lo, next, mid);
     }
-    const hs_vd adx = hs_v_abs(step), last = z->last_newton;
+    const hs_vd adx = hs_v_abs(step), last = z->last_step;
     const hs_vi converged = (adx <= tol) | (hi - lo <= SGL_TOL * hi);
-    const hs_vd ratio = step / last; /* the early stop */
-    const hs_vi early = is_newton & (last != 0.0) & (adx < hs_v_abs(last)) & (adx <= 1e-6 * x) &
-                        (adx * ratio * ratio <= tol);
+    const hs_vd ratio = hs_v_abs(step / last); /* the early stop */
+    const hs_vi early = is_halley & (last != 0.0) & (adx < hs_v_abs(last)) & (adx <= 1e-4 * x) &
+                        (adx * ratio * ratio * ratio <= tol);
     const hs_vi moves = active & ~root;
     z->lo = lo;
     z->hi = hi;
     z->lo_seen = lo_seen;
     z->dx = hs_v_sel(active & root, hs_v_set1(0.0), hs_v_sel(moves, step, dx_old));
     z->x = hs_v_sel(moves, next, x);
-    z->last_newton = hs_v_sel(moves, hs_v_sel(is_newton, step, hs_v_set1(0.0)), last);
+    z->last_step = hs_v_sel(moves, hs_v_sel(is_halley, step, hs_v_set1(0.0)), last);
     return active & (root | converged | early);
 }
 
@@ -298,7 +313,7 @@ enum { SGL_CHUNK = 256, SGL_PAD = SGL_CHUNK + HS_VLANES };
 typedef struct {
     double uc;
     double R[SGL_PAD], T[SGL_PAD], k[SGL_PAD], r_c1c2[SGL_PAD];
-    double x[SGL_PAD], lo[SGL_PAD], hi[SGL_PAD], dx[SGL_PAD], last_newton[SGL_PAD];
+    double x[SGL_PAD], lo[SGL_PAD], hi[SGL_PAD], dx[SGL_PAD], last_step[SGL_PAD];
     int64_t lo_seen[SGL_PAD], stopped[SGL_PAD];
 } return_points;
 
@@ -314,12 +329,25 @@ __attribute__((always_inline)) static inline void store_vd(double *a, hs_vd v)
     memcpy(a, &v, sizeof v);
 }
 
+/* Lane by lane, the returns of the lanes in stops (points i.. of n) from u
+ * after their last step, as lane_result gives them. */
+__attribute__((always_inline)) static inline void lanes_results(const hs_strength *m, double G,
+                                                                const return_lanes *z, hs_vi stops,
+                                                                int it, long i, long n,
+                                                                hs_return *out)
+{
+    const hs_vd y_t = z->p.R / (1.0 + z->x), dep = y_t * z->x / (3.0 * G), q = m->Y_A + y_t;
+    for (int l = 0; l < HS_VLANES && i + l < n; ++l)
+        if (stops[l])
+            out[i + l] = plastic(q[l], dep[l], it);
+}
+
 /* Points [i, i + HS_VLANES) of pts: each one's problem, its bracket, and
- * the first step of Newton from u_c. That step's exponential, e^{k om0^2},
- * is also the one that the bracket's bottom needs, so the first evaluation
- * costs a few products, and it runs here, where the points are independent
- * and their exponentials overlap, not in solve_points' chains, which wait
- * on each one. A point that stops at once has its result in out. */
+ * the first step from u_c. That step's exponential, e^{k om0^2}, is also
+ * the one that the bracket's bottom needs, so the first evaluation costs a
+ * few products, and it runs here, where the points are independent and
+ * their exponentials overlap, not in solve_points' chains, which wait on
+ * each one. A point that stops at once has its result in out. */
 static void points_setup(const hs_strength *m, double G, long i, long n, return_points *pts,
                          hs_return *out)
 {
@@ -335,30 +363,66 @@ static void points_setup(const hs_strength *m, double G, long i, long n, return_
     z.lo = hs_v_sel(lo_above > lo_below, lo_above, lo_below);
     z.x = z.hi = z.p.uc;
     z.dx = hs_v_set1(__builtin_inf()); /* the first step may cross the bracket */
-    z.last_newton = hs_v_set1(0.0);
+    z.last_step = hs_v_set1(0.0);
     z.active = ~(hs_vi){0}; /* all */
     z.lo_seen = (hs_vi){0};
-    hs_vd h, dh;
-    return_residual(&z.p, z.x, om0, E0, &h, &dh);
-    const hs_vi stops = lanes_advance(&z, h, dh);
+    hs_vd h, dh, d2h;
+    return_residual(&z.p, z.x, om0, E0, &h, &dh, &d2h);
+    const hs_vi stops = lanes_advance(&z, h, dh, d2h);
     store_vd(pts->k + i, z.p.k);
     store_vd(pts->r_c1c2 + i, z.p.r_c1c2);
     store_vd(pts->x + i, z.x);
     store_vd(pts->lo + i, z.lo);
     store_vd(pts->hi + i, z.hi);
     store_vd(pts->dx + i, z.dx);
-    store_vd(pts->last_newton + i, z.last_newton);
+    store_vd(pts->last_step + i, z.last_step);
     memcpy(pts->lo_seen + i, &z.lo_seen, sizeof z.lo_seen);
     memcpy(pts->stopped + i, &stops, sizeof stops);
     if (hs_v_any(stops))
-        for (int l = 0; l < HS_VLANES && i + l < n; ++l)
-            if (stops[l]) {
-                z.it[l] = 1;
-                out[i + l] = lane_result(m, G, &z, l);
-            }
+        lanes_results(m, G, &z, stops, 1, i, n, out);
 }
 
-/* Lane l takes point i where points_setup left it. */
+/* The second evaluation of points [i, i + HS_VLANES) that points_setup
+ * left, in the same way: in a run, the last for nearly every point (two
+ * steps of Halley from u_c, then the early stop), so that nearly no point
+ * is left to solve_points' chains. */
+static void points_step(const hs_strength *m, double G, long i, long n, return_points *pts,
+                        hs_return *out)
+{
+    return_lanes z;
+    hs_vi stopped;
+    memcpy(&stopped, pts->stopped + i, sizeof stopped);
+    z.active = ~stopped;
+    if (!hs_v_any(z.active))
+        return;
+    z.p.R = load_vd(pts->R + i);
+    z.p.k = load_vd(pts->k + i);
+    z.p.r_c1c2 = load_vd(pts->r_c1c2 + i);
+    z.p.uc = hs_v_set1(pts->uc);
+    z.p.inv_y_p = 1.0 / m->Y_P;
+    z.x = load_vd(pts->x + i);
+    z.lo = load_vd(pts->lo + i);
+    z.hi = load_vd(pts->hi + i);
+    z.dx = load_vd(pts->dx + i);
+    z.last_step = load_vd(pts->last_step + i);
+    memcpy(&z.lo_seen, pts->lo_seen + i, sizeof z.lo_seen);
+    hs_vd h, dh, d2h;
+    const hs_vd om = return_om(&z.p, z.x);
+    return_residual(&z.p, z.x, om, hs_v_exp(z.p.k * om * om), &h, &dh, &d2h);
+    const hs_vi stops = lanes_advance(&z, h, dh, d2h);
+    store_vd(pts->x + i, z.x);
+    store_vd(pts->lo + i, z.lo);
+    store_vd(pts->hi + i, z.hi);
+    store_vd(pts->dx + i, z.dx);
+    store_vd(pts->last_step + i, z.last_step);
+    memcpy(pts->lo_seen + i, &z.lo_seen, sizeof z.lo_seen);
+    stopped |= stops;
+    memcpy(pts->stopped + i, &stopped, sizeof stopped);
+    if (hs_v_any(stops))
+        lanes_results(m, G, &z, stops, 2, i, n, out);
+}
+
+/* Lane l takes point i where points_step left it. */
 static inline void lane_load(return_lanes *z, int l, const return_points *pts, long i)
 {
     z->p.R[l] = pts->R[i];
@@ -368,14 +432,15 @@ static inline void lane_load(return_lanes *z, int l, const return_points *pts, l
     z->lo[l] = pts->lo[i];
     z->hi[l] = pts->hi[i];
     z->dx[l] = pts->dx[i];
-    z->last_newton[l] = pts->last_newton[i];
+    z->last_step[l] = pts->last_step[i];
     z->lo_seen[l] = pts->lo_seen[i];
     z->active[l] = -1;
     z->at[l] = i;
-    z->it[l] = 1;
+    z->it[l] = 2;
 }
 
-/* The next point that has not stopped in points_setup, from *next. */
+/* The next point that has not stopped in points_setup or points_step,
+ * from *next. */
 static inline long next_point(const return_points *pts, long n, long *next)
 {
     while (*next < n && pts->stopped[*next])
@@ -415,10 +480,10 @@ static void solve_points(const hs_strength *m, double G, long n, const return_po
             if (!hs_v_any(z[g].active))
                 continue;
             busy = 1;
-            hs_vd h, dh;
+            hs_vd h, dh, d2h;
             const hs_vd om = return_om(&z[g].p, z[g].x);
-            return_residual(&z[g].p, z[g].x, om, hs_v_exp(z[g].p.k * om * om), &h, &dh);
-            const hs_vi stops = lanes_advance(&z[g], h, dh);
+            return_residual(&z[g].p, z[g].x, om, hs_v_exp(z[g].p.k * om * om), &h, &dh, &d2h);
+            const hs_vi stops = lanes_advance(&z[g], h, dh, d2h);
             for (int l = 0; l < HS_VLANES; ++l) {
                 if (!z[g].active[l])
                     continue;
@@ -626,6 +691,8 @@ static void solve_gathered(const hs_strength *m, double G, long k, return_points
     }
     for (long i = 0; i < k; i += HS_VLANES)
         points_setup(m, G, i, k, pts, r);
+    for (long i = 0; i < k; i += HS_VLANES)
+        points_step(m, G, i, k, pts, r);
     solve_points(m, G, k, pts, r);
     for (long i = 0; i < k; ++i)
         out[at[i]] = r[i];
