@@ -24,9 +24,9 @@
  * the saturation test g(Y_P) = R - Y_P - 3 G dt rate(Y_P) >= 0), else by
  * sp(d) <= max(d, 0) + ln 2. The solver takes (C) multiplied out, in u
  * ((Cu) below: one exponential an evaluation instead of three), wherever
- * its terms cannot overflow, and (C) itself elsewhere; safeguarded Newton
- * (Numerical Recipes' rtsafe) in the bracket either way, bisection when a
- * step leaves it.
+ * its terms cannot overflow, by safeguarded Halley, and (C) itself
+ * elsewhere, by safeguarded Newton (Numerical Recipes' rtsafe); in the
+ * bracket either way, bisection when a step leaves it.
  *
  * Jaumann, plane strain: S_dot = 2 G d' + W S - S W with w = (l_yx - l_xy)/2,
  *   sxx_dot = 2G d'xx - 2 w sxy,  syy_dot = 2G d'yy + 2 w sxy,
@@ -127,18 +127,20 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, double *z
 /* With u_c = 3 G dt / C2 (the drag-only root) and
  * e^d = (R / (C1 C2)) e^{k om^2} / (1 + u), e^F times u_c, less u_c, is
  *   H(u) = u (1 + e^d) - u_c = 0                                          (Cu)
- *   H'(u) = 1 + e^d (1/(1 + u) + 2 k y om u/(1 + u))                      (Cu')
+ *   H'(u) = 1 + e^d g,  g = a + 2 k y om u a,  a = 1/(1 + u)              (Cu')
+ *   H''(u) = e^d (a (2 k om y - 1) g + 2 k a^2 y (om + u (y - om)) - a^2)  (Cu'')
  * H = u_c (e^F - 1): (C)'s root, and strictly increasing (H' > 0 for
  * 0 <= y <= 1). One exponential an evaluation against (C)'s three (e^v,
  * e^{k om^2}, sp), and nearly linear in u at both ends (u << 1: e^d is
  * fixed; u >> 1: u e^d is) while k om^2 varies little across the bracket:
- * in a run, Newton from u_c takes as many steps as on (C). The
+ * in a run, Newton from u_c takes as many steps as on (C), and Halley's
+ * step (Newton's corrected by the curvature H'') one fewer. The
  * bracket: u_c above (H(u_c) = u_c e^d > 0); below, u where Y_T = Y_P,
  * (R - Y_P)/Y_P, where R > Y_P, and u_c / (1 + R/(C1 C2) e^{k om0^2}),
  * om0 = 1 - y at u_c, since the root has 0 <= om <= om0 and so
- * e^d <= R/(C1 C2) e^{k om0^2}. Bisection, where Newton leaves it, at the
+ * e^d <= R/(C1 C2) e^{k om0^2}. Bisection, where a step leaves it, at the
  * geometric mean, since the bracket can span many decades. (Cu)'s terms are
- * finite and normal only where e^d is bounded, and Newton on it is fast
+ * finite and normal only where e^d is bounded, and its steps are fast
  * only where k om^2 varies little (lanes_fit); elsewhere (T under about 5
  * K, R or dt far outside a shock's) the point takes (C) in log form, one at
  * a time (log_return). */
@@ -147,7 +149,8 @@ static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, double *z
 static const double SGL_EXP_MAX = 600.0;
 /* (Cu) only where k om^2 varies by less than this over the bracket: where
  * it varies more, H is an exponential wall in u, which Newton descends a
- * unit of its logarithm a step, and (C) in log form is the faster. */
+ * unit of its logarithm a step (Halley hardly faster), and (C) in log form
+ * is the faster. */
 static const double SGL_EXP_RANGE = 4.0;
 
 /* What the early exits of one call (one G and dt) compare with, once: the
@@ -196,9 +199,10 @@ __attribute__((always_inline)) static inline int lanes_fit(const exit_bounds *b,
     return (w * w < b->fit_a * T) & (T > b->T_fit) & (R < b->R_fit) & (range < b->range_a * T);
 }
 
-/* The residual (Cu) and its slope (Cu') at u, lane by lane, with vmath.h's
- * exp, so a lane's result is independent of the others: return_om gives om
- * at u, return_residual H and H' from E = e^{k om^2}. */
+/* The residual (Cu), its slope (Cu') and curvature (Cu'') at u, lane by
+ * lane, with vmath.h's exp, so a lane's result is independent of the
+ * others: return_om gives om at u, return_residual H, H' and H'' from E =
+ * e^{k om^2}. */
 typedef struct {
     hs_vd R, k, r_c1c2, uc; /* r_c1c2 = R/(C1 C2) */
     double inv_y_p;
@@ -227,7 +231,7 @@ static inline hs_return plastic(double q, double dep, int iterations)
     return (hs_return){.dep = dep, .q = q, .work = q * dep, .iterations = iterations};
 }
 
-/* Newton's state for HS_VLANES points: each lane's point, problem and
+/* The solver's state for HS_VLANES points: each lane's point, problem and
  * iterate. In solve_points a lane whose point has stopped takes the next
  * point. */
 typedef struct {
@@ -306,7 +310,7 @@ static inline hs_return lane_result(const hs_strength *m, double G, const return
 
 /* The points of one call past hs_strength_return's early exits (R = q_tr -
  * Y_A > 0, 0 < 2 U_K / T < SGL_K_FROZEN, dt > 0, not saturated, lanes_fit),
- * with one G and dt, after their first Newton step (points_setup). The
+ * with one G and dt, as points_setup and points_step leave them. The
  * arrays hold whole vectors: past the last point, copies of it. */
 enum { SGL_CHUNK = 256, SGL_PAD = SGL_CHUNK + HS_VLANES };
 
@@ -448,7 +452,7 @@ static inline long next_point(const return_points *pts, long n, long *next)
     return *next < n ? (*next)++ : -1;
 }
 
-/* The returns of pts' n points after points_setup: SGL_GROUPS vectors of
+/* The returns of pts' n points after points_step: SGL_GROUPS vectors of
  * lanes stepped together, so that the latency of one vector's chain (each
  * evaluation waits on the one before) is filled by the other's work, and
  * each lane refilled with the next point as soon as its own stops, so that
