@@ -218,7 +218,7 @@ static void test_return_sweep(void)
     printf("return sweep: %d points, max rel err rate %.2e, max iterations %d\n", n, err, max_it);
 }
 
-/* (1d) The sweep's points in one call per dt (405 points, past one chunk
+/* (1d) The sweep's points in one call per dt (486 points, past one chunk
  * of 256; lanes refilled from many points): each return bitwise what the
  * point gets alone, and, where the CPU runs the AVX-512 copy (8 lanes,
  * include/hotspot/wide.h), what the build's own copy (4 lanes) gives. */
