@@ -119,6 +119,7 @@ adapter_src = files(
 physics_src = files(
   'src/physics/eos.c',
   'src/physics/riemann_exact.c',
+  'src/physics/sgl_law.c',
   'src/physics/strength.c',
   'src/physics/strength_wide.c',
 )

@@ -35,6 +35,10 @@
  * (I + W dt/2): exactly orthogonal, so a pure spin keeps q to round-off, and
  * rational, so no trigonometry in the hot loop.
  *
+ * This file holds the return; the law's own functions (the rate, its
+ * inverse, the melt curve, the flow stress) are sgl_law.c's, and what both
+ * use (tolerances, softplus, solve_bracketed, the melt test) sgl_law.h's.
+ *
  * References: M. A. Wood et al., Phys. Rev. B 97, 014109 (2018), eqs. (3)-(8)
  * and Table 1; D. J. Steinberg & C. M. Lund, J. Appl. Phys. 65 (1989) 1528;
  * J. C. Simo & T. J. R. Hughes, Computational Inelasticity (1998), §3.3
@@ -49,6 +53,7 @@
 #include "hotspot/minmax.h"
 #include "hotspot/vmath.h"
 #include "hotspot/wide.h"
+#include "sgl_law.h"
 
 /* This file is compiled twice where the AVX-512 copies are built: as
  * itself, and by strength_wide.c for AVX-512 with 8 lanes a vector, which
@@ -67,60 +72,6 @@ void hs_strength_returns_wide(const hs_strength *m, long n, const double *q_tria
  * GCC warns, where they are inlined, that passing one would change the
  * ABI. None is passed. */
 #pragma GCC diagnostic ignored "-Wpsabi"
-
-enum { SGL_MAX_ITER = 100 };
-static const double SGL_TOL = 1e-12;      /* on ln u or ln Y_T: relative in dep, Y_T */
-static const double SGL_K_FROZEN = 1e100; /* 2 U_K / T past this: the T -> 0+ limit */
-
-/* ---- the log-form rate law ------------------------------------------------ */
-
-/* sp(d) = ln(1 + e^d) and its slope w = e^d / (1 + e^d), overflow-free. */
-static inline double softplus(double d, double *w)
-{
-    const double e = exp(-fabs(d));
-    *w = d > 0.0 ? 1.0 / (1.0 + e) : e / (1.0 + e);
-    return hs_max(d, 0.0) + log1p(e);
-}
-
-/* ---- safeguarded Newton for a strictly increasing residual ----------------- */
-
-typedef struct {
-    double f, df;
-} sgl_residual;
-
-typedef sgl_residual (*sgl_fn)(void *ctx, double z);
-
-/* Root of fn in [lo, hi] with fn(lo) < 0 < fn(hi) (not evaluated), from z:
- * Newton while it stays in the bracket and shrinks |f| fast enough,
- * bisection otherwise. *z: the root. Returns the number of evaluations.
- * The inverse's solver; the return runs the same steps in vector lanes
- * (lanes_step), with an early stop of its own. */
-static int solve_bracketed(sgl_fn fn, void *ctx, double lo, double hi, double *z)
-{
-    double x = *z, dx = hi - lo, dx_old = dx;
-    int it = 0;
-    while (it++ < SGL_MAX_ITER) {
-        const sgl_residual r = fn(ctx, x);
-        if (r.f < 0.0)
-            lo = x;
-        else if (r.f > 0.0)
-            hi = x;
-        else
-            break;
-        const double newton = -r.f / r.df;
-        dx_old = dx;
-        const bool is_newton =
-            fabs(newton) <= SGL_TOL || /* converged, even where x + newton
-                                          rounds to x */
-            (x + newton > lo && x + newton < hi && fabs(2.0 * r.f) <= fabs(dx_old * r.df));
-        dx = is_newton ? newton : lo + 0.5 * (hi - lo) - x;
-        x += dx;
-        if (fabs(dx) <= SGL_TOL || hi - lo <= SGL_TOL)
-            break;
-    }
-    *z = x;
-    return it > SGL_MAX_ITER ? SGL_MAX_ITER : it;
-}
 
 /* ---- the return: (C) multiplied out, in u, many points at a time ------------ */
 
@@ -160,12 +111,6 @@ typedef struct {
     double g3, uc, saturated, T_frozen, T_fit, W, fit_a, R_fit;
     double inv_w2, inv_y_p2, range_a; /* 1/W^2, 1/Y_P^2, SGL_EXP_RANGE / (2 U_K) */
 } exit_bounds;
-
-/* (R) at Y_T = Y_P, where the exponential is 1 whatever T. */
-static inline double saturation_rate(const hs_strength *m)
-{
-    return m->C1 * m->Y_P / (m->Y_P + m->C1 * m->C2);
-}
 
 static exit_bounds exits_of(const hs_strength *m, double G, double dt)
 {
@@ -333,6 +278,20 @@ __attribute__((always_inline)) static inline void store_vd(double *a, hs_vd v)
     memcpy(a, &v, sizeof v);
 }
 
+/* The iterates of points [i, i + HS_VLANES) back into pts, and which of
+ * them have stopped. */
+__attribute__((always_inline)) static inline void lanes_store(return_points *pts, long i,
+                                                              const return_lanes *z, hs_vi stopped)
+{
+    store_vd(pts->x + i, z->x);
+    store_vd(pts->lo + i, z->lo);
+    store_vd(pts->hi + i, z->hi);
+    store_vd(pts->dx + i, z->dx);
+    store_vd(pts->last_step + i, z->last_step);
+    memcpy(pts->lo_seen + i, &z->lo_seen, sizeof z->lo_seen);
+    memcpy(pts->stopped + i, &stopped, sizeof stopped);
+}
+
 /* Lane by lane, the returns of the lanes in stops (points i.. of n) from u
  * after their last step, as lane_result gives them. */
 __attribute__((always_inline)) static inline void lanes_results(const hs_strength *m, double G,
@@ -375,13 +334,7 @@ static void points_setup(const hs_strength *m, double G, long i, long n, return_
     const hs_vi stops = lanes_advance(&z, h, dh, d2h);
     store_vd(pts->k + i, z.p.k);
     store_vd(pts->r_c1c2 + i, z.p.r_c1c2);
-    store_vd(pts->x + i, z.x);
-    store_vd(pts->lo + i, z.lo);
-    store_vd(pts->hi + i, z.hi);
-    store_vd(pts->dx + i, z.dx);
-    store_vd(pts->last_step + i, z.last_step);
-    memcpy(pts->lo_seen + i, &z.lo_seen, sizeof z.lo_seen);
-    memcpy(pts->stopped + i, &stops, sizeof stops);
+    lanes_store(pts, i, &z, stops);
     if (hs_v_any(stops))
         lanes_results(m, G, &z, stops, 1, i, n, out);
 }
@@ -414,14 +367,7 @@ static void points_step(const hs_strength *m, double G, long i, long n, return_p
     const hs_vd om = return_om(&z.p, z.x);
     return_residual(&z.p, z.x, om, hs_v_exp(z.p.k * om * om), &h, &dh, &d2h);
     const hs_vi stops = lanes_advance(&z, h, dh, d2h);
-    store_vd(pts->x + i, z.x);
-    store_vd(pts->lo + i, z.lo);
-    store_vd(pts->hi + i, z.hi);
-    store_vd(pts->dx + i, z.dx);
-    store_vd(pts->last_step + i, z.last_step);
-    memcpy(pts->lo_seen + i, &z.lo_seen, sizeof z.lo_seen);
-    stopped |= stops;
-    memcpy(pts->stopped + i, &stopped, sizeof stopped);
+    lanes_store(pts, i, &z, stopped | stops);
     if (hs_v_any(stops))
         lanes_results(m, G, &z, stops, 2, i, n, out);
 }
@@ -566,98 +512,6 @@ static bool sgl_return_exits(const hs_strength *m, const exit_bounds *b, double 
     }
     return true;
 }
-
-/* ---- the inverse: ln rate(Y_T) = ln rate in x = ln Y_T ----------------------- */
-
-typedef struct {
-    double k, inv_y_p, ln_c1c2, ln_c2_rate;
-} inverse_problem;
-
-static sgl_residual inverse_residual(void *ctx, double x)
-{
-    const inverse_problem *p = ctx;
-    const double y = exp(x) * p->inv_y_p, om = 1.0 - y;
-    double w;
-    const double sp = softplus(p->k * om * om + x - p->ln_c1c2, &w); /* (L) */
-    return (sgl_residual){x - p->ln_c2_rate - sp, 1.0 - w * (1.0 - 2.0 * p->k * y * om)};
-}
-
-#ifndef HS_STRENGTH_WIDE_COPY
-double hs_sgl_thermal_stress(const hs_strength *m, double rate, double T)
-{
-    if (!(rate > 0.0))
-        return 0.0;
-    const double k = T > 0.0 ? 2.0 * m->U_K / T : INFINITY;
-    if (rate >= saturation_rate(m) || !(k < SGL_K_FROZEN))
-        return m->Y_P;
-    /* Lower bounds, each term of (R) alone: drag C2 rate, Peierls A(Y_T) = 1/rate */
-    double lo = m->C2 * rate;
-    const double ln_c1_rate = log(m->C1 / rate);
-    if (ln_c1_rate < k)
-        lo = hs_max(lo, m->Y_P * (1.0 - sqrt(ln_c1_rate / k)));
-    if (!(lo < m->Y_P))
-        return m->Y_P;
-    inverse_problem p = {.k = k,
-                         .inv_y_p = 1.0 / m->Y_P,
-                         .ln_c1c2 = log(m->C1 * m->C2),
-                         .ln_c2_rate = log(m->C2 * rate)};
-    double x = log(lo);
-    solve_bracketed(inverse_residual, &p, x, log(m->Y_P), &x);
-    return hs_min(exp(x), m->Y_P);
-}
-#endif
-
-/* ---- public ---------------------------------------------------------------- */
-
-#ifndef HS_STRENGTH_WIDE_COPY
-double hs_strength_melt_temperature(const hs_strength *m, double rho)
-{
-    if (!(rho > 0.0))
-        return 0.0;
-    const double x = rho / m->rho0, c = cbrt(x);
-    return m->T_m0 * exp(2.0 * m->gamma0 * (1.0 - 1.0 / x)) / (c * c); /* (M) */
-}
-
-double hs_sgl_rate(const hs_strength *m, double y_t, double T)
-{
-    if (!(y_t > 0.0))
-        return 0.0;
-    if (y_t >= m->Y_P)
-        return saturation_rate(m);
-    if (!(T > 0.0))
-        return 0.0;
-    const double om = 1.0 - y_t / m->Y_P;
-    const double t = m->C1 * exp(-2.0 * m->U_K / T * om * om); /* 1/Peierls term: underflows */
-    return t * y_t / (y_t + m->C2 * t);                        /* (R) */
-}
-#endif
-
-/* At or above T_m the material is a fluid. T_m grows with rho on [rho0,
- * 3 Gamma0 rho0] (d ln T_m / d ln rho = 2 Gamma0 rho0 / rho - 2/3 >= 0), so
- * there T_m >= T_m0, and colder material is solid without the exponential. */
-__attribute__((always_inline)) static inline int cold_solid(const hs_strength *m, double T,
-                                                            double rho)
-{
-    return (T < m->T_m0) & (rho >= m->rho0) & (rho <= 3.0 * m->gamma0 * m->rho0);
-}
-
-static bool melted(const hs_strength *m, double T, double rho)
-{
-    if (cold_solid(m, T, rho))
-        return false;
-    return !(T < hs_strength_melt_temperature(m, rho));
-}
-
-#ifndef HS_STRENGTH_WIDE_COPY
-double hs_strength_flow_stress(const hs_strength *m, double rate, double T, double rho)
-{
-    if (m->model == HS_STRENGTH_NONE || melted(m, T, rho))
-        return 0.0;
-    if (m->model == HS_STRENGTH_HYDRO)
-        return m->Y_A;
-    return m->Y_A + hs_sgl_thermal_stress(m, rate, T); /* (Y) */
-}
-#endif
 
 /* One point up to the SGL Newton solve: true (and *R = q_trial - Y_A) when
  * it is needed, else false with the return in *r. */
