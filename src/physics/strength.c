@@ -246,11 +246,13 @@ __attribute__((always_inline)) static inline hs_vi lanes_advance(return_lanes *z
     return active & (root | converged | early);
 }
 
-/* The return of lane l's point from u after its last step. */
-static inline hs_return lane_result(const hs_strength *m, double G, const return_lanes *z, int l)
+/* The return of lane l's point from u after its last step, in it
+ * evaluations. */
+static inline hs_return lane_result(const hs_strength *m, double G, const return_lanes *z, int l,
+                                    int it)
 {
     const double u = z->x[l], y_t = z->p.R[l] / (1.0 + u);
-    return plastic(m->Y_A + y_t, y_t * u / (3.0 * G), z->it[l]);
+    return plastic(m->Y_A + y_t, y_t * u / (3.0 * G), it);
 }
 
 /* The points of one call past hs_strength_return's early exits (R = q_tr -
@@ -292,17 +294,14 @@ __attribute__((always_inline)) static inline void lanes_store(return_points *pts
     memcpy(pts->stopped + i, &stopped, sizeof stopped);
 }
 
-/* Lane by lane, the returns of the lanes in stops (points i.. of n) from u
- * after their last step, as lane_result gives them. */
-__attribute__((always_inline)) static inline void lanes_results(const hs_strength *m, double G,
-                                                                const return_lanes *z, hs_vi stops,
-                                                                int it, long i, long n,
-                                                                hs_return *out)
+/* The returns of the lanes in stops (points i.. of n), each in it
+ * evaluations. */
+static inline void lanes_results(const hs_strength *m, double G, const return_lanes *z, hs_vi stops,
+                                 int it, long i, long n, hs_return *out)
 {
-    const hs_vd y_t = z->p.R / (1.0 + z->x), dep = y_t * z->x / (3.0 * G), q = m->Y_A + y_t;
     for (int l = 0; l < HS_VLANES && i + l < n; ++l)
         if (stops[l])
-            out[i + l] = plastic(q[l], dep[l], it);
+            out[i + l] = lane_result(m, G, z, l, it);
 }
 
 /* Points [i, i + HS_VLANES) of pts: each one's problem, its bracket, and
@@ -441,7 +440,7 @@ static void solve_points(const hs_strength *m, double G, long n, const return_po
                     continue;
                 if (stops[l])
                     ++z[g].it[l];
-                out[z[g].at[l]] = lane_result(m, G, &z[g], l);
+                out[z[g].at[l]] = lane_result(m, G, &z[g], l, z[g].it[l]);
                 const long i = next_point(pts, n, &next);
                 if (i >= 0)
                     lane_load(&z[g], l, pts, i);
