@@ -2,7 +2,7 @@
 # runs in CI (suite 'fast'); long studies go in suite 'fine'.
 unit_tests = [
   'units', 'config', 'distribution', 'packing', 'apollonius', 'circle_area',
-  'voxelize', 'micro_h5', 'eos', 'plic', 'riemann', 'sod', 'piston', 'pore_advection', 'pore_collapse', 'noh', 'determinism', 'strength', 'precursor', 'viscous_collapse', 'strength_scenes', 'stability', 'reduce', 'quiescent', 'closure', 'mirror', 'guard', 'subgrid', 'stress', 'run_file', 'plot', 'vmath', 'h5', 'conduction',
+  'voxelize', 'micro_h5', 'eos', 'plic', 'riemann', 'sod', 'piston', 'pore_advection', 'pore_collapse', 'noh', 'determinism', 'strength', 'precursor', 'viscous_collapse', 'strength_scenes', 'stability', 'reduce', 'quiescent', 'closure', 'mirror', 'guard', 'subgrid', 'stress', 'run_file', 'plot', 'vmath', 'h5', 'conduction', 'seam',
 ]
 test_exes = {}
 foreach t : unit_tests

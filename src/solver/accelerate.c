@@ -202,6 +202,7 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double min = s->node_mass_min;
     const bool wall_x = s->par.bc_x == HS_BC_WALL, wall_y = s->par.bc_bottom == HS_BC_WALL;
+    const bool per_x = s->par.bc_x == HS_BC_PERIODIC;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j <= ny; ++j) {
         if (!row_has_light(f, min, j, 0.25 * f->mesh.dx * f->mesh.dx))
@@ -220,6 +221,9 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
                         ii = ii < 0 ? -ii : 2 * nx - ii;
                         sx = -1.0;
                     }
+                    /* across a periodic edge: the node's image, as inside */
+                    if (per_x && (ii < 0 || ii > nx))
+                        ii = ii < 0 ? ii + nx : ii - nx;
                     if (wall_y && jj < 0) {
                         jj = -jj;
                         sy = -1.0;

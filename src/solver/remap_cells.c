@@ -308,6 +308,37 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
     }
 }
 
+/* Where x is periodic, the faces that lie in the x ghosts take their
+ * images' fluxes: in an x sweep the end faces -2, -1 and n + 1, n + 2
+ * (face_flux computed them with neighbours clamped to the ghost range,
+ * and the momentum sweep's edge nodes read them), in a y sweep the faces
+ * of ghost columns -1 and n (a mixed donor there had its PLIC normal from
+ * a clamped block). The seam is then not a place: every flux that crosses
+ * or borders it is the one computed inside (test_seam), as a tile edge
+ * that takes its neighbour's faces would have it. */
+static void periodic_faces(hs_solver *s, const hs_sweep *w)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx;
+    double *const arrays[] = {w->mass_flux, w->mat_flux, f->ener_flux};
+    if (w->dir == 0) {
+        for (long b = -1; b <= w->n_across; ++b)
+            for (long k = 1; k <= HS_GHOST; ++k)
+                for (int q = 0; q < 3; ++q) {
+                    double *a = arrays[q];
+                    a[hs_n(f, -k, b)] = a[hs_n(f, nx - k, b)];
+                    a[hs_n(f, nx + k, b)] = a[hs_n(f, k, b)];
+                }
+        return;
+    }
+    for (long a0 = -HS_GHOST; a0 <= w->n_along + HS_GHOST; ++a0)
+        for (int q = 0; q < 3; ++q) {
+            double *a = arrays[q];
+            a[hs_n(f, -1, a0)] = a[hs_n(f, nx - 1, a0)];
+            a[hs_n(f, nx, a0)] = a[hs_n(f, 0, a0)];
+        }
+}
+
 /* Mass-weighted donor-cell fields (tallies, stresses): the flux through a
  * face carries the donor's value before the sweep, so each line along the
  * sweep takes the fluxes of its faces first and then updates its cells.
@@ -514,6 +545,8 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
     face_fluxes(s, w);
     if (w->dir == 1 && hs_windowed(s))
         hs_quiescent_inflow(s, w);
+    if (s->par.bc_x == HS_BC_PERIODIC)
+        periodic_faces(s, w);
     const ptrdiff_t sa = sweep_node_along(f, w);
     const sweep_box box = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
 #pragma omp parallel for schedule(static)
