@@ -84,6 +84,8 @@ int main(void)
         {"run.strength=hydro", NULL},
         {"run.strength=none", "material.conductivity=0.25 W/(m K)", NULL},
         {"run.strength=none", "run.quiescent=compute", NULL},
+        {"run.strength=sgl", "run.remap=donor", NULL},
+        {"run.strength=hydro", "run.interfaces=none", NULL},
     };
     static const long rolls[] = {1, 7, 31};
     double *vf = malloc(NX * NY * sizeof *vf), *vr = malloc(NX * NY * sizeof *vr);
