@@ -6,7 +6,9 @@
  * momentum sweep's edge nodes and periodic image, DeBar's return,
  * conduction's ring) must then do at the seam exactly what it does inside,
  * in the same order: what a tile edge that reads its neighbour's cells
- * needs. Pores straddle the seam at both rolls, collapse, and heat. */
+ * needs. Two pores straddle the seam of the reference, and each roll puts
+ * the seam elsewhere, through other pores and through pure material; the
+ * pores collapse and heat. */
 #include <stdlib.h>
 #include <string.h>
 
