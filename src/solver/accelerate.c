@@ -202,7 +202,7 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
     const long nx = (long)f->mesh.nx, ny = s->rows;
     const double min = s->node_mass_min;
     const bool wall_x = s->par.bc_x == HS_BC_WALL, wall_y = s->par.bc_bottom == HS_BC_WALL;
-    const bool per_x = s->par.bc_x == HS_BC_PERIODIC;
+    const bool per_x = s->par.bc_x == HS_BC_PERIODIC, per_y = s->par.bc_bottom == HS_BC_PERIODIC;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j <= ny; ++j) {
         if (!row_has_light(f, min, j, 0.25 * f->mesh.dx * f->mesh.dx))
@@ -228,6 +228,8 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
                         jj = -jj;
                         sy = -1.0;
                     }
+                    if (per_y && (jj < 0 || jj > ny))
+                        jj = jj < 0 ? jj + ny : jj - ny;
                     if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii > nx || jj > ny ||
                         light(f, min, ii, jj))
                         continue;

@@ -38,12 +38,12 @@
 /* Cell (i + di, j + dj) of the stepped rows, wrapped across x when x is
  * periodic, mirrored when x ends at a wall (the cell behind it is the
  * image of the one in front: a closing cell next to a mirror plane shares
- * with its image as a periodic mesh would); false outside. */
+ * with its image as a periodic mesh would), wrapped across y when y is
+ * periodic; false outside. */
 static inline bool near_cell(const hs_solver *s, long i, long j, long di, long dj, size_t *k)
 {
-    long ii = i + di;
-    const long jj = j + dj;
-    if (jj < 0 || jj >= s->rows ||
+    long ii = i + di, jj = j + dj;
+    if (!hs_edge_cell(&jj, s->rows, s->par.bc_bottom == HS_BC_PERIODIC, false, false) ||
         !hs_edge_cell(&ii, (long)s->f.mesh.nx, s->par.bc_x == HS_BC_PERIODIC,
                       s->par.bc_x == HS_BC_WALL, s->par.bc_x == HS_BC_WALL))
         return false;
@@ -51,11 +51,15 @@ static inline bool near_cell(const hs_solver *s, long i, long j, long di, long d
     return true;
 }
 
-/* Did void close in row j or a row next to it (row_closed, hs_pdv_corrector)? */
+/* Did void close in row j or a row next to it (row_closed, hs_pdv_corrector;
+ * across the y seam where y is periodic)? */
 static inline bool near_closed(const hs_solver *s, long j)
 {
     const unsigned char *closed = s->f.row_closed;
-    return closed[j] || (j > 0 && closed[j - 1]) || (j + 1 < s->rows && closed[j + 1]);
+    long below = j - 1, above = j + 1; /* wrapped where y is periodic */
+    const bool per_y = s->par.bc_bottom == HS_BC_PERIODIC;
+    return closed[j] || (hs_edge_cell(&below, s->rows, per_y, false, false) && closed[below]) ||
+           (hs_edge_cell(&above, s->rows, per_y, false, false) && closed[above]);
 }
 
 /* The material mass of the 3 x 3 cells around each cell where void closed

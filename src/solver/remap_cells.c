@@ -313,30 +313,51 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
  * (face_flux computed them with neighbours clamped to the ghost range,
  * and the momentum sweep's edge nodes read them), in a y sweep the faces
  * of ghost columns -1 and n (a mixed donor there had its PLIC normal from
- * a clamped block). The seam is then not a place: every flux that crosses
- * or borders it is the one computed inside (test_seam), as a tile edge
- * that takes its neighbour's faces would have it. */
+ * a clamped block). Where y is periodic, the same in y: in a y sweep the
+ * end face rows, in an x sweep the faces of ghost rows -1 and n. x goes
+ * first, and the y copies take whole rows, x's ghosts included, so that a
+ * corner is the image of its image. The seam is then not a place: every
+ * flux that crosses or borders it is the one computed inside (test_seam),
+ * as a tile edge that takes its neighbour's faces would have it. */
 static void periodic_faces(hs_solver *s, const hs_sweep *w)
 {
     hs_fields *f = &s->f;
     const long nx = (long)f->mesh.nx;
+    const long ny = w->dir == 0 ? w->n_across : w->n_along; /* rows */
+    const bool along_x = w->dir == 0;
     double *const arrays[] = {w->mass_flux, w->mat_flux, f->ener_flux};
-    if (w->dir == 0) {
-        for (long b = -1; b <= w->n_across; ++b)
-            for (long k = 1; k <= HS_GHOST; ++k)
-                for (int q = 0; q < 3; ++q) {
-                    double *a = arrays[q];
-                    a[hs_n(f, -k, b)] = a[hs_n(f, nx - k, b)];
-                    a[hs_n(f, nx + k, b)] = a[hs_n(f, k, b)];
+    if (s->par.bc_x == HS_BC_PERIODIC) {
+        const long o0 = along_x ? -1 : -HS_GHOST, o1 = along_x ? ny : ny + HS_GHOST;
+        for (long o = o0; o <= o1; ++o)
+            for (int q = 0; q < 3; ++q) {
+                double *a = arrays[q];
+                if (along_x) { /* the end faces */
+                    for (long k = 1; k <= HS_GHOST; ++k) {
+                        a[hs_n(f, -k, o)] = a[hs_n(f, nx - k, o)];
+                        a[hs_n(f, nx + k, o)] = a[hs_n(f, k, o)];
+                    }
+                } else { /* the ghost columns' faces */
+                    a[hs_n(f, -1, o)] = a[hs_n(f, nx - 1, o)];
+                    a[hs_n(f, nx, o)] = a[hs_n(f, 0, o)];
                 }
-        return;
+            }
     }
-    for (long a0 = -HS_GHOST; a0 <= w->n_along + HS_GHOST; ++a0)
-        for (int q = 0; q < 3; ++q) {
-            double *a = arrays[q];
-            a[hs_n(f, -1, a0)] = a[hs_n(f, nx - 1, a0)];
-            a[hs_n(f, nx, a0)] = a[hs_n(f, 0, a0)];
-        }
+    if (s->par.bc_bottom == HS_BC_PERIODIC) {
+        const long i0 = along_x ? -HS_GHOST : -1, i1 = along_x ? nx + HS_GHOST : nx;
+        for (long i = i0; i <= i1; ++i)
+            for (int q = 0; q < 3; ++q) {
+                double *a = arrays[q];
+                if (!along_x) { /* the end face rows */
+                    for (long k = 1; k <= HS_GHOST; ++k) {
+                        a[hs_n(f, i, -k)] = a[hs_n(f, i, ny - k)];
+                        a[hs_n(f, i, ny + k)] = a[hs_n(f, i, k)];
+                    }
+                } else { /* the ghost rows' faces */
+                    a[hs_n(f, i, -1)] = a[hs_n(f, i, ny - 1)];
+                    a[hs_n(f, i, ny)] = a[hs_n(f, i, 0)];
+                }
+            }
+    }
 }
 
 /* Mass-weighted donor-cell fields (tallies, stresses): the flux through a
@@ -545,7 +566,7 @@ void hs_sweep_cells(hs_solver *s, const hs_sweep *w, bool first)
     face_fluxes(s, w);
     if (w->dir == 1 && hs_windowed(s))
         hs_quiescent_inflow(s, w);
-    if (s->par.bc_x == HS_BC_PERIODIC)
+    if (s->par.bc_x == HS_BC_PERIODIC || s->par.bc_bottom == HS_BC_PERIODIC)
         periodic_faces(s, w);
     const ptrdiff_t sa = sweep_node_along(f, w);
     const sweep_box box = sweep_box_of(w, 0, (w->n_along) - 1, 0, (w->n_across) - 1);
