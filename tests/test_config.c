@@ -102,6 +102,9 @@ int main(void)
     expect_error("[pores]\nporosity = 0.95\n", "[pores] porosity", "out of range");
     expect_error("[slab]\nbc_x = sticky\n", "[slab] bc_x", "periodic|wall|transmissive");
     expect_error("[slab]\nwidth = 1 um\nwidth = 2 um\n", "bad.ini:3", "set twice");
+    expect_error("[slab]\nbc_bottom = periodic\n", "[slab] bc_top", "both bc_bottom and bc_top");
+    expect_error("[slab]\nbc_top = periodic\nbc_bottom = wall\n", "bad.ini:3: [slab] bc_bottom",
+                 "with bc_top = periodic");
     expect_error("[pores]\nd_min = 1 um\nd_max = 0.5 um\n", "bad.ini:2: [pores] d_min",
                  "d_min <= d_max");
     expect_error("[pores]\nd_min = -3 nm\n", "[pores] d_min", "out of range");
