@@ -103,7 +103,13 @@ int hs_cmd_run(int argc, char **argv)
            r.steps, r.t * 1e9, r.snapshots, r.nx, r.ny);
     if (!isnan(r.arrival))
         printf("  shock reached the free surface at %.6g ns\n", r.arrival * 1e9);
-    printf("  mass drift %.2e, total energy drift %.2e\n", r.mass_drift, r.energy_drift);
+    /* a transmissive edge lets mass and energy through, and the budget
+     * does not count what crossed it */
+    const bool open = cfg.slab.bc_x == HS_BC_TRANSMISSIVE ||
+                      cfg.slab.bc_bottom == HS_BC_TRANSMISSIVE ||
+                      cfg.slab.bc_top == HS_BC_TRANSMISSIVE;
+    printf("  mass drift %.2e, total energy drift %.2e%s\n", r.mass_drift, r.energy_drift,
+           open ? " (with what crossed the transmissive edges)" : "");
     printf("  wall time %.2f s, %.1f ns per stepped cell per step, %.1f%% of the cells x steps "
            "stepped\n",
            r.wall_s, r.grind_ns, 100.0 * r.stepped);
