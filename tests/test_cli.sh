@@ -141,6 +141,7 @@ runbad s_neg "[material] s" material.s=-0.5
 runbad outside "reaches outside the slab" region.pore.cx=1um
 runbad coarse "needs at least [mesh] resolve" mesh.cell=20nm
 runbad no_impact "end = shock needs [impact] up > 0" impact.up=0
+runbad no_piston "and [slab] bc_bottom = wall (a piston" slab.bc_bottom=transmissive
 
 # hotspot reduce and compare on that run (and one with sgl), and their bad input.
 "$exe" reduce pore.h5 -o red > red.out && ok || bad "reduce ran: $(cat red.out)"

@@ -115,6 +115,10 @@ void hs_config_copy(hs_config *dst, const hs_config *src);
 char *hs_config_echo(const hs_config *cfg);
 /* Key index by "section", "name" (for hs_keyset_fail). */
 int hs_config_key(const hs_config *cfg, const char *section, const char *name);
+/* Does a piston drive a shock through the slab ([impact] up > 0 and
+ * [slab] bc_bottom = wall)? What end = shock, which waits for that shock
+ * to reach the top, needs: without it the run would never end. */
+bool hs_config_piston_drives(const hs_config *cfg);
 
 /* The folder holding distributions/ and examples/ (the source tree, or
  * HOTSPOT_DATADIR in the environment). */

@@ -72,9 +72,10 @@ int hs_cmd_run(int argc, char **argv)
     hs_cli_args_free(&args);
     if (st != HS_OK)
         return hs_cli_fail("run", &err);
-    if (isnan(cfg.run.end_time) && !(cfg.impact.up > 0.0)) {
+    if (isnan(cfg.run.end_time) && !hs_config_piston_drives(&cfg)) {
         hs_keyset_fail(&cfg.keys, hs_config_key(&cfg, "run", "end"), &err,
-                       "end = shock needs [impact] up > 0; give a time");
+                       "end = shock needs [impact] up > 0 and [slab] bc_bottom = wall (a piston "
+                       "that drives a shock); give a time");
         return hs_cli_fail("run", &err);
     }
 #ifdef _OPENMP

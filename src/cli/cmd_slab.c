@@ -187,10 +187,10 @@ int hs_cmd_slab(int argc, char **argv)
     free(rest);
     if (code >= 0)
         return code;
-    if (!isnan(cfg.run.end_time) || !(cfg.impact.up > 0.0)) {
+    if (!isnan(cfg.run.end_time) || !hs_config_piston_drives(&cfg)) {
         hs_keyset_fail(&cfg.keys, hs_config_key(&cfg, "run", "end"), &err,
-                       "slab runs until the shock reaches the free surface: needs end = shock "
-                       "and [impact] up > 0");
+                       "slab runs until the shock reaches the free surface: needs end = shock, "
+                       "[impact] up > 0 and [slab] bc_bottom = wall");
         return hs_cli_fail("slab", &err);
     }
 #ifdef _OPENMP

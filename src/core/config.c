@@ -511,6 +511,11 @@ static hs_status apply_scale(hs_config *cfg, hs_error *err)
     return HS_OK;
 }
 
+bool hs_config_piston_drives(const hs_config *cfg)
+{
+    return cfg->impact.up > 0.0 && cfg->slab.bc_bottom == HS_BC_WALL;
+}
+
 hs_status hs_config_validate(hs_config *cfg, hs_error *err)
 {
     const hs_keyset *ks = &cfg->keys;

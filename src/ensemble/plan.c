@@ -498,10 +498,10 @@ static hs_status check_plan(hs_plan *p, const plan_section *s, hs_error *err)
             for (size_t q = 0; st == HS_OK && q < key->n; ++q)
                 st = try_value(p, &base, key, key->values[q], err);
     }
-    if (st == HS_OK && slab && (!isnan(base.run.end_time) || !(base.impact.up > 0.0)))
+    if (st == HS_OK && slab && (!isnan(base.run.end_time) || !hs_config_piston_drives(&base)))
         st = hs_fail(err, HS_EINPUT,
                      "%s: job = slab runs until the shock reaches the free surface: the base "
-                     "needs [run] end = shock and [impact] up > 0",
+                     "needs [run] end = shock, [impact] up > 0 and [slab] bc_bottom = wall",
                      p->path);
     /* every member as it will run (cross-key checks of combined values) */
     for (size_t m = 0; st == HS_OK && m < p->n_members; ++m) {
