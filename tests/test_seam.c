@@ -68,7 +68,8 @@ static double *run(const char *const *over, const double *vf, double t_end, long
     if (my >= 0) {
         for (long j = 0; j <= NY; ++j)
             for (long i = 0; i <= NX; ++i)
-                s.f.v_0[hs_n(&s.f, i, j)] = 500.0 * sin(2.0 * M_PI * (double)((j - my + NY) % NY) / NY);
+                s.f.v_0[hs_n(&s.f, i, j)] =
+                    500.0 * sin(2.0 * M_PI * (double)((j - my + NY) % NY) / NY);
         hs_halo_nodes(&s, s.f.u_0, s.f.v_0);
     }
     const hs_status st = scene_run(&s, t_end, &err);

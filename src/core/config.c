@@ -550,8 +550,9 @@ hs_status hs_config_validate(hs_config *cfg, hs_error *err)
                per_top = cfg->slab.bc_top == HS_BC_PERIODIC;
     if (per_bottom != per_top)
         return hs_keyset_fail(ks, hs_config_key(cfg, "slab", per_bottom ? "bc_top" : "bc_bottom"),
-                              err, "must be periodic with %s = periodic; accepted: both bc_bottom "
-                                   "and bc_top periodic, or neither",
+                              err,
+                              "must be periodic with %s = periodic; accepted: both bc_bottom "
+                              "and bc_top periodic, or neither",
                               per_bottom ? "bc_bottom" : "bc_top");
     const double cell = cfg->mesh.cell;
     if (cell > cfg->slab.width || cell > cfg->slab.height)
