@@ -83,6 +83,9 @@ badplan models_name "[ensemble] models = sgl,elastic: 'elastic' is not one of no
   "[ensemble]\nbase = small.ini\njob = collapse\nmodels = sgl,elastic\n"
 badplan scale "[scale] diameter: needs a [region.*] circle of material = void" \
   "[ensemble]\nbase = small.ini\njob = collapse\n[vary]\nscale.diameter = 0.1, 1 um\n"
+printf "[slab]\nwidth = 1.2 um\nheight = 1.6 um\nbc_bottom = transmissive\n" > open.ini
+badplan no_piston "the base needs [run] end = shock, [impact] up > 0 and [slab] bc_bottom = wall" \
+  "[ensemble]\nbase = open.ini\n"
 
 # 2. the same members and aggregate on one rank and on two
 cat > plan.ini <<INI
