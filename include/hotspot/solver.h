@@ -114,6 +114,9 @@ void hs_thermo(hs_solver *s, const double *rho, const double *vf, const double *
 void hs_thermo_row(hs_solver *s, long j, const double *rho, const double *vf, const double *e);
 void hs_halo_cells(hs_solver *s, double *const *arrays, const int *odd, size_t n);
 void hs_halo_nodes(hs_solver *s, double *u, double *v);
+/* Only hs_halo_nodes' copies across periodic edges: where a tile would
+ * exchange its edge nodes with its neighbour. */
+void hs_exchange_nodes(hs_solver *s, double *u, double *v);
 void hs_viscosity_row(hs_solver *s, long j);
 /* the fastest signal of row j, and the time step from the fastest of all */
 double hs_row_speed(const hs_solver *s, long j);

@@ -183,6 +183,7 @@ void hs_accelerate(hs_solver *s)
         for (long j = 0; j <= ny; ++j)
             accelerate_row(s, j, false, false);
     }
+    hs_exchange_nodes(s, f->u_1, f->v_1); /* the images hs_void_velocities reads */
     hs_void_velocities(s, f->u_1, f->v_1);
     hs_halo_nodes(s, f->u_1, f->v_1);
 }
@@ -196,6 +197,12 @@ static inline bool light(const hs_fields *f, double min, long i, long j)
     return !(mass >= min);
 }
 
+/* Every light node of the stepped rows takes the mean velocity of its
+ * material neighbours (of the 3 x 3 nodes around it): behind a wall the
+ * mirror image of a node in front, across a periodic edge the ghost node
+ * that holds its image (the caller's hs_exchange_nodes), nothing past any
+ * other edge. A light node reads only nodes that are not light, which it
+ * does not change, so the nodes may be updated in place. */
 void hs_void_velocities(hs_solver *s, double *u, double *v)
 {
     hs_fields *f = &s->f;
@@ -203,6 +210,10 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
     const double min = s->node_mass_min;
     const bool wall_x = s->par.bc_x == HS_BC_WALL, wall_y = s->par.bc_bottom == HS_BC_WALL;
     const bool per_x = s->par.bc_x == HS_BC_PERIODIC, per_y = s->par.bc_bottom == HS_BC_PERIODIC;
+    /* the nodes a neighbour may be: across a periodic edge the ghost row or
+     * column (the image, hs_exchange_nodes), as a tile's ghosts would be */
+    const long i_lo = per_x ? -1 : 0, i_hi = per_x ? nx + 1 : nx;
+    const long j_lo = per_y ? -1 : 0, j_hi = per_y ? ny + 1 : ny;
 #pragma omp parallel for schedule(static)
     for (long j = 0; j <= ny; ++j) {
         if (!row_has_light(f, min, j, 0.25 * f->mesh.dx * f->mesh.dx))
@@ -221,17 +232,12 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
                         ii = ii < 0 ? -ii : 2 * nx - ii;
                         sx = -1.0;
                     }
-                    /* across a periodic edge: the node's image, as inside */
-                    if (per_x && (ii < 0 || ii > nx))
-                        ii = ii < 0 ? ii + nx : ii - nx;
                     if (wall_y && jj < 0) {
                         jj = -jj;
                         sy = -1.0;
                     }
-                    if (per_y && (jj < 0 || jj > ny))
-                        jj = jj < 0 ? jj + ny : jj - ny;
-                    if ((di == 0 && dj == 0) || ii < 0 || jj < 0 || ii > nx || jj > ny ||
-                        light(f, min, ii, jj))
+                    if ((di == 0 && dj == 0) || ii < i_lo || jj < j_lo || ii > i_hi ||
+                        jj > j_hi || light(f, min, ii, jj))
                         continue;
                     su += sx * u[hs_n(f, ii, jj)];
                     sv += sy * v[hs_n(f, ii, jj)];

@@ -85,6 +85,58 @@ void hs_halo_cells(hs_solver *s, double *const *arrays, const int *odd, size_t n
     }
 }
 
+/* The node copies across a periodic edge (for tiles, the exchange with
+ * the neighbour): along x in node row j, the last node (nx, the image of
+ * node 0) and the ghosts; along y in node column i, the bottom row (the
+ * image of row ny) and the ghosts below, then the ghosts above. */
+static void nodes_images_x(const hs_fields *f, double *u, double *v, long j)
+{
+    const long nx = (long)f->mesh.nx;
+    u[hs_n(f, nx, j)] = u[hs_n(f, 0, j)];
+    v[hs_n(f, nx, j)] = v[hs_n(f, 0, j)];
+    for (long k = 1; k <= HS_GHOST; ++k) {
+        u[hs_n(f, -k, j)] = u[hs_n(f, nx - k, j)];
+        v[hs_n(f, -k, j)] = v[hs_n(f, nx - k, j)];
+        u[hs_n(f, nx + k, j)] = u[hs_n(f, k, j)];
+        v[hs_n(f, nx + k, j)] = v[hs_n(f, k, j)];
+    }
+}
+
+static void nodes_images_y_low(const hs_fields *f, double *u, double *v, long i, long ny)
+{
+    u[hs_n(f, i, 0)] = u[hs_n(f, i, ny)];
+    v[hs_n(f, i, 0)] = v[hs_n(f, i, ny)];
+    for (long k = 1; k <= HS_GHOST; ++k) {
+        u[hs_n(f, i, -k)] = u[hs_n(f, i, ny - k)];
+        v[hs_n(f, i, -k)] = v[hs_n(f, i, ny - k)];
+    }
+}
+
+static void nodes_images_y_high(const hs_fields *f, double *u, double *v, long i, long ny)
+{
+    for (long k = 1; k <= HS_GHOST; ++k) {
+        u[hs_n(f, i, ny + k)] = u[hs_n(f, i, k)];
+        v[hs_n(f, i, ny + k)] = v[hs_n(f, i, k)];
+    }
+}
+
+/* Only the copies across the periodic edges, as hs_halo_nodes makes them
+ * (in its order: the rows along x, then the columns along y, corners
+ * included); the other edges' nodes are left as they are. */
+void hs_exchange_nodes(hs_solver *s, double *u, double *v)
+{
+    const hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
+    if (s->par.bc_x == HS_BC_PERIODIC)
+        for (long j = 0; j <= ny; ++j)
+            nodes_images_x(f, u, v, j);
+    if (s->par.bc_bottom == HS_BC_PERIODIC) /* then bc_top is too (config.c) */
+        for (long i = -HS_GHOST; i <= nx + HS_GHOST; ++i) {
+            nodes_images_y_low(f, u, v, i, ny);
+            nodes_images_y_high(f, u, v, i, ny);
+        }
+}
+
 void hs_halo_nodes(hs_solver *s, double *u, double *v)
 {
     hs_fields *f = &s->f;
@@ -92,14 +144,7 @@ void hs_halo_nodes(hs_solver *s, double *u, double *v)
     for (long j = 0; j <= ny; ++j) {
         switch (s->par.bc_x) {
         case HS_BC_PERIODIC:
-            u[hs_n(f, nx, j)] = u[hs_n(f, 0, j)];
-            v[hs_n(f, nx, j)] = v[hs_n(f, 0, j)];
-            for (long k = 1; k <= HS_GHOST; ++k) {
-                u[hs_n(f, -k, j)] = u[hs_n(f, nx - k, j)];
-                v[hs_n(f, -k, j)] = v[hs_n(f, nx - k, j)];
-                u[hs_n(f, nx + k, j)] = u[hs_n(f, k, j)];
-                v[hs_n(f, nx + k, j)] = v[hs_n(f, k, j)];
-            }
+            nodes_images_x(f, u, v, j);
             break;
         case HS_BC_WALL:
             u[hs_n(f, 0, j)] = 0.0;
@@ -124,12 +169,7 @@ void hs_halo_nodes(hs_solver *s, double *u, double *v)
     for (long i = -HS_GHOST; i <= nx + HS_GHOST; ++i) {
         switch (s->par.bc_bottom) {
         case HS_BC_PERIODIC:
-            u[hs_n(f, i, 0)] = u[hs_n(f, i, ny)];
-            v[hs_n(f, i, 0)] = v[hs_n(f, i, ny)];
-            for (long k = 1; k <= HS_GHOST; ++k) {
-                u[hs_n(f, i, -k)] = u[hs_n(f, i, ny - k)];
-                v[hs_n(f, i, -k)] = v[hs_n(f, i, ny - k)];
-            }
+            nodes_images_y_low(f, u, v, i, ny);
             break;
         case HS_BC_WALL:
             v[hs_n(f, i, 0)] = 0.0;
@@ -147,10 +187,7 @@ void hs_halo_nodes(hs_solver *s, double *u, double *v)
         }
         switch (s->par.bc_top) {
         case HS_BC_PERIODIC:
-            for (long k = 1; k <= HS_GHOST; ++k) {
-                u[hs_n(f, i, ny + k)] = u[hs_n(f, i, k)];
-                v[hs_n(f, i, ny + k)] = v[hs_n(f, i, k)];
-            }
+            nodes_images_y_high(f, u, v, i, ny);
             break;
         case HS_BC_WALL:
             v[hs_n(f, i, ny)] = 0.0;

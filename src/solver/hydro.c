@@ -126,7 +126,7 @@ hs_status hs_hydro_step(hs_solver *s, double dt_max, hs_error *err)
     reset(s);
     hs_conduction(s);
     hs_stage_lap(s, HS_STAGE_CONDUCTION, &t);
-    hs_void_velocities(s, f->u_0, f->v_0);
+    hs_void_velocities(s, f->u_0, f->v_0); /* the remap's last node fill made the images */
     hs_halo_nodes(s, f->u_0, f->v_0);
     s->t += s->dt;
     s->dt_prev = s->dt;
