@@ -88,7 +88,8 @@ typedef struct {
     /* node rows with kinetic energy to return in a momentum sweep (sny
      * entries; remap_momentum.c) */
     unsigned char *row_active;
-    /* stepped rows where void closed in the corrector (sny entries; pdv.c) */
+    /* stepped rows where void closed in the corrector, with a ghost row
+     * each side (entries -1 .. sny - 2; pdv.c) */
     unsigned char *row_closed;
     /* the x momentum sweep's work rows: HS_NODE_LINES node rows (snx
      * entries each) for each of line_threads threads (remap_momentum.c) */

@@ -117,6 +117,8 @@ void hs_halo_nodes(hs_solver *s, double *u, double *v);
 /* Only hs_halo_nodes' copies across periodic edges: where a tile would
  * exchange its edge nodes with its neighbour. */
 void hs_exchange_nodes(hs_solver *s, double *u, double *v);
+/* The same for n cell arrays: hs_halo_cells' copies across periodic edges. */
+void hs_exchange_cells(hs_solver *s, double *const *arrays, size_t n);
 void hs_viscosity_row(hs_solver *s, long j);
 /* the fastest signal of row j, and the time step from the fastest of all */
 double hs_row_speed(const hs_solver *s, long j);

@@ -72,6 +72,20 @@ static void cells_y(const hs_solver *s, double *a, int odd, double void_value)
         }
 }
 
+/* Only the copies across the periodic edges, in hs_halo_cells' order (the
+ * rows' x ghosts, then the y ghost rows, corners included): where a tile
+ * would exchange its edge cells with its neighbour. */
+void hs_exchange_cells(hs_solver *s, double *const *arrays, size_t n)
+{
+    const long ny = s->rows;
+    for (size_t q = 0; q < n; ++q) {
+        if (s->par.bc_x == HS_BC_PERIODIC)
+            cells_x(s, arrays[q], 0, 0, ny - 1);
+        if (s->par.bc_bottom == HS_BC_PERIODIC) /* then bc_top is too (config.c) */
+            cells_y(s, arrays[q], 0, 0.0);
+    }
+}
+
 /* odd[k]: bit 0 odd under x reflection, bit 1 under y reflection; bit 2:
  * the array is a volume (its void ghost value is the cell volume). */
 void hs_halo_cells(hs_solver *s, double *const *arrays, const int *odd, size_t n)

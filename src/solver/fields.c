@@ -149,7 +149,8 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
     f->row_sum = calloc(f->sy, sizeof(double));
     f->tally_line = calloc(HS_TALLY_MAX * f->sx, sizeof(double));
     f->row_active = calloc(f->sny, 1);
-    f->row_closed = calloc(f->sny, 1);
+    unsigned char *closed = calloc(f->sny, 1);
+    f->row_closed = closed ? closed + 1 : NULL; /* entry -1: the ghost row below */
     f->node_line = calloc((size_t)f->line_threads * HS_NODE_LINES * f->snx, sizeof(double));
     if (!f->row_sum || !f->tally_line || !f->row_active || !f->row_closed || !f->node_line) {
         hs_fields_free(f);
@@ -170,7 +171,8 @@ void hs_fields_free(hs_fields *f)
     free(f->row_sum);
     free(f->tally_line);
     free(f->row_active);
-    free(f->row_closed);
+    if (f->row_closed)
+        free(f->row_closed - 1);
     free(f->node_line);
     f->row_sum = f->tally_line = f->node_line = NULL;
     f->row_active = f->row_closed = NULL;

@@ -35,31 +35,30 @@
 #include "hotspot/minmax.h"
 #include "hotspot/solver.h"
 
-/* Cell (i + di, j + dj) of the stepped rows, wrapped across x when x is
- * periodic, mirrored when x ends at a wall (the cell behind it is the
- * image of the one in front: a closing cell next to a mirror plane shares
- * with its image as a periodic mesh would), wrapped across y when y is
- * periodic; false outside. */
+/* Cell (i + di, j + dj) of the stepped rows, mirrored when x ends at a wall
+ * (the cell behind it is the image of the one in front: a closing cell next
+ * to a mirror plane shares with its image as a periodic mesh would); across
+ * a periodic edge the ghost cell, which holds its image as a tile's ghost
+ * would (hs_exchange_cells); false past any other edge. */
 static inline bool near_cell(const hs_solver *s, long i, long j, long di, long dj, size_t *k)
 {
-    long ii = i + di, jj = j + dj;
-    if (!hs_edge_cell(&jj, s->rows, s->par.bc_bottom == HS_BC_PERIODIC, false, false) ||
-        !hs_edge_cell(&ii, (long)s->f.mesh.nx, s->par.bc_x == HS_BC_PERIODIC,
-                      s->par.bc_x == HS_BC_WALL, s->par.bc_x == HS_BC_WALL))
+    long ii = i + di;
+    const long jj = j + dj;
+    const bool wall_x = s->par.bc_x == HS_BC_WALL;
+    if ((s->par.bc_bottom != HS_BC_PERIODIC && (jj < 0 || jj >= s->rows)) ||
+        (s->par.bc_x != HS_BC_PERIODIC &&
+         !hs_edge_cell(&ii, (long)s->f.mesh.nx, false, wall_x, wall_x)))
         return false;
     *k = hs_c(&s->f, ii, jj);
     return true;
 }
 
-/* Did void close in row j or a row next to it (row_closed, hs_pdv_corrector;
- * across the y seam where y is periodic)? */
+/* Did void close in row j or a row next to it (row_closed, whose ghost
+ * rows hs_pdv_corrector sets)? */
 static inline bool near_closed(const hs_solver *s, long j)
 {
     const unsigned char *closed = s->f.row_closed;
-    long below = j - 1, above = j + 1; /* wrapped where y is periodic */
-    const bool per_y = s->par.bc_bottom == HS_BC_PERIODIC;
-    return closed[j] || (hs_edge_cell(&below, s->rows, per_y, false, false) && closed[below]) ||
-           (hs_edge_cell(&above, s->rows, per_y, false, false) && closed[above]);
+    return closed[j - 1] || closed[j] || closed[j + 1];
 }
 
 /* The material mass of the 3 x 3 cells around each cell where void closed
@@ -326,9 +325,18 @@ void hs_pdv_corrector(hs_solver *s)
         closed[j] = pdv_row(s, false, j);
         closing_anywhere |= closed[j];
     }
-    /* the two sharing passes only when some void closed this step */
+    /* the two sharing passes only when some void closed this step; across
+     * a periodic edge they read the images in the ghosts (a tile's
+     * exchanges: the closure heat and the closed rows, then the masses) */
     if (closing_anywhere) {
+        hs_fields *f = &s->f;
+        const bool per_y = s->par.bc_bottom == HS_BC_PERIODIC;
+        closed[-1] = per_y ? closed[ny - 1] : 0;
+        closed[ny] = per_y ? closed[0] : 0;
+        double *const closure[] = {f->closure}, *const mass[] = {f->near_mass};
+        hs_exchange_cells(s, closure, 1);
         near_mass(s);
+        hs_exchange_cells(s, mass, 1);
         share_closure_heat(s);
     }
 }
