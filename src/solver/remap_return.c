@@ -49,23 +49,21 @@ static inline double cell_heat(const hs_solver *s, size_t k)
     return heat_outside(eos, eta, f->e_1[k]);
 }
 
-/* The four nodes of cell (ca, cb) in gathering order, the last along or
- * across wrapped to 0 where the mesh is periodic (last_a, last_b: the last
- * node of each direction that is not an image). */
-static inline void cell_nodes(const hs_fields *f, const hs_sweep *w, long ca, long cb, long last_a,
-                              long last_b, size_t nodes[4])
+/* The four nodes of cell (ca, cb) in gathering order (across a periodic
+ * edge the last node is the image of node 0, exchange_nodes). */
+static inline void cell_nodes(const hs_fields *f, const hs_sweep *w, long ca, long cb,
+                              size_t nodes[4])
 {
-    for (int q = 0; q < 4; ++q) {
-        const long na = ca + (q & 1), nb = cb + (q >> 1);
-        nodes[q] = sweep_node(f, w, na > last_a ? 0 : na, nb > last_b ? 0 : nb);
-    }
+    for (int q = 0; q < 4; ++q)
+        nodes[q] = sweep_node(f, w, ca + (q & 1), cb + (q >> 1));
 }
 
-/* Does cell row o touch a flagged node row (o or o + 1, the last wrapping
- * to 0 when periodic in y)? */
+/* Does cell row o touch a flagged node row (o or o + 1; across a periodic
+ * edge the last is the image of row 0, and ghost row -1 that of the last
+ * real row, last_y)? */
 static inline bool near_active(const unsigned char *active, long o, long last_y)
 {
-    return active[o] || active[o + 1 > last_y ? 0 : o + 1];
+    return o < 0 ? active[last_y] || active[0] : active[o] || active[o + 1];
 }
 
 /* The row kernels for the nodes and cells away from the mesh's edges (no
@@ -188,15 +186,15 @@ static void node_take(hs_solver *s, const hs_sweep *w, long a, long b, const swe
     take[n] = thermal > 0.0 ? hs_max(take[n], -0.125 * thermal) / thermal : 0.0;
 }
 
-static void cell_gather(hs_solver *s, const hs_sweep *w, long ca, long cb, long last_a, long last_b,
-                        const double *gain, const double *take)
+static void cell_gather(hs_solver *s, const hs_sweep *w, long ca, long cb, const double *gain,
+                        const double *take)
 {
     hs_fields *f = &s->f;
     const size_t k = sweep_cell(f, w, ca, cb);
     if (f->vf_1[k] <= HS_VF_MIN)
         return;
     size_t nodes[4];
-    cell_nodes(f, w, ca, cb, last_a, last_b, nodes);
+    cell_nodes(f, w, ca, cb, nodes);
     const double heat = f->heat[k];
     double add = 0.0;
     for (int q = 0; q < 4; ++q)
@@ -230,12 +228,15 @@ typedef struct {
 } cell_span;
 
 static inline cell_span cell_span_of(const hs_fields *f, const hs_sweep *w, const return_rows *q,
-                                     long o)
+                                     long o, bool ghosts)
 {
     cell_span c = {.visit = near_active(q->active, o, q->last_y)};
     if (!c.visit)
         return c;
-    c.box = sweep_box_of(w, 0, q->na - 1, 0, q->nb - 1);
+    /* with ghosts: the ghost cells before a periodic edge too */
+    const long a0 = ghosts && q->last_a < q->na ? -1 : 0;
+    const long b0 = ghosts && q->last_b < q->nb ? -1 : 0;
+    c.box = sweep_box_of(w, a0, q->na - 1, b0, q->nb - 1);
     c.inner = kernel_columns(w, o, 0, q->last_a - 1, 0, q->last_b - 1, &c.c0, &c.c1);
     if (c.inner) {
         c.len = c.c1 - c.c0 + 1;
@@ -249,11 +250,14 @@ static inline cell_span cell_span_of(const hs_fields *f, const hs_sweep *w, cons
  * once per cell: heat_row marks those cells away from the edges and
  * zeroes the others, then only the marked ones and the edges get
  * cell_heat. Reads the takes of node rows o and o + 1 before take_pass_row
- * turns them into shares. */
+ * turns them into shares. Across a periodic edge the ghost cells get their
+ * heat too (o = -1 is the ghost row), from their own state and nodes,
+ * which hold their images: what the nodes at the edge read, as a tile
+ * would compute its ghosts' heat. */
 static void heat_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q, long o)
 {
     hs_fields *f = &s->f;
-    const cell_span c = cell_span_of(f, w, q, o);
+    const cell_span c = cell_span_of(f, w, q, o, true);
     if (!c.visit)
         return;
     if (c.inner) {
@@ -272,7 +276,7 @@ static void heat_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q,
             continue;
         }
         size_t nodes[4];
-        cell_nodes(f, w, a, b, q->last_a, q->last_b, nodes);
+        cell_nodes(f, w, a, b, nodes);
         bool takes = false;
         for (int m = 0; m < 4; ++m)
             takes = takes || q->take[nodes[m]] < 0.0;
@@ -304,6 +308,8 @@ static void take_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q,
             sweep_ab(w, o, in, &a, &b);
             node_take(s, w, a, b, edges, q->take);
         }
+    if (s->par.bc_x == HS_BC_PERIODIC) /* the share of node 0's image, for the gathering */
+        q->take[hs_n(f, (long)f->mesh.nx, o)] = q->take[hs_n(f, 0, o)];
 }
 
 /* Cell row o's cells gather from their four nodes (node rows o and o + 1,
@@ -311,7 +317,7 @@ static void take_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q,
 static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q, long o)
 {
     hs_fields *f = &s->f;
-    const cell_span c = cell_span_of(f, w, q, o);
+    const cell_span c = cell_span_of(f, w, q, o, false);
     if (!c.visit)
         return;
     if (c.inner)
@@ -321,7 +327,7 @@ static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *
         if (!c.inner || in < c.c0 || in > c.c1) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
-            cell_gather(s, w, a, b, q->last_a, q->last_b, q->gain, q->take);
+            cell_gather(s, w, a, b, q->gain, q->take);
         }
 }
 
@@ -352,6 +358,46 @@ static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *
  * (row 0's where the mesh is periodic in y), comes last, after one. The
  * node row past the last cell row (a mesh not periodic in y) is the last
  * block's. The results are those of the separate passes. */
+/* The gains and takes of the nodes across the periodic edges, as a tile
+ * would receive them from its neighbours: the last node (nx, or row ny) is
+ * the image of the first, the ghost node before the first that of the last
+ * real one (corners included: the rows first, then the columns of every
+ * row), and the flag of node row ny that of row 0. */
+static void exchange_nodes(hs_solver *s, double *gain, double *take)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
+    const bool per_x = s->par.bc_x == HS_BC_PERIODIC, per_y = s->par.bc_bottom == HS_BC_PERIODIC;
+    if (per_y) {
+        for (long i = 0; i < nx; ++i) {
+            const size_t first = hs_n(f, i, 0), last = hs_n(f, i, ny - 1);
+            gain[hs_n(f, i, ny)] = gain[first];
+            take[hs_n(f, i, ny)] = take[first];
+            gain[hs_n(f, i, -1)] = gain[last];
+            take[hs_n(f, i, -1)] = take[last];
+        }
+        f->row_active[ny] = f->row_active[0];
+    }
+    if (per_x)
+        for (long j = per_y ? -1 : 0; j <= ny; ++j) {
+            const size_t first = hs_n(f, 0, j), last = hs_n(f, nx - 1, j);
+            gain[hs_n(f, nx, j)] = gain[first];
+            take[hs_n(f, nx, j)] = take[first];
+            gain[hs_n(f, -1, j)] = gain[last];
+            take[hs_n(f, -1, j)] = take[last];
+        }
+}
+
+/* Node row 0's shares into its image, row ny (periodic in y), once row 0's
+ * takes are shares and before the last cell row gathers. */
+static void share_images_y(hs_solver *s, double *take)
+{
+    hs_fields *f = &s->f;
+    const long nx = (long)f->mesh.nx, ny = s->rows;
+    for (long i = 0; i <= nx; ++i)
+        take[hs_n(f, i, ny)] = take[hs_n(f, i, 0)];
+}
+
 void hs_return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges *edges)
 {
     hs_fields *f = &s->f;
@@ -377,18 +423,22 @@ void hs_return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges
         .mg = mg,
         .hc = mg ? hs_isentrope_of(&s->eos) : (hs_isentrope){0},
     };
+    exchange_nodes(s, q.gain, q.take);
 #pragma omp parallel
     {
         long r0 = 0, r1 = ny - 1; /* this thread's cell rows */
-        bool last = true;
+        bool first = true, last = true;
 #ifdef _OPENMP
         const long nt = omp_get_num_threads(), id = omp_get_thread_num();
         r0 = ny * id / nt;
         r1 = ny * (id + 1) / nt - 1;
+        first = id == 0;
         last = id == nt - 1;
 #endif
         if (r0 <= r1)
             heat_pass_row(s, w, &q, r1);
+        if (first && per_y) /* the ghost row's heat, for node row 0's take */
+            heat_pass_row(s, w, &q, -1);
 #pragma omp barrier
         for (long t = r0; t <= r1; ++t) {
             if (t < r1)
@@ -402,6 +452,8 @@ void hs_return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges
             take_pass_row(s, w, &q, edges, ny);
             gather_pass_row(s, w, &q, r1);
         }
+        if (first && per_y && q.active[0])
+            share_images_y(s, q.take);
 #pragma omp barrier
         if (r0 <= r1 && !tail)
             gather_pass_row(s, w, &q, r1);

@@ -13,7 +13,9 @@ typedef struct {
 } sweep_edges;
 
 /* Sum over the material cells around node (a, b) of their mass, or (given
- * heat) of their mass times their heat. A node on a wall counts its interior
+ * heat) of their mass times their heat; across a periodic edge the ghost
+ * cells, which hold their images as a tile's would (the cell sweep's
+ * halos; the heat: heat_pass_row). A node on a wall counts its interior
  * cells' images behind the wall: it stands for its mirror half too, so the
  * kinetic energy it loses (its whole mass's) is shared with the images, and
  * the interior takes its own half (before, it took all, and the cells along
@@ -29,8 +31,8 @@ static inline double node_material_sum(const hs_solver *s, const hs_sweep *w, lo
         for (int da = -1; da <= 0; ++da) {
             long ca = a + da, cb = b + db;
             if (!inside && /* else the four cells are in the mesh: no edge to map */
-                (!hs_edge_cell(&ca, w->n_along, e->per_a, e->wall_a0, e->wall_a1) ||
-                 !hs_edge_cell(&cb, w->n_across, e->per_b, e->wall_b0, e->wall_b1)))
+                ((!e->per_a && !hs_edge_cell(&ca, w->n_along, false, e->wall_a0, e->wall_a1)) ||
+                 (!e->per_b && !hs_edge_cell(&cb, w->n_across, false, e->wall_b0, e->wall_b1))))
                 continue;
             const size_t k = sweep_cell(f, w, ca, cb);
             if (f->vf_1[k] > HS_VF_MIN)
