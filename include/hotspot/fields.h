@@ -85,8 +85,8 @@ typedef struct {
     /* the tally fluxes into each column's next cell in a y sweep
      * (HS_TALLY_MAX per column, sx columns; remap_cells.c) */
     double *tally_line;
-    /* node rows with kinetic energy to return in a momentum sweep (sny
-     * entries; remap_momentum.c) */
+    /* node rows with kinetic energy to return in a momentum sweep, with a
+     * ghost row each side (entries -1 .. sny - 2; remap_momentum.c) */
     unsigned char *row_active;
     /* stepped rows where void closed in the corrector, with a ghost row
      * each side (entries -1 .. sny - 2; pdv.c) */

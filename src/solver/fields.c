@@ -148,7 +148,8 @@ int hs_fields_alloc(hs_fields *f, const hs_mesh *m)
     share_scratch(f);
     f->row_sum = calloc(f->sy, sizeof(double));
     f->tally_line = calloc(HS_TALLY_MAX * f->sx, sizeof(double));
-    f->row_active = calloc(f->sny, 1);
+    unsigned char *active = calloc(f->sny, 1);
+    f->row_active = active ? active + 1 : NULL; /* entry -1: the ghost row below */
     unsigned char *closed = calloc(f->sny, 1);
     f->row_closed = closed ? closed + 1 : NULL; /* entry -1: the ghost row below */
     f->node_line = calloc((size_t)f->line_threads * HS_NODE_LINES * f->snx, sizeof(double));
@@ -170,7 +171,8 @@ void hs_fields_free(hs_fields *f)
     f->block = NULL;
     free(f->row_sum);
     free(f->tally_line);
-    free(f->row_active);
+    if (f->row_active)
+        free(f->row_active - 1);
     if (f->row_closed)
         free(f->row_closed - 1);
     free(f->node_line);

@@ -59,11 +59,10 @@ static inline void cell_nodes(const hs_fields *f, const hs_sweep *w, long ca, lo
 }
 
 /* Does cell row o touch a flagged node row (o or o + 1; across a periodic
- * edge the last is the image of row 0, and ghost row -1 that of the last
- * real row, last_y)? */
-static inline bool near_active(const unsigned char *active, long o, long last_y)
+ * edge a ghost row's flag is its image's, exchange_nodes)? */
+static inline bool near_active(const unsigned char *active, long o)
 {
-    return o < 0 ? active[last_y] || active[0] : active[o] || active[o + 1];
+    return active[o] || active[o + 1];
 }
 
 /* The row kernels for the nodes and cells away from the mesh's edges (no
@@ -207,7 +206,7 @@ static void cell_gather(hs_solver *s, const hs_sweep *w, long ca, long cb, const
 /* Where DeBar's return takes place, for the row functions below: the
  * sweep's extents, strides and work arrays. */
 typedef struct {
-    long na, nb, last_a, last_b, last_y;
+    long na, nb, last_a, last_b;
     ptrdiff_t sa, sb, ca, cb;
     double *gain, *take;
     const unsigned char *active;
@@ -230,7 +229,7 @@ typedef struct {
 static inline cell_span cell_span_of(const hs_fields *f, const hs_sweep *w, const return_rows *q,
                                      long o, bool ghosts)
 {
-    cell_span c = {.visit = near_active(q->active, o, q->last_y)};
+    cell_span c = {.visit = near_active(q->active, o)};
     if (!c.visit)
         return c;
     /* with ghosts: the ghost cells before a periodic edge too */
@@ -362,7 +361,7 @@ static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *
  * would receive them from its neighbours: the last node (nx, or row ny) is
  * the image of the first, the ghost node before the first that of the last
  * real one (corners included: the rows first, then the columns of every
- * row), and the flag of node row ny that of row 0. */
+ * row), and so are the flags of node rows ny and -1. */
 static void exchange_nodes(hs_solver *s, double *gain, double *take)
 {
     hs_fields *f = &s->f;
@@ -377,6 +376,7 @@ static void exchange_nodes(hs_solver *s, double *gain, double *take)
             take[hs_n(f, i, -1)] = take[last];
         }
         f->row_active[ny] = f->row_active[0];
+        f->row_active[-1] = f->row_active[ny - 1];
     }
     if (per_x)
         for (long j = per_y ? -1 : 0; j <= ny; ++j) {
@@ -412,7 +412,6 @@ void hs_return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges
         .nb = nb,
         .last_a = edges->per_a ? na - 1 : na,
         .last_b = edges->per_b ? nb - 1 : nb,
-        .last_y = last_y,
         .sa = sweep_node_along(f, w),
         .sb = sweep_node_across(f, w),
         .ca = sweep_cell_along(f, w),
