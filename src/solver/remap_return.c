@@ -66,7 +66,7 @@ static inline bool near_active(const unsigned char *active, long o)
 }
 
 /* The row kernels for the nodes and cells away from the mesh's edges (no
- * edge to map, no wrap): the arrays as restrict parameters offset to the
+ * edge to map, no image to read): the arrays as restrict parameters offset to the
  * row's first node (n) or cell (k), selects for the cells that are void,
  * ivdep for the strides along and across (sa, sb in the node arrays, ca,
  * cb in the cell arrays; as in remap_cells.c's face_row), so that they
@@ -217,8 +217,8 @@ typedef struct {
 /* Cell row o as the cell passes take it: whether it is visited at all
  * (next to a flagged node row), the cells they visit (box), and those that
  * the row kernels take (columns c0 .. c1, len of them, from node n and
- * cell k, if inner): the cells whose nodes need no wrap, a in 0 .. last_a
- * - 1 and b in 0 .. last_b - 1. */
+ * cell k, if inner): the cells none of whose nodes is an image, a in
+ * 0 .. last_a - 1 and b in 0 .. last_b - 1. */
 typedef struct {
     bool visit, inner;
     sweep_box box;
@@ -402,8 +402,8 @@ void hs_return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges
 {
     hs_fields *f = &s->f;
     const long na = w->n_along, nb = w->n_across;
-    /* node rows: the cells of row j gather from rows j and j + 1 (the last
-     * wraps to 0 when periodic in y) */
+    /* node rows: the cells of row j gather from rows j and j + 1 (row ny,
+     * periodic in y, the image of row 0) */
     const bool per_y = s->par.bc_bottom == HS_BC_PERIODIC;
     const long ny = s->rows, last_y = per_y ? ny - 1 : ny;
     const bool mg = s->eos.kind == HS_EOS_MIE_GRUNEISEN;
