@@ -35,39 +35,31 @@ static const double TOL = 1e-9;
  * 1e-11 m in 10 ns. */
 static const double P_REST = 1e-9;
 
-/* A ghost column's cell inside the mesh (the still material is even under
- * reflection). */
-static long column(const hs_solver *s, long i)
-{
-    const long nx = (long)s->f.mesh.nx;
-    if (i >= 0 && i < nx)
-        return i;
-    switch (s->par.bc_x) {
-    case HS_BC_PERIODIC:
-        return ((i % nx) + nx) % nx;
-    case HS_BC_WALL:
-        return i < 0 ? -1 - i : 2 * nx - 1 - i;
-    default:
-        return i < 0 ? 0 : nx - 1;
-    }
-}
-
 /* Rows the still material has moved down since the start. */
 static double travelled(const hs_solver *s)
 {
     return s->par.up * s->t / s->f.mesh.dx;
 }
 
-/* Initial cell (i, jr) of column i in [0, nx); void above the mesh (the
- * void that flows in behind the free surface). */
+/* Where the initial cell (i, jr) is kept: the initial state of the
+ * mesh's rows, in columns -HS_GHOST .. nx + HS_GHOST - 1 (the ghost
+ * columns as the initial halo fill made them, as a tile keeps its own). */
+static inline size_t quiet_index(const hs_solver *s, long i, long jr)
+{
+    const size_t row = (size_t)s->f.mesh.nx + 2 * HS_GHOST;
+    return (size_t)jr * row + (size_t)(i + HS_GHOST);
+}
+
+/* Initial cell (i, jr) of column i in [-HS_GHOST, nx + HS_GHOST); void
+ * above the mesh (the void that flows in behind the free surface). */
 static void initial(const hs_solver *s, long i, long jr, double *rho, double *vf, double *e)
 {
-    const long nx = (long)s->f.mesh.nx, ny = (long)s->f.mesh.ny;
+    const long ny = (long)s->f.mesh.ny;
     if (jr >= ny) {
         *rho = *vf = *e = 0.0;
         return;
     }
-    const size_t k = (size_t)jr * (size_t)nx + (size_t)i;
+    const size_t k = quiet_index(s, i, jr);
     *rho = s->quiet_rho[k];
     *vf = s->quiet_vf[k];
     *e = s->quiet_e[k];
@@ -76,10 +68,10 @@ static void initial(const hs_solver *s, long i, long jr, double *rho, double *vf
 void hs_quiescent_cell(const hs_solver *s, long i, long j, double *rho, double *vf, double *e)
 {
     const double z = travelled(s), n = floor(z), w = z - n;
-    const long ic = column(s, i), ja = j + (long)n;
+    const long ja = j + (long)n;
     double ra, va, ea, rb, vb, eb;
-    initial(s, ic, ja, &ra, &va, &ea);
-    initial(s, ic, ja + 1, &rb, &vb, &eb);
+    initial(s, i, ja, &ra, &va, &ea);
+    initial(s, i, ja + 1, &rb, &vb, &eb);
     *rho = (1.0 - w) * ra + w * rb;
     *vf = (1.0 - w) * va + w * vb;
     if (w == 0.0 || rb == 0.0 || ea == eb)
@@ -209,7 +201,7 @@ hs_status hs_quiescent_init(hs_solver *s, hs_error *err)
     const long rows = busy + 2 * MARGIN;
     if (rows >= ny)
         return HS_OK;
-    const size_t cells = (size_t)nx * (size_t)ny;
+    const size_t cells = ((size_t)nx + 2 * HS_GHOST) * (size_t)ny; /* quiet_index */
     s->quiet_rho = malloc(cells * sizeof(double));
     s->quiet_vf = malloc(cells * sizeof(double));
     s->quiet_e = malloc(cells * sizeof(double));
@@ -220,11 +212,14 @@ hs_status hs_quiescent_init(hs_solver *s, hs_error *err)
     const double V = f->mesh.dx * f->mesh.dx;
     for (long j = 0; j < ny; ++j) {
         double mass = 0.0, internal = 0.0;
-        for (long i = 0; i < nx; ++i) {
-            const size_t k = hs_c(f, i, j), q = (size_t)j * (size_t)nx + (size_t)i;
+        for (long i = -HS_GHOST; i < nx + HS_GHOST; ++i) {
+            const size_t k = hs_c(f, i, j), q = quiet_index(s, i, j);
             s->quiet_rho[q] = f->rho[k];
             s->quiet_vf[q] = f->vf[k];
             s->quiet_e[q] = f->e[k];
+        }
+        for (long i = 0; i < nx; ++i) {
+            const size_t k = hs_c(f, i, j);
             mass += f->rho[k] * V;
             internal += f->rho[k] * V * f->e[k];
         }
@@ -280,12 +275,11 @@ void hs_quiescent_inflow(hs_solver *s, const hs_sweep *w)
         if (!(F < 0.0))
             continue;
         const double z1 = z0 - F / V;
-        const long ic = column(s, i);
         double vol = 0.0, mass = 0.0, ener = 0.0;
         for (long k = (long)floor(z0); (double)k < z1; ++k) {
             const double len = fmin(z1, (double)k + 1.0) - fmax(z0, (double)k);
             double rho, vf, e;
-            initial(s, ic, k, &rho, &vf, &e);
+            initial(s, i, k, &rho, &vf, &e);
             vol += len * vf;
             mass += len * rho;
             ener += len * rho * e;
