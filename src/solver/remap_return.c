@@ -426,14 +426,14 @@ void hs_return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges
 #pragma omp parallel
     {
         long r0 = 0, r1 = ny - 1; /* this thread's cell rows */
-        bool first = true, last = true;
+        bool last = true;
 #ifdef _OPENMP
         const long nt = omp_get_num_threads(), id = omp_get_thread_num();
         r0 = ny * id / nt;
         r1 = ny * (id + 1) / nt - 1;
-        first = id == 0;
         last = id == nt - 1;
 #endif
+        const bool first = r0 == 0 && r0 <= r1; /* this block holds row 0 */
         if (r0 <= r1)
             heat_pass_row(s, w, &q, r1);
         if (first && per_y) /* the ghost row's heat, for node row 0's take */
