@@ -236,8 +236,8 @@ void hs_void_velocities(hs_solver *s, double *u, double *v)
                         jj = -jj;
                         sy = -1.0;
                     }
-                    if ((di == 0 && dj == 0) || ii < i_lo || jj < j_lo || ii > i_hi ||
-                        jj > j_hi || light(f, min, ii, jj))
+                    if ((di == 0 && dj == 0) || ii < i_lo || jj < j_lo || ii > i_hi || jj > j_hi ||
+                        light(f, min, ii, jj))
                         continue;
                     su += sx * u[hs_n(f, ii, jj)];
                     sv += sy * v[hs_n(f, ii, jj)];
