@@ -330,33 +330,6 @@ static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *
         }
 }
 
-/* Return the kinetic energy the sweep dissipated at each node to its cells:
- * per node the energy per unit mass to add (gain) or the share of heat to
- * take (take: remap_momentum.c's lost_pass_row, fused into the sweep's
- * passes), then each cell gathers from its four nodes (no races). Sparse: a node whose
- * kinetic energy balances exactly (a uniform flow; in a pore-free piston
- * 99.5% of the nodes) has nothing to return, so the node rows that have
- * something are flagged (row_active, by memory row j, which is the outer
- * loop of every box whatever the sweep's direction) and the heat and
- * gather passes visit only the rows next to them; the cells' heat is
- * evaluated only next to a node that takes. A skipped node or cell would
- * have added exactly zero. Each pass runs its row kernel over the nodes or
- * cells away from the edges and the per-node or per-cell code over the
- * rest.
- *
- * The three passes (heat, take, gather) run fused, as a pipeline over
- * each thread's block of cell rows [r0, r1], so that a row's arrays are
- * still in cache when the next pass reads them: at row t, the heat of cell
- * row t (it reads the takes of node rows t and t + 1 before they become
- * shares), the shares of node row t (the heats of cell rows t - 1 and t),
- * and the gathering of cell row t - 1 (the shares of node rows t - 1 and
- * t). Each cell's heat is evaluated before its energy changes, as in
- * separate passes. Across the blocks: the heat of each block's last row,
- * which reads the next block's takes, comes first, before a barrier; the
- * gathering of each block's last row, which reads the next block's shares
- * (row 0's where the mesh is periodic in y), comes last, after one. The
- * node row past the last cell row (a mesh not periodic in y) is the last
- * block's. The results are those of the separate passes. */
 /* The gains and takes of the nodes across the periodic edges, as a tile
  * would receive them from its neighbours: the last node (nx, or row ny) is
  * the image of the first, the ghost node before the first that of the last
@@ -398,6 +371,35 @@ static void share_images_y(hs_solver *s, double *take)
         take[hs_n(f, i, ny)] = take[hs_n(f, i, 0)];
 }
 
+/* Return the kinetic energy the sweep dissipated at each node to its cells:
+ * per node the energy per unit mass to add (gain) or the share of heat to
+ * take (take: remap_momentum.c's lost_pass_row, fused into the sweep's
+ * passes), then each cell gathers from its four nodes (no races). Sparse: a node whose
+ * kinetic energy balances exactly (a uniform flow; in a pore-free piston
+ * 99.5% of the nodes) has nothing to return, so the node rows that have
+ * something are flagged (row_active, by memory row j, which is the outer
+ * loop of every box whatever the sweep's direction) and the heat and
+ * gather passes visit only the rows next to them; the cells' heat is
+ * evaluated only next to a node that takes. A skipped node or cell would
+ * have added exactly zero. Each pass runs its row kernel over the nodes or
+ * cells away from the edges and the per-node or per-cell code over the
+ * rest.
+ *
+ * The three passes (heat, take, gather) run fused, as a pipeline over
+ * each thread's block of cell rows [r0, r1], so that a row's arrays are
+ * still in cache when the next pass reads them: at row t, the heat of cell
+ * row t (it reads the takes of node rows t and t + 1 before they become
+ * shares), the shares of node row t (the heats of cell rows t - 1 and t),
+ * and the gathering of cell row t - 1 (the shares of node rows t - 1 and
+ * t). Each cell's heat is evaluated before its energy changes, as in
+ * separate passes. Across the blocks: the heat of each block's last row,
+ * which reads the next block's takes, comes first, before a barrier (and,
+ * periodic in y, the heat of the ghost row below row 0, by the block that
+ * holds row 0); the gathering of each block's last row, which reads the
+ * next block's shares (periodic in y, those of node row ny, which the block
+ * that holds row 0 copies from it before the barrier), comes last, after
+ * one. The node row past the last cell row (a mesh not periodic in y) is
+ * the last block's. The results are those of the separate passes. */
 void hs_return_kinetic_energy(hs_solver *s, const hs_sweep *w, const sweep_edges *edges)
 {
     hs_fields *f = &s->f;
