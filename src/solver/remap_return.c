@@ -334,7 +334,10 @@ static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *
  * would receive them from its neighbours: the last node (nx, or row ny) is
  * the image of the first, the ghost node before the first that of the last
  * real one (corners included: the rows first, then the columns of every
- * row), and so are the flags of node rows ny and -1. */
+ * row), and so are the flags of node rows ny and -1. Not hs_exchange_nodes:
+ * that copies node row ny into row 0, as the velocities' fill does, while
+ * here row 0 is the one the sweep computed and row ny is left to be its
+ * image. */
 static void exchange_nodes(hs_solver *s, double *gain, double *take)
 {
     hs_fields *f = &s->f;
