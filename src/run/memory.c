@@ -6,9 +6,10 @@
  *   150 x 100 um at 200 nm, 100 nm (0.38 M, 1.5 M cells; 73 893 pores):
  *     89 MB, 161 MB: ~64 B per cell without resolved pores, ~470 B per pore.
  * The level set's share grows with the supersampling squared. A run adds
- * the solver's fields, its output buffer, the history and the snapshot
- * writer's chunk buffers (src/io/h5.c: per thread two compressed chunks,
- * a plain one and a shuffled one, of at most 1 MiB each). */
+ * the solver's fields, the still material's initial state, its output
+ * buffer, the history and the snapshot writer's chunk buffers
+ * (src/io/h5.c: per thread two compressed chunks, a plain one and a
+ * shuffled one, of at most 1 MiB each). */
 #include "hotspot/memory.h"
 
 #include <gsl/gsl_integration.h>
@@ -98,7 +99,11 @@ hs_status hs_memory_check_run(const hs_config *cfg, const hs_mesh *mesh, size_t 
 #ifdef _OPENMP
     threads = (double)omp_get_max_threads();
 #endif
-    e->bytes = BASE_BYTES + (double)hs_fields_bytes(mesh) +
+    /* the still material's initial state (quiescent.c: rho, vf and e of
+     * every row, ghost columns included), kept whenever a window is used */
+    const double still =
+        ((double)mesh->nx + 2 * HS_GHOST) * (double)mesh->ny * 3.0 * sizeof(double);
+    e->bytes = BASE_BYTES + (double)hs_fields_bytes(mesh) + still +
                cells * (double)(HS_OUT_COUNT + 2) * sizeof(double) + e->pores * BYTES_PER_PORE +
                threads * 4.0 * 1048576.0;
     return verdict(cfg, e, "the run", "[slab] width and height, [mesh] cell", err);
