@@ -142,6 +142,9 @@ hs_status hs_guard(const hs_solver *s, hs_error *err);
  * window after a step when a wave comes near its top, and the state of any
  * cell (i, j) at or above the window's top at the current time. */
 hs_status hs_quiescent_init(hs_solver *s, hs_error *err);
+/* The bytes of the still material's initial state that a windowed run
+ * keeps on mesh m (rho, vf and e of every row, ghost columns included). */
+size_t hs_quiescent_bytes(const hs_mesh *m);
 void hs_quiescent_ghosts(hs_solver *s);
 /* The masses of the ghost rows above the window, as a cell sweep leaves
  * them (the still material moves as one: its mass stays), for the momentum

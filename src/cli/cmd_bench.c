@@ -204,8 +204,7 @@ static hs_status bench_case_run(const bench_case *c, int model, const int *threa
         printf(" %8.1f ns (%d)", t[k].grind, threads[k]);
     }
     if (st == HS_OK) {
-        const double quiet_cells = ((double)s.f.mesh.nx + 2 * HS_GHOST) * (double)s.f.mesh.ny;
-        const double quiet = s.quiet_rho ? 3.0 * sizeof(double) * quiet_cells : 0.0;
+        const double quiet = s.quiet_rho ? (double)hs_quiescent_bytes(&s.f.mesh) : 0.0;
         printf("   %5.0f B/cell allocated, %5.0f resident", ((double)s.f.bytes + quiet) / cells,
                (resident_bytes() - rss0) / cells);
         if (c->midrun)

@@ -99,11 +99,9 @@ hs_status hs_memory_check_run(const hs_config *cfg, const hs_mesh *mesh, size_t 
 #ifdef _OPENMP
     threads = (double)omp_get_max_threads();
 #endif
-    /* the still material's initial state (quiescent.c: rho, vf and e of
-     * every row, ghost columns included), kept whenever a window is used */
-    const double still =
-        ((double)mesh->nx + 2 * HS_GHOST) * (double)mesh->ny * 3.0 * sizeof(double);
-    e->bytes = BASE_BYTES + (double)hs_fields_bytes(mesh) + still +
+    /* with the still material's initial state, kept whenever a window is
+     * used */
+    e->bytes = BASE_BYTES + (double)hs_fields_bytes(mesh) + (double)hs_quiescent_bytes(mesh) +
                cells * (double)(HS_OUT_COUNT + 2) * sizeof(double) + e->pores * BYTES_PER_PORE +
                threads * 4.0 * 1048576.0;
     return verdict(cfg, e, "the run", "[slab] width and height, [mesh] cell", err);

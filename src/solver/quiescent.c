@@ -41,13 +41,23 @@ static double travelled(const hs_solver *s)
     return s->par.up * s->t / s->f.mesh.dx;
 }
 
-/* Where the initial cell (i, jr) is kept: the initial state of the
- * mesh's rows, in columns -HS_GHOST .. nx + HS_GHOST - 1 (the ghost
- * columns as the initial halo fill made them, as a tile keeps its own). */
+/* The initial state of the mesh's rows is kept in columns -HS_GHOST ..
+ * nx + HS_GHOST - 1 (the ghost columns as the initial halo fill made them,
+ * as a tile keeps its own): a row of quiet_row entries per field. */
+static inline size_t quiet_row(const hs_mesh *m)
+{
+    return m->nx + 2 * HS_GHOST;
+}
+
+size_t hs_quiescent_bytes(const hs_mesh *m)
+{
+    return 3 * quiet_row(m) * m->ny * sizeof(double);
+}
+
+/* Where the initial cell (i, jr) is kept. */
 static inline size_t quiet_index(const hs_solver *s, long i, long jr)
 {
-    const size_t row = (size_t)s->f.mesh.nx + 2 * HS_GHOST;
-    return (size_t)jr * row + (size_t)(i + HS_GHOST);
+    return (size_t)jr * quiet_row(&s->f.mesh) + (size_t)(i + HS_GHOST);
 }
 
 /* Initial cell (i, jr) of column i in [-HS_GHOST, nx + HS_GHOST); void
@@ -201,10 +211,10 @@ hs_status hs_quiescent_init(hs_solver *s, hs_error *err)
     const long rows = busy + 2 * MARGIN;
     if (rows >= ny)
         return HS_OK;
-    const size_t cells = ((size_t)nx + 2 * HS_GHOST) * (size_t)ny; /* quiet_index */
-    s->quiet_rho = malloc(cells * sizeof(double));
-    s->quiet_vf = malloc(cells * sizeof(double));
-    s->quiet_e = malloc(cells * sizeof(double));
+    const size_t bytes = hs_quiescent_bytes(&f->mesh) / 3; /* each field's */
+    s->quiet_rho = malloc(bytes);
+    s->quiet_vf = malloc(bytes);
+    s->quiet_e = malloc(bytes);
     s->quiet_mass = malloc(2 * (size_t)ny * sizeof(double));
     if (!s->quiet_rho || !s->quiet_vf || !s->quiet_e || !s->quiet_mass)
         return hs_fail(err, HS_ERUN, "solver: out of memory for the still material");
