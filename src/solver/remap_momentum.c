@@ -241,15 +241,15 @@ static inline void lost_pass_row(hs_solver *s, const hs_sweep *w, const node_row
                             r->mu + c0, r->mv + c0, f->u_1 + n, f->v_1 + n, r->post + c0,
                             f->vf_1 + k, f->post_mass + k);
     }
-    for (long in = box4.i0; in <= box4.i1; ++in) {
-        if (inner && in >= c0 && in <= c1)
-            continue;
-        long a, b;
-        sweep_ab(w, o, in, &a, &b);
-        node_lost(s, w, r, in, a, b, edges, gain, take);
-        const size_t n = sweep_node(f, w, a, b);
-        n_active += gain[n] != 0.0 || take[n] != 0.0;
-    }
+    const edge_runs e = edge_runs_of(box4, inner, c0, c1);
+    for (int q = 0; q < 2; ++q)
+        for (long in = e.i0[q]; in <= e.i1[q]; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
+            node_lost(s, w, r, in, a, b, edges, gain, take);
+            const size_t n = sweep_node(f, w, a, b);
+            n_active += gain[n] != 0.0 || take[n] != 0.0;
+        }
     f->row_active[o] = n_active > 0;
 }
 

@@ -261,26 +261,27 @@ static void heat_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q,
         return;
     if (c.inner) {
         heat_row(c.len, q->sa, q->sb, f->heat + c.k, q->take + c.n);
-        if (q->mg)
+        if (q->mg) /* leaves no cell marked */
             heat_marked_row(c.len, &s->eos, q->hc, f->heat + c.k, f->rho_1 + c.k, f->vf_1 + c.k,
                             f->e_1 + c.k);
+        else /* the span lies along memory from cell k */
+            for (size_t k = c.k; k < c.k + (size_t)c.len; ++k)
+                if (f->heat[k] == TAKES)
+                    f->heat[k] = cell_heat(s, k);
     }
-    for (long in = c.box.i0; in <= c.box.i1; ++in) {
-        long a, b;
-        sweep_ab(w, o, in, &a, &b);
-        const size_t k = sweep_cell(f, w, a, b);
-        if (c.inner && in >= c.c0 && in <= c.c1) {
-            if (f->heat[k] == TAKES)
-                f->heat[k] = cell_heat(s, k);
-            continue;
+    const edge_runs e = edge_runs_of(c.box, c.inner, c.c0, c.c1);
+    for (int r = 0; r < 2; ++r)
+        for (long in = e.i0[r]; in <= e.i1[r]; ++in) {
+            long a, b;
+            sweep_ab(w, o, in, &a, &b);
+            const size_t k = sweep_cell(f, w, a, b);
+            size_t nodes[4];
+            cell_nodes(f, w, a, b, nodes);
+            bool takes = false;
+            for (int m = 0; m < 4; ++m)
+                takes = takes || q->take[nodes[m]] < 0.0;
+            f->heat[k] = takes ? cell_heat(s, k) : 0.0;
         }
-        size_t nodes[4];
-        cell_nodes(f, w, a, b, nodes);
-        bool takes = false;
-        for (int m = 0; m < 4; ++m)
-            takes = takes || q->take[nodes[m]] < 0.0;
-        f->heat[k] = takes ? cell_heat(s, k) : 0.0;
-    }
 }
 
 /* Node row o's takes made shares of its cells' heat (cell rows o - 1 and
@@ -301,8 +302,9 @@ static void take_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *q,
         take_row(c1 - c0 + 1, q->ca, q->cb, q->take + n, f->vf_1 + k, f->post_mass + k,
                  f->heat + k);
     }
-    for (long in = box4.i0; in <= box4.i1; ++in)
-        if (!inner || in < c0 || in > c1) {
+    const edge_runs e = edge_runs_of(box4, inner, c0, c1);
+    for (int r = 0; r < 2; ++r)
+        for (long in = e.i0[r]; in <= e.i1[r]; ++in) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
             node_take(s, w, a, b, edges, q->take);
@@ -322,8 +324,9 @@ static void gather_pass_row(hs_solver *s, const hs_sweep *w, const return_rows *
     if (c.inner)
         gather_row(c.len, q->sa, q->sb, f->e_1 + c.k, f->heat_visc + c.k, f->vf_1 + c.k,
                    f->heat + c.k, q->gain + c.n, q->take + c.n);
-    for (long in = c.box.i0; in <= c.box.i1; ++in)
-        if (!c.inner || in < c.c0 || in > c.c1) {
+    const edge_runs e = edge_runs_of(c.box, c.inner, c.c0, c.c1);
+    for (int r = 0; r < 2; ++r)
+        for (long in = e.i0[r]; in <= e.i1[r]; ++in) {
             long a, b;
             sweep_ab(w, o, in, &a, &b);
             cell_gather(s, w, a, b, q->gain, q->take);

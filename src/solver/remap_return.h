@@ -59,6 +59,21 @@ static inline bool kernel_columns(const hs_sweep *w, long o, long a0, long a1, l
     return o >= lo && o <= hi && *c0 <= *c1;
 }
 
+/* The columns of a row's box [i0, i1] that its row kernel (columns c0 ..
+ * c1, kernel_columns) did not take, left to the per-node or per-cell code:
+ * two runs, i0 .. c0 - 1 and c1 + 1 .. i1, or the whole box and an empty
+ * run where the kernel took none. */
+typedef struct {
+    long i0[2], i1[2];
+} edge_runs;
+
+static inline edge_runs edge_runs_of(sweep_box box, bool inner, long c0, long c1)
+{
+    if (!inner)
+        return (edge_runs){{box.i0, 1}, {box.i1, 0}};
+    return (edge_runs){{box.i0, c1 + 1}, {c0 - 1, box.i1}};
+}
+
 /* Return what each node lost or gained in kinetic energy (gain and take,
  * which the sweep left in node_mass_pre and the sweep's mat_flux, with
  * row_active flagging the node rows that have any) to its cells. */
