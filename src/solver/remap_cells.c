@@ -14,6 +14,7 @@
 
 #include "hotspot/minmax.h"
 #include "hotspot/plic.h"
+#include "hotspot/wide.h"
 #include "remap.h"
 
 /* GCC would otherwise sink the reads of the rows a select picks from under
@@ -258,6 +259,30 @@ face_row(long n, bool second_order, ptrdiff_t sa, double *restrict mat_flux,
     return n_mixed > 0;
 }
 
+/* face_row for the run's order, compiled twice (include/hotspot/wide.h):
+ * the row holds more values than AVX2's 16 registers, and with AVX-512's
+ * 32 it spills less, 8 faces a step (src/solver/README.md, AVX-512
+ * copies). */
+__attribute__((always_inline)) static inline bool
+face_row_of(long n, bool second_order, ptrdiff_t sa, double *restrict mat_flux,
+            double *restrict mass_flux, double *restrict ener_flux, const double *restrict flux,
+            const double *restrict vf, const double *restrict rho_m, const double *restrict e,
+            const double *restrict rho, const double *restrict pre_vol)
+{
+    return second_order ? face_row(n, true, sa, mat_flux, mass_flux, ener_flux, flux, vf, rho_m, e,
+                                   rho, pre_vol)
+                        : face_row(n, false, sa, mat_flux, mass_flux, ener_flux, flux, vf, rho_m, e,
+                                   rho, pre_vol);
+}
+
+HS_WIDE_PAIR(bool, face_row_pair, face_row_of,
+             (long n, bool second_order, ptrdiff_t sa, double *restrict mat_flux,
+              double *restrict mass_flux, double *restrict ener_flux, const double *restrict flux,
+              const double *restrict vf, const double *restrict rho_m, const double *restrict e,
+              const double *restrict rho, const double *restrict pre_vol),
+             (n, second_order, sa, mat_flux, mass_flux, ener_flux, flux, vf, rho_m, e, rho,
+              pre_vol))
+
 /* face_flux over the faces of memory row o in columns in0 .. in1; with
  * marked, only those face_row marked. */
 static void faces_in_full(hs_solver *s, const hs_sweep *w, long o, long in0, long in1, bool marked)
@@ -293,12 +318,9 @@ static void face_fluxes(hs_solver *s, const hs_sweep *w)
         const size_t nd = hs_n(f, c0, o), k = hs_c(f, c0, o);
         const long n = c1 - c0 + 1;
         const bool any_mixed =
-            second_order ? face_row(n, true, sa, w->mat_flux + nd, w->mass_flux + nd,
-                                    f->ener_flux + nd, w->flux + nd, f->vf_1 + k, f->rho_m + k,
-                                    f->e_1 + k, f->rho_1 + k, f->pre_vol + k)
-                         : face_row(n, false, sa, w->mat_flux + nd, w->mass_flux + nd,
-                                    f->ener_flux + nd, w->flux + nd, f->vf_1 + k, f->rho_m + k,
-                                    f->e_1 + k, f->rho_1 + k, f->pre_vol + k);
+            HS_WIDE_CALL(face_row_pair, (n, second_order, sa, w->mat_flux + nd, w->mass_flux + nd,
+                                         f->ener_flux + nd, w->flux + nd, f->vf_1 + k, f->rho_m + k,
+                                         f->e_1 + k, f->rho_1 + k, f->pre_vol + k));
         if (any_mixed)
             faces_in_full(s, w, o, c0, c1, true);
         if (x) { /* the end faces of an x row */
