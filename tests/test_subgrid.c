@@ -315,6 +315,47 @@ static void test_table_bitwise(void)
     free(echo);
 }
 
+/* A table run's column: HS_SUBGRID_STACK pores inside the box, apart
+ * (periodic images too), W apart in y, at the configuration's porosity
+ * (within the box width's rounding to whole cells), staggered where they
+ * fit and on the axis where they do not. */
+static void test_column(double phi, bool staggered)
+{
+    hs_error err = {HS_OK, ""};
+    hs_config cfg, box;
+    CHECK_OK(hs_config_init(&cfg, &err), err);
+    cfg.pores.porosity = phi;
+    const double d = 70e-9;
+    CHECK_OK(hs_subgrid_column(&cfg, HS_STRENGTH_SGL, d, 600.0, 20.0, &box, &err), err);
+    const double W = box.slab.width, dx = box.mesh.cell;
+    CHECK(box.n_regions == HS_SUBGRID_STACK && box.slab.bc_x == HS_BC_PERIODIC &&
+              box.run.strength == HS_STRENGTH_SGL && box.impact.up == 600.0,
+          "phi %g: %zu regions, bc_x %d", phi, box.n_regions, (int)box.slab.bc_x);
+    const double porosity = 0.25 * M_PI * d * d / (W * W);
+    CHECK(fabs(porosity / phi - 1.0) < 2.0 * dx / W, "phi %g: the column's porosity is %g", phi,
+          porosity);
+    for (int k = 0; k < (int)box.n_regions; ++k) {
+        const hs_region *r = &box.regions[k];
+        CHECK(r->shape == HS_SHAPE_CIRCLE && r->material == HS_MATERIAL_VOID && r->r == 0.5 * d &&
+                  r->cx - r->r > 0.0 && r->cx + r->r < W && r->cy - r->r > 0.0 &&
+                  r->cy + r->r < box.slab.height,
+              "phi %g: pore %d (%g, %g) nm not inside the %g x %g nm box", phi, k, 1e9 * r->cx,
+              1e9 * r->cy, 1e9 * W, 1e9 * box.slab.height);
+        CHECK((fabs(r->cx - 0.5 * W) > 0.1 * W) == staggered, "phi %g: pore %d at x %g of %g", phi,
+              k, r->cx, W);
+        if (k == 0)
+            continue;
+        const hs_region *b = &box.regions[k - 1];
+        CHECK(fabs(r->cy - b->cy - W) < 1e-12 * W, "phi %g: pores %d, %d are %g apart in y", phi,
+              k - 1, k, r->cy - b->cy);
+        for (int shift = -1; shift <= 1; ++shift) {
+            const double gap = hypot(r->cx - b->cx + shift * W, r->cy - b->cy) - d;
+            CHECK(gap > 2.0 * dx, "phi %g: pores %d, %d overlap (gap %g nm)", phi, k - 1, k,
+                  1e9 * gap);
+        }
+    }
+}
+
 /* The shipped table (HS_SUBGRID_SHIPPED) is what `hotspot study subgrid`
  * makes now: two of its entries rebuilt from examples/hns-slab.ini with
  * run.cfl=0.6, as the command in distributions/subgrid/README.md makes
@@ -357,6 +398,8 @@ int main(void)
     test_provenance();
     test_redistribution(1.0, false);
     test_redistribution(40.0, true);
+    test_column(0.05, true);
+    test_column(0.3, false);
     test_table_bitwise();
     test_shipped();
     return check_report("subgrid");

@@ -2,8 +2,8 @@
  * get the hot spot that a resolved simulation of the same pore gives.
  *
  * The table (src/study/subgrid.c builds an entry, src/io/subgrid_h5.c
- * stores it): resolved single-pore collapses, one per strength model x
- * pore diameter x piston velocity, each pore HS_SUBGRID_CELLS_DEFAULT
+ * stores it): resolved collapses, one per strength model x pore diameter x
+ * piston velocity, each of a column of pores HS_SUBGRID_CELLS_DEFAULT
  * cells across in an x-periodic box whose porosity is the slab's. Each
  * entry keeps the hot spot the pore forms after it has closed: its area per
  * unit pore area and its excess temperatures above the local bulk as
@@ -37,6 +37,7 @@ enum { HS_SUBGRID_SLICES = 64, HS_SUBGRID_MAX_D = 16, HS_SUBGRID_MAX_UP = 8 };
 #define HS_SUBGRID_DT_MIN 20.0        /* K above the local bulk: part of the hot spot */
 #define HS_SUBGRID_AREA_MAX 0.9       /* most of a neighbourhood's material a hot spot takes */
 #define HS_SUBGRID_READ_AFTER 3.0     /* collapse durations after closing: the hot spot is read */
+enum { HS_SUBGRID_STACK = 5 };        /* pores in a table run's column; the last but one is read */
 
 /* One resolved collapse. */
 typedef struct {
@@ -52,11 +53,18 @@ typedef struct {
     double wall_s; /* not stored in the table */
 } hs_subgrid_entry;
 
-/* The resolved collapse of a pore of diameter d with strength model at
- * piston velocity up, cells across it, in the material of cfg; the box is
- * x-periodic, as wide as cfg's porosity needs for one pore. The hot spot is
- * read at t_close + HS_SUBGRID_READ_AFTER (t_close - t_arrival), or at
- * 10 D/Us after the arrival if the pore does not close. */
+/* The configuration of a table run: cfg's material in an x-periodic box
+ * as wide as cfg's porosity needs for one pore, W = d sqrt(pi / 4 phi) in
+ * whole cells of d / cells, piston wall below, free surface above; in it a
+ * column of HS_SUBGRID_STACK pores of diameter d, W apart, the first W
+ * above the wall. The hot spot read is that of regions[HS_SUBGRID_STACK - 2]. */
+hs_status hs_subgrid_column(const hs_config *cfg, int model, double d, double up, double cells,
+                            hs_config *out, hs_error *err);
+
+/* The resolved collapse of that column with strength model at piston
+ * velocity up, in the material of cfg. The read pore's hot spot is read at
+ * t_close + HS_SUBGRID_READ_AFTER (t_close - t_arrival), or at 10 D/Us
+ * after the arrival if the pore does not close. */
 hs_status hs_subgrid_entry_run(const hs_config *cfg, int model, double d, double up, double cells,
                                hs_subgrid_entry *e, hs_error *err);
 

@@ -1,16 +1,20 @@
 /* One entry of the sub-grid table (include/hotspot/subgrid.h): a resolved
- * single-pore collapse and the hot spot it leaves.
+ * collapse and the hot spot it leaves.
  *
- * The box: one pore of diameter d, `cells` cells across, centred one box
- * width above the piston wall (so the piston's start-up heating stays out
- * of the pore's unit cell; too near, since the release the pore sends back
- * returns from the wall before the hot spot is read: src/reduce/README.md,
- * Known limit), in an x-periodic column as wide as the slab's
- * porosity phi needs for one pore (W = d sqrt(pi / (4 phi))), tall enough
- * for the shock to run 60 d past the pore before it reaches the free
- * surface. After the shock the material is at rest, its rows compressed by
- * 1 - up/Us (the Hugoniot of the lead-in's solid material): the pore's unit
- * cell is the band of rows that was W tall around it.
+ * The box (hs_subgrid_column): an x-periodic column as wide as the slab's
+ * porosity phi needs for one pore (W = d sqrt(pi / (4 phi))), holding
+ * HS_SUBGRID_STACK pores of diameter d, `cells` cells across, W apart (so
+ * the column has the slab's porosity), the first one box width above the
+ * piston wall, alternately a quarter and three quarters across. The hot
+ * spot read is the last pore but one's: like a pore inside the slab, it
+ * meets a shock that has crossed pores and is released by them, and it
+ * has a neighbour above. (A single pore one box width above the wall was
+ * read in a state the wall's reflection of its own release had reached,
+ * and its unit cell held less heat than a slab's: src/reduce/README.md.)
+ * The box is tall enough for the shock to run 60 d past the last pore
+ * before it reaches the free surface. After the shock the material is at
+ * rest, its rows compressed by 1 - up/Us (the Hugoniot of the solid): the
+ * read pore's unit cell is the band of rows that was W tall around it.
  *
  * The hot spot is read HS_SUBGRID_READ_AFTER collapse durations after the
  * pore closed, t_close + 3 (t_close - t_arrival): a pore in the slab is
@@ -76,7 +80,7 @@ static void slices(const double *dT, const double *a, size_t n, double total, do
     }
 }
 
-static hs_status read_hot_spot(const hs_solver *s, long j0, long j1, double d, double yc,
+static hs_status read_hot_spot(const hs_solver *s, long j0, long j1, double d, double xc, double yc,
                                hs_subgrid_entry *e, hs_error *err)
 {
     const hs_mesh *m = &s->f.mesh;
@@ -99,9 +103,10 @@ static hs_status read_hot_spot(const hs_solver *s, long j0, long j1, double d, d
      * d from the pore's centre (as the slab's model takes the median of the
      * cells around a neighbourhood) */
     size_t nb = 0;
-    const double cx = 0.5 * (double)nx * m->dx, cy = yc - (double)j0 * m->dx;
+    const double cy = yc - (double)j0 * m->dx, width = (double)nx * m->dx;
     for (size_t k = 0; k < n; ++k) {
-        const double x = ((double)(k % nx) + 0.5) * m->dx - cx;
+        double x = ((double)(k % nx) + 0.5) * m->dx - xc; /* x-periodic */
+        x = x > 0.5 * width ? x - width : x < -0.5 * width ? x + width : x;
         const double y = ((double)(k / nx) + 0.5) * m->dx - cy;
         if (hs_cell_counts(&v, k) && x * x + y * y > d * d)
             dT[nb++] = T[k];
@@ -144,17 +149,12 @@ static hs_status read_hot_spot(const hs_solver *s, long j0, long j1, double d, d
     return st;
 }
 
-hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, double up,
-                               double cells, hs_subgrid_entry *e, hs_error *err)
+_Static_assert(HS_SUBGRID_STACK >= 2 && (int)HS_SUBGRID_STACK <= (int)HS_MAX_REGIONS,
+               "a table run's column must fit the configuration's regions");
+
+hs_status hs_subgrid_column(const hs_config *cfg_in, int model, double d, double up, double cells,
+                            hs_config *out, hs_error *err)
 {
-    *e = (hs_subgrid_entry){.model = model,
-                            .d = d,
-                            .up = up,
-                            .pressure = NAN,
-                            .bulk_T = NAN,
-                            .t_arrival = NAN,
-                            .t_close = NAN,
-                            .t_read = NAN};
     const double phi = cfg_in->pores.porosity;
     if (!(phi > 0.0 && phi < 0.5) || !(d > 0.0) || !(up > 0.0) || !(cells >= 4.0))
         return hs_fail(err, HS_EINPUT,
@@ -163,8 +163,13 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
                        phi, d, up, cells);
     const double dx = d / cells;
     const long nx = lround(d * sqrt(M_PI / (4.0 * phi)) / dx);
-    const double W = (double)nx * dx, yc = W + 0.5 * d;
-    const long ny = lround(ceil((yc + 60.0 * d) / dx));
+    /* the column: HS_SUBGRID_STACK pores W apart, the first one box width
+     * above the wall, alternately at a quarter and three quarters of the
+     * box where they fit there (W >= 2 d + 4 dx: porosity under about
+     * 0.19), else on its axis; the one read is the last but one */
+    const double W = (double)nx * dx, y_first = W + 0.5 * d;
+    const bool stagger = W >= 2.0 * d + 4.0 * dx;
+    const long ny = lround(ceil((y_first + (double)(HS_SUBGRID_STACK - 1) * W + 60.0 * d) / dx));
     hs_config cfg = *cfg_in;
     cfg.slab.width = W;
     cfg.slab.height = (double)ny * dx;
@@ -176,15 +181,15 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
     cfg.mesh.cell = dx;
     cfg.run.strength = model;
     cfg.impact.up = up;
-    cfg.n_regions = 1;
+    cfg.n_regions = HS_SUBGRID_STACK;
     cfg.regions[0] = (hs_region){.name = "pore",
                                  .shape = HS_SHAPE_CIRCLE,
                                  .x0 = NAN,
                                  .x1 = NAN,
                                  .y0 = NAN,
                                  .y1 = NAN,
-                                 .cx = 0.5 * W,
-                                 .cy = yc,
+                                 .cx = stagger ? 0.25 * W : 0.5 * W,
+                                 .cy = y_first,
                                  .r = 0.5 * d,
                                  .material = HS_MATERIAL_VOID,
                                  .density = NAN,
@@ -193,8 +198,34 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
                                  .velocity_x = NAN,
                                  .velocity_y = NAN,
                                  .velocity_r = NAN};
+    for (int k = 1; k < HS_SUBGRID_STACK; ++k) {
+        cfg.regions[k] = cfg.regions[0];
+        cfg.regions[k].cx = stagger ? (k % 2 ? 0.75 : 0.25) * W : 0.5 * W;
+        cfg.regions[k].cy = y_first + (double)k * W;
+    }
+    *out = cfg;
+    return HS_OK;
+}
+
+hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, double up,
+                               double cells, hs_subgrid_entry *e, hs_error *err)
+{
+    *e = (hs_subgrid_entry){.model = model,
+                            .d = d,
+                            .up = up,
+                            .pressure = NAN,
+                            .bulk_T = NAN,
+                            .t_arrival = NAN,
+                            .t_close = NAN,
+                            .t_read = NAN};
+    hs_config cfg;
+    hs_status st = hs_subgrid_column(cfg_in, model, d, up, cells, &cfg, err);
+    if (st != HS_OK)
+        return st;
+    const int read = HS_SUBGRID_STACK - 2;
+    const double dx = cfg.mesh.cell, W = cfg.slab.width, yc = cfg.regions[read].cy;
     hs_mesh m;
-    hs_status st = hs_mesh_make(&m, cfg.slab.width, cfg.slab.height, dx, err);
+    st = hs_mesh_make(&m, cfg.slab.width, cfg.slab.height, dx, err);
     if (st != HS_OK)
         return st;
     hs_solver s;
@@ -236,7 +267,7 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
         }
     }
     if (st == HS_OK)
-        st = read_hot_spot(&s, j0, j1, d, yc * squeeze, e, err);
+        st = read_hot_spot(&s, j0, j1, d, cfg.regions[read].cx, yc * squeeze, e, err);
     e->steps = s.step;
     e->wall_s = hs_now() - t0;
     hs_solver_free(&s);
