@@ -26,9 +26,9 @@ static void usage(FILE *out)
             "                             [section.key=value ...]\n"
             "  Resolved collapses of a column of five pores (N cells across, default 20;\n"
             "  x-periodic box at the configuration's porosity; the fourth pore is read) over\n"
-            "  diameter (N log-spaced, default 6, from the\n"
-            "  distribution's d_min to [mesh] resolve x cell) x piston velocity (m/s, default\n"
-            "  400,600,800) x model (default hydro,sgl): the hot spot each pore leaves, for\n"
+            "  diameter (N log-spaced, default 6, from the distribution's d_min to [mesh]\n"
+            "  resolve x cell) x piston velocity (m/s, default 400,600,800) x model\n"
+            "  (default hydro,sgl): the hot spot each pore leaves, for\n"
             "  hotspot reduce/compare/slab --subgrid. Default CONFIG examples/hns-slab.ini,\n"
             "  TABLE subgrid.h5.\n");
 }
