@@ -165,8 +165,8 @@ hs_status hs_subgrid_column(const hs_config *cfg_in, int model, double d, double
     const long nx = lround(d * sqrt(M_PI / (4.0 * phi)) / dx);
     /* the column: HS_SUBGRID_STACK pores W apart, the first one box width
      * above the wall, alternately at a quarter and three quarters of the
-     * box where they fit there (W >= 2 d + 4 dx: porosity under about
-     * 0.19), else on its axis; the one read is the last but one */
+     * box where they fit there (W >= 2 d + 4 dx: porosity under 0.16 at 20
+     * cells across), else on its axis; the one read is the last but one */
     const double W = (double)nx * dx, y_first = W + 0.5 * d;
     const bool stagger = W >= 2.0 * d + 4.0 * dx;
     const long ny = lround(ceil((y_first + (double)(HS_SUBGRID_STACK - 1) * W + 60.0 * d) / dx));
