@@ -37,7 +37,8 @@ enum { HS_SUBGRID_SLICES = 64, HS_SUBGRID_MAX_D = 16, HS_SUBGRID_MAX_UP = 8 };
 #define HS_SUBGRID_DT_MIN 20.0        /* K above the local bulk: part of the hot spot */
 #define HS_SUBGRID_AREA_MAX 0.9       /* most of a neighbourhood's material a hot spot takes */
 #define HS_SUBGRID_READ_AFTER 3.0     /* collapse durations after closing: the hot spot is read */
-enum { HS_SUBGRID_STACK = 5 };        /* pores in a table run's column; the last but one is read */
+/* pores in a table run's column, and the one read (the last but one) */
+enum { HS_SUBGRID_STACK = 5, HS_SUBGRID_READ = HS_SUBGRID_STACK - 2 };
 
 /* One resolved collapse. */
 typedef struct {
@@ -57,7 +58,7 @@ typedef struct {
  * as wide as cfg's porosity needs for one pore, W = d sqrt(pi / 4 phi) in
  * whole cells of d / cells, piston wall below, free surface above; in it a
  * column of HS_SUBGRID_STACK pores of diameter d, W apart, the first W
- * above the wall. The hot spot read is that of regions[HS_SUBGRID_STACK - 2]. */
+ * above the wall. The hot spot read is that of regions[HS_SUBGRID_READ]. */
 hs_status hs_subgrid_column(const hs_config *cfg, int model, double d, double up, double cells,
                             hs_config *out, hs_error *err);
 

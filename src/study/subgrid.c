@@ -149,7 +149,7 @@ static hs_status read_hot_spot(const hs_solver *s, long j0, long j1, double d, d
     return st;
 }
 
-_Static_assert(HS_SUBGRID_STACK >= 2 && (int)HS_SUBGRID_STACK <= (int)HS_MAX_REGIONS,
+_Static_assert(HS_SUBGRID_READ >= 0 && (int)HS_SUBGRID_STACK <= (int)HS_MAX_REGIONS,
                "a table run's column must fit the configuration's regions");
 
 hs_status hs_subgrid_column(const hs_config *cfg_in, int model, double d, double up, double cells,
@@ -166,7 +166,7 @@ hs_status hs_subgrid_column(const hs_config *cfg_in, int model, double d, double
     /* the column: HS_SUBGRID_STACK pores W apart, the first one box width
      * above the wall, alternately at a quarter and three quarters of the
      * box where they fit there (W >= 2 d + 4 dx: porosity under 0.16 at 20
-     * cells across), else on its axis; the one read is the last but one */
+     * cells across), else on its axis; HS_SUBGRID_READ is read */
     const double W = (double)nx * dx, y_first = W + 0.5 * d;
     const bool stagger = W >= 2.0 * d + 4.0 * dx;
     const long ny = lround(ceil((y_first + (double)(HS_SUBGRID_STACK - 1) * W + 60.0 * d) / dx));
@@ -222,8 +222,7 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
     hs_status st = hs_subgrid_column(cfg_in, model, d, up, cells, &cfg, err);
     if (st != HS_OK)
         return st;
-    const int read = HS_SUBGRID_STACK - 2;
-    const double dx = cfg.mesh.cell, W = cfg.slab.width, yc = cfg.regions[read].cy;
+    const double dx = cfg.mesh.cell, W = cfg.slab.width, yc = cfg.regions[HS_SUBGRID_READ].cy;
     hs_mesh m;
     st = hs_mesh_make(&m, cfg.slab.width, cfg.slab.height, dx, err);
     if (st != HS_OK)
@@ -267,7 +266,7 @@ hs_status hs_subgrid_entry_run(const hs_config *cfg_in, int model, double d, dou
         }
     }
     if (st == HS_OK)
-        st = read_hot_spot(&s, j0, j1, d, cfg.regions[read].cx, yc * squeeze, e, err);
+        st = read_hot_spot(&s, j0, j1, d, cfg.regions[HS_SUBGRID_READ].cx, yc * squeeze, e, err);
     e->steps = s.step;
     e->wall_s = hs_now() - t0;
     hs_solver_free(&s);
