@@ -151,6 +151,15 @@ static void packing_name(const hs_micro *m, char *out, size_t size)
         snprintf(out, size, "%.3g nm cells, pores from a list", 1e9 * m->mesh.dx);
 }
 
+/* A matrix drawn on the colour scale lo..hi: plimage would stretch the
+ * scale to the data's own range, so a map with no cell at hi (or none at
+ * lo) would not match its colour bar, nor two maps each other. */
+static void image_on_scale(const double **cols, size_t nx, size_t ny, double x0, double x1,
+                           double y0, double y1, double lo, double hi)
+{
+    plimagefr(cols, (PLINT)nx, (PLINT)ny, x0, x1, y0, y1, lo, hi, lo, hi, NULL, NULL);
+}
+
 hs_status hs_plot_slab(const char *path, const hs_micro *m, hs_error *err)
 {
     const size_t nx = m->mesh.nx, ny = m->mesh.ny;
@@ -172,7 +181,7 @@ hs_status hs_plot_slab(const char *path, const hs_micro *m, hs_error *err)
     const double pos[2] = {0.0, 1.0}, r[2] = {0.93, 0.08}, g[2] = {0.86, 0.08}, b[2] = {0.70, 0.14};
     plscmap1l(1, 2, pos, r, g, b, NULL);
     plenv(0.0, w_um, 0.0, h_um, 1, 0);
-    plimage(cols, (PLINT)nx, (PLINT)ny, 0.0, w_um, 0.0, h_um, 0.0, 1.0, 0.0, w_um, 0.0, h_um);
+    image_on_scale(cols, nx, ny, 0.0, w_um, 0.0, h_um, 0.0, 1.0);
     plcol0(15);
     plbox("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
     char packing[96], text[256];
@@ -486,8 +495,7 @@ static hs_status draw_maps(const char *path, const hs_plot_map_set *set, const m
         plvpas(b->x0 + (double)m * pw + 0.2 * pw, b->x0 + (double)(m + 1) * pw - 0.03 * pw,
                b->y0 + 0.14 * bh, b->y0 + 0.9 * bh, h_um / w_um);
         plwind(0.0, w_um, 0.0, h_um);
-        plimage(cols, (PLINT)nx, (PLINT)ny, 0.0, w_um, 0.0, h_um, T_lo - 1e-3 * (T_hi - T_lo),
-                T_hi, 0.0, w_um, 0.0, h_um);
+        image_on_scale(cols, nx, ny, 0.0, w_um, 0.0, h_um, T_lo - 1e-3 * (T_hi - T_lo), T_hi);
         const double level = 0.5;
         plcol0(15);
         plwidth(0.5);
@@ -526,8 +534,7 @@ static hs_status draw_maps(const char *path, const hs_plot_map_set *set, const m
         bar[0][k] = bar[1][k] = T_lo + (T_hi - T_lo) * (k + 0.5) / BAR;
     plvpor(b->x0 + 0.885 * bw, b->x0 + 0.905 * bw, b->y0 + 0.14 * bh, b->y0 + 0.9 * bh);
     plwind(0.0, 1.0, T_lo, T_hi);
-    plimage(bar_cols, 2, BAR, 0.0, 1.0, T_lo, T_hi, T_lo - 1e-3 * (T_hi - T_lo), T_hi, 0.0, 1.0,
-            T_lo, T_hi);
+    image_on_scale(bar_cols, 2, BAR, 0.0, 1.0, T_lo, T_hi, T_lo - 1e-3 * (T_hi - T_lo), T_hi);
     plcol0(15);
     plbox("bc", 0.0, 0, "bcmstv", 0.0, 0);
     if (b->keys) /* an inset's: over the bar, clear of the lines' frame */

@@ -186,9 +186,12 @@ hs_status hs_compare_write(const hs_reduced_run *a, const char *la, const hs_red
         st = histograms(tmp[1], a, la, b, lb, &rn, 0, NULL, err);
     if (st == HS_OK)
         st = histograms(tmp[2], a, la, b, lb, &rn, 1, NULL, err);
-    /* the maps: each titled with its model, cell, time and packing; one scale */
-    const hs_plot_map maps[2] = {{a->view.temperature, a->view.void_fraction, rn.one[0]},
-                                 {b->view.temperature, b->view.void_fraction, rn.one[1]}};
+    /* the maps: each titled with its model, cell, time and packing; one
+     * scale. They show the solver's field: the sub-grid model's hot spots
+     * have no place inside their cells, and the cells it took their
+     * material from would show as void */
+    const hs_plot_map maps[2] = {{a->snap.temperature, a->snap.void_fraction, rn.one[0]},
+                                 {b->snap.temperature, b->snap.void_fraction, rn.one[1]}};
     const double t_lo = fmin(a->metrics.bulk_T, b->metrics.bulk_T) - 150.0;
     const double T_lo = isfinite(t_lo) ? fmax(t_lo, 0.0) : 250.0;
     const double T_hi = fmax(a->metrics.bulk_T, b->metrics.bulk_T) + 600.0;
@@ -197,8 +200,8 @@ hs_status hs_compare_write(const hs_reduced_run *a, const char *la, const hs_red
     if (st == HS_OK)
         st = sizes(tmp[4], a, la, b, lb, &rn, err);
     if (st == HS_OK) { /* the insets keyed by the models' names */
-        const hs_plot_map keyed[2] = {{a->view.temperature, a->view.void_fraction, la},
-                                      {b->view.temperature, b->view.void_fraction, lb}};
+        const hs_plot_map keyed[2] = {{a->snap.temperature, a->snap.void_fraction, la},
+                                      {b->snap.temperature, b->snap.void_fraction, lb}};
         const hs_plot_map_set set = {a->view.nx, a->view.ny, a->view.dx, keyed, 2, T_lo, T_hi};
         st = histograms(tmp[5], a, la, b, lb, &rn, 1, &set, err);
     }
