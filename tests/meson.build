@@ -5,9 +5,10 @@ unit_tests = [
   'voxelize', 'micro_h5', 'eos', 'plic', 'riemann', 'sod', 'piston', 'pore_advection', 'pore_collapse', 'noh', 'determinism', 'strength', 'precursor', 'viscous_collapse', 'strength_scenes', 'stability', 'reduce', 'quiescent', 'closure', 'mirror', 'guard', 'subgrid', 'stress', 'run_file', 'plot', 'vmath', 'h5', 'conduction', 'seam',
 ]
 test_exes = {}
+png_dep = dependency('libpng')
 foreach t : unit_tests
   exe = executable('test_' + t, 'test_' + t + '.c',
-    dependencies : hotspot_dep,
+    dependencies : t == 'plot' ? [hotspot_dep, png_dep] : hotspot_dep,
     link_language : 'cpp')
   test(t, exe, suite : 'fast', timeout : 300, workdir : meson.current_build_dir())
   test_exes += {t : exe}

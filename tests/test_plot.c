@@ -2,8 +2,11 @@
  * prints nothing (a file PLplot cannot open, an operation it refuses), and
  * the next figure is drawn as usual; histograms with map insets (the
  * paper's Fig. 7) are written whole, with a log axis over empty bins, and
- * refused with more maps than series to key them. */
+ * refused with more maps than series to key them; maps side by side are
+ * drawn on their one colour bar's scale, whatever each one's own range. */
 #include <fcntl.h>
+#include <math.h>
+#include <png.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -127,6 +130,76 @@ static void test_insets(void)
           err.msg);
 }
 
+/* The commonest colour in columns [x0, x1) of an RGB image, white and
+ * black (the page, the text and frames) left out. */
+static unsigned commonest(const unsigned char *rgb, int width, int height, int x0, int x1)
+{
+    enum { SLOTS = 1 << 15 };
+    static unsigned key[SLOTS], count[SLOTS];
+    memset(count, 0, sizeof count);
+    for (int y = 0; y < height; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const unsigned char *p = rgb + 3 * ((size_t)y * (size_t)width + (size_t)x);
+            const unsigned c = (unsigned)p[0] << 16 | (unsigned)p[1] << 8 | p[2];
+            if (c == 0xffffffu || (p[0] < 40 && p[1] < 40 && p[2] < 40))
+                continue;
+            unsigned h = (c * 2654435761u) >> 17;
+            while (count[h] && key[h] != c)
+                h = (h + 1) % SLOTS;
+            key[h] = c;
+            ++count[h];
+        }
+    unsigned best = 0, n = 0;
+    for (unsigned h = 0; h < SLOTS; ++h)
+        if (count[h] > n)
+            n = count[h], best = key[h];
+    return best;
+}
+
+static void test_map_scale(void)
+{
+    /* two maps of one temperature, 500 K: the first spans the whole scale
+     * (a void cell, a cell at its top), the second only 500-600 K. Each
+     * must show 500 K in the colour its bar gives 500 K. */
+    enum { NX = 20, NY = 30 };
+    static double Ta[NX * NY], Tb[NX * NY], va[NX * NY], vb[NX * NY];
+    for (int k = 0; k < NX * NY; ++k)
+        Ta[k] = Tb[k] = 500.0, va[k] = vb[k] = 0.0;
+    Ta[0] = 900.0, va[NX * NY - 1] = 1.0, Tb[0] = 600.0;
+    const hs_plot_map maps[2] = {{Ta, va, "full range"}, {Tb, vb, "500-600 K"}};
+    hs_error err = {HS_OK, ""};
+    const char *path = "plot_scale.png";
+    hs_status st = hs_plot_maps(path, NX, NY, 1e-6, maps, 2, 300.0, 900.0, &err);
+    CHECK_OK(st, err);
+    png_image im = {.version = PNG_IMAGE_VERSION};
+    unsigned char *rgb = NULL;
+    if (st == HS_OK && png_image_begin_read_from_file(&im, path)) {
+        im.format = PNG_FORMAT_RGB;
+        rgb = malloc(PNG_IMAGE_SIZE(im));
+        if (rgb && !png_image_finish_read(&im, NULL, rgb, 0, NULL))
+            free(rgb), rgb = NULL;
+    }
+    CHECK(rgb, "%s read back: %s", path, im.message);
+    if (!rgb)
+        return;
+    /* the maps share the left 86% of the width, one half each */
+    const int w = (int)im.width, h = (int)im.height, half = (int)(0.43 * w);
+    const unsigned a = commonest(rgb, w, h, 0, half), b = commonest(rgb, w, h, half, 2 * half);
+    CHECK(a == b, "500 K is #%06x in the full-range map, #%06x in the other", a, b);
+    /* and the palette's colour at 500 K: blue (0.15, 0.25, 0.65) at the
+     * scale's foot to yellow (0.95, 0.85, 0.20) at 35% of it, 500 K at
+     * 33.3%; within 2 of 255 per channel for the palette's steps */
+    const double lo = 300.0 - 1e-3 * 600.0, t = (500.0 - lo) / (900.0 - lo);
+    const double u = (t - 0.001) / (0.35 - 0.001);
+    const double want[3] = {0.15 + 0.80 * u, 0.25 + 0.60 * u, 0.65 - 0.45 * u};
+    const unsigned got[3] = {a >> 16, (a >> 8) & 0xffu, a & 0xffu};
+    for (int c = 0; c < 3; ++c)
+        CHECK(fabs(255.0 * want[c] - got[c]) <= 2.0, "channel %d: %u, the palette's %.1f", c,
+              got[c], 255.0 * want[c]);
+    png_image_free(&im);
+    free(rgb);
+}
+
 int main(void)
 {
     if (!hs_plot_available()) {
@@ -135,5 +208,6 @@ int main(void)
     }
     test_errors();
     test_insets();
+    test_map_scale();
     return check_report("plot");
 }
