@@ -230,6 +230,7 @@ int hs_cmd_compare(int argc, char **argv)
                "  of the histograms) with DIR/histograms.png, histograms-log.png,\n"
                "  temperature-maps.png, hotspot-sizes.png and histograms-maps.png (the\n"
                "  paper's Fig. 7: both histograms, the maps as insets) (DIR: compare).\n"
+               "  The maps show the solver's temperatures, on one colour scale.\n"
                "  --subgrid TABLE.h5|off as for hotspot reduce.\n");
         return 0;
     }
