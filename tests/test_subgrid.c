@@ -48,6 +48,7 @@ static void make_table(hs_subgrid_table *t, double heat_factor)
             e->up = t->up[u];
             e->pressure = u ? 4e9 : 3e9;
             e->area_ratio = 1.0 + (double)i + (double)u;
+            e->bulk_T = 425.0 + 4.0 * (double)i + 8.0 * (double)u;
             for (int q = 0; q < HS_SUBGRID_SLICES; ++q)
                 e->dT[q] =
                     heat_factor * (q + 1) * (10.0 + 30.0 * (double)i + 50.0 * (double)u) / 8.0;
@@ -59,35 +60,40 @@ static void test_lookup(void)
     hs_subgrid_table t;
     make_table(&t, 1.0);
     hs_error err = {HS_OK, ""};
-    double r, dT[HS_SUBGRID_SLICES];
+    double r, dT[HS_SUBGRID_SLICES], tb;
     bool clamped;
     /* the nodes */
     for (size_t i = 0; i < 2; ++i)
         for (size_t u = 0; u < 2; ++u) {
-            CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, t.d[i], u ? 4e9 : 3e9, &r, dT,
+            CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, t.d[i], u ? 4e9 : 3e9, &r, dT, &tb,
                                        &clamped, &err),
                      err);
             const hs_subgrid_entry *e = hs_subgrid_at(&t, 0, i, u);
             CHECK(r == e->area_ratio && !clamped, "node (%zu, %zu): ratio %g, clamped %d", i, u, r,
                   clamped);
             CHECK(memcmp(dT, e->dT, sizeof dT) == 0, "node (%zu, %zu): slices differ", i, u);
+            CHECK(tb == e->bulk_T, "node (%zu, %zu): bulk %g, not %g", i, u, tb, e->bulk_T);
         }
     /* halfway in ln d (sqrt(10 x 100) nm) and in p (3.5 GPa): the mean of all four */
-    CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, sqrt(10e-9 * 100e-9), 3.5e9, &r, dT, &clamped,
-                               &err),
+    CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, sqrt(10e-9 * 100e-9), 3.5e9, &r, dT, &tb,
+                               &clamped, &err),
              err);
     CHECK_NEAR(r, 2.0, 1e-12);
+    CHECK_NEAR(tb, 431.0, 1e-12);
     CHECK_NEAR(dT[7], (10.0 + 15.0 + 25.0), 1e-9);
     CHECK(!clamped, "inside the table flagged outside");
     /* a quarter of the way in p at d = 10 nm */
-    CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, 10e-9, 3.25e9, &r, dT, &clamped, &err), err);
+    CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, 10e-9, 3.25e9, &r, dT, &tb, &clamped, &err),
+             err);
     CHECK_NEAR(r, 1.25, 1e-12);
+    CHECK_NEAR(tb, 427.0, 1e-12);
     /* outside: the nearest edge, flagged */
-    CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, 5e-9, 5e9, &r, dT, &clamped, &err), err);
+    CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, 5e-9, 5e9, &r, dT, &tb, &clamped, &err), err);
     CHECK(clamped && r == hs_subgrid_at(&t, 0, 0, 1)->area_ratio, "outside: ratio %g, clamped %d",
           r, clamped);
     /* a model the table lacks */
-    CHECK(hs_subgrid_lookup(&t, HS_STRENGTH_SGL, 10e-9, 3e9, &r, dT, &clamped, &err) == HS_EINPUT,
+    CHECK(hs_subgrid_lookup(&t, HS_STRENGTH_SGL, 10e-9, 3e9, &r, dT, &tb, &clamped, &err) ==
+              HS_EINPUT,
           "sgl looked up in a hydro table");
     hs_subgrid_table_free(&t);
 }
@@ -187,7 +193,9 @@ static totals sum_view(const hs_snapshot_view *v)
     return t;
 }
 
-static void test_redistribution(double heat_factor, bool expect_scaled)
+/* bulk_shift moves the table's bulk temperatures: -40 K puts them under
+ * the scene's, for a lift down */
+static void test_redistribution(double heat_factor, bool expect_scaled, double bulk_shift)
 {
     const double rho0 = 1744.0;
     scene sc = make_scene(rho0);
@@ -199,6 +207,8 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
                               {.x = 24.5 * sc.dx, .y = 22.5 * sc.dx, .r = 15e-9}};
     hs_subgrid_table t;
     make_table(&t, heat_factor);
+    for (size_t i = 0; i < 4; ++i)
+        t.e[i].bulk_T += bulk_shift;
     hs_error err = {HS_OK, ""};
     hs_subgrid_applied a;
     const double cv = 1000.0;
@@ -235,12 +245,50 @@ static void test_redistribution(double heat_factor, bool expect_scaled)
             placed += cv * a.view.density[k] * dx2 * (a.view.temperature[k] - a.spot[q].bulk_T);
         }
     CHECK_REL(a.stats.heat_placed, placed, 1e-12);
-    /* cells at or under the local bulk keep their temperature */
-    size_t moved = 0;
-    for (size_t k = 0; k < sc.nx * sc.ny; ++k)
-        moved += sc.T[k] <= a.spot[2].bulk_T && a.view.temperature[k] != sc.T[k] &&
-                 labs((long)(k % sc.nx) - 24) <= 2 && labs((long)(k / sc.nx) - 22) <= 2;
-    CHECK(moved == 0, "%zu cells under the bulk changed", moved);
+    /* the lone pore's neighbourhood (its 3 x 3 cells: its unit cell at
+     * the table's porosity is under 3 cells across) is lifted to the
+     * table's bulk at its diameter and local pressure (the table's
+     * 425..437 K over the scene's ring at 420 K); each of its cells moves
+     * by the lift less one beta times its excess over the ring's bulk, and
+     * the cells around it do not move */
+    double r, dT[HS_SUBGRID_SLICES], unit_bulk;
+    bool clamped;
+    CHECK_OK(hs_subgrid_lookup(&t, HS_STRENGTH_HYDRO, a.spot[2].d, a.spot[2].pressure, &r, dT,
+                               &unit_bulk, &clamped, &err),
+             err);
+    const double ring_bulk = a.spot[2].bulk_T - a.spot[2].lift;
+    const size_t kc = 22 * sc.nx + 24;
+    const double beta =
+        (sc.T[kc] + a.spot[2].lift - a.view.temperature[kc]) / (sc.T[kc] - ring_bulk);
+    if (bulk_shift >= 0.0) {
+        CHECK(a.spot[2].lift > 0.0, "lift %g K: the table's bulk is above the ring's",
+              a.spot[2].lift);
+        CHECK_NEAR(a.spot[2].bulk_T, unit_bulk, 1e-9);
+        CHECK(beta > 0.0 && beta <= 1.0 + 1e-12, "beta %.17g outside (0, 1]", beta);
+    } else {
+        /* down, but only as far as leaves the hot cells' excess as it was
+         * (beta 0): the model never warms a cell it takes a hot spot from */
+        CHECK(a.spot[2].lift < 0.0 && a.spot[2].bulk_T > unit_bulk,
+              "lift %g K to %g K: expected down, stopped above the table's %g K", a.spot[2].lift,
+              a.spot[2].bulk_T, unit_bulk);
+        CHECK(fabs(beta) < 1e-9,
+              "beta %g: a lift down that cannot stop at the table's bulk "
+              "stops at beta 0",
+              beta);
+    }
+    size_t off = 0, moved = 0;
+    for (size_t k = 0; k < sc.nx * sc.ny; ++k) {
+        const long di = labs((long)(k % sc.nx) - 24), dj = labs((long)(k / sc.nx) - 22);
+        if (di <= 1 && dj <= 1)
+            off += fabs(a.view.temperature[k] -
+                        (sc.T[k] + a.spot[2].lift - beta * fmax(sc.T[k] - ring_bulk, 0.0))) > 1e-9;
+        else if (di <= 2 && dj <= 2)
+            moved += a.view.temperature[k] != sc.T[k];
+    }
+    CHECK(off == 0 && moved == 0,
+          "%zu neighbourhood cells off the lift-and-shrink rule, %zu ring cells moved", off, moved);
+    CHECK(a.stats.lifted == 3 && (a.stats.lift_sum > 0.0) == (bulk_shift >= 0.0),
+          "%zu lifted, lifts sum %g K", a.stats.lifted, a.stats.lift_sum);
     if (!expect_scaled)
         CHECK_REL(a.stats.heat_placed, a.stats.heat_table, 1e-12);
     /* the histogram counts the parcels: its total is the material area */
@@ -396,8 +444,9 @@ int main(void)
 {
     test_lookup();
     test_provenance();
-    test_redistribution(1.0, false);
-    test_redistribution(40.0, true);
+    test_redistribution(1.0, false, 0.0);
+    test_redistribution(40.0, true, 0.0);
+    test_redistribution(1.0, false, -40.0);
     test_column(0.05, true);
     test_column(0.3, false);
     test_table_bitwise();

@@ -13,11 +13,11 @@
  * The model (src/reduce/subgrid.c): for each unresolved pore the shock has
  * passed, the material of its neighbourhood (the cells around where it
  * now lies; where unit cells overlap a cell goes to the nearer pore) is
- * split into the table's
- * hot spot, at the neighbourhood's local bulk temperature plus the
- * slices' excess, and the rest, at the one temperature that keeps the
- * neighbourhood's sum of m T (its thermal energy, cv constant) exactly what
- * the solver computed. */
+ * lifted to the table's bulk (the matrix state the resolved collapse leaves
+ * around the pore) and split into the table's hot spot, at that bulk plus
+ * the slices' excess, and the rest, whose excess over the ring's bulk
+ * shrinks so that the neighbourhood's sum of m T (its thermal energy, cv
+ * constant) is exactly what the solver computed. */
 #ifndef HOTSPOT_SUBGRID_H
 #define HOTSPOT_SUBGRID_H
 
@@ -100,11 +100,12 @@ hs_status hs_subgrid_table_matches(const hs_subgrid_table *t, const char *table_
 /* The hot spot of a pore of diameter d (m) at local pressure p (Pa) for a
  * model: bilinear in (ln d, p) between the table's entries (p between the
  * two velocities whose entries bracket it at each diameter), the area
- * ratio and each slice's excess interpolated alike. Outside the table
- * the nearest edge is used and *clamped set. */
+ * ratio, each slice's excess and the unit cell's bulk temperature
+ * interpolated alike. Outside the table the nearest edge is used and
+ * *clamped set. */
 hs_status hs_subgrid_lookup(const hs_subgrid_table *t, int model, double d, double p,
-                            double *area_ratio, double dT[HS_SUBGRID_SLICES], bool *clamped,
-                            hs_error *err);
+                            double *area_ratio, double dT[HS_SUBGRID_SLICES], double *bulk_T,
+                            bool *clamped, hs_error *err);
 
 /* What the model did to one snapshot. */
 typedef struct {
@@ -117,13 +118,16 @@ typedef struct {
     double heat_solver; /* J/m: cv sum m (T - T_bulk,local) over the neighbourhoods */
     double heat_table;  /* J/m: what the table's hot spots asked for */
     double heat_placed; /* J/m: what they got */
+    size_t lifted;      /* neighbourhoods given hot spots (and lifted) */
+    double lift_sum;    /* K: their lifts, summed */
 } hs_subgrid_stats;
 
 /* A sub-grid hot spot (one per pore the model applied to). */
 typedef struct {
     double x, y, d;  /* m: where the pore now lies, its diameter */
     double pressure; /* Pa, local */
-    double bulk_T;   /* K, local */
+    double bulk_T;   /* K: the bulk its hot spot stands on (the ring's + lift) */
+    double lift;     /* K: its neighbourhood's lift to the table's bulk */
     double scale;    /* 1, or the factor the hot spot was scaled by */
     size_t first, n; /* its parcels: view cells [nx ny + first, + n) */
 } hs_subgrid_spot;

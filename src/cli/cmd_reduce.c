@@ -139,9 +139,9 @@ void hs_cli_print_subgrid(const hs_reduced_run *r)
     const hs_subgrid_stats *x = &r->sub.stats;
     printf("       sub-grid: %zu unresolved pores, %zu shocked, %zu neighbourhoods (%zu scaled "
            "down, %zu outside the table); heat %.4g J/m in them, the table asked %.4g, placed "
-           "%.4g\n",
+           "%.4g; mean lift to the table's bulk %.2f K\n",
            x->unresolved, x->shocked, x->groups, x->scaled, x->clamped, x->heat_solver,
-           x->heat_table, x->heat_placed);
+           x->heat_table, x->heat_placed, x->lifted ? x->lift_sum / (double)x->lifted : 0.0);
     printf("       resolved: hot area %.4g um^2, potency %.5g K um^2, %zu hot spots; sub-grid: "
            "hot area %.4g um^2, potency %.5g K um^2, %zu hot spots\n",
            1e12 * r->part_resolved.hot_area, 1e12 * r->part_resolved.potency, r->spots_resolved,

@@ -195,6 +195,8 @@ cJSON *hs_reduced_run_json(const hs_reduced_run *r, const hs_reduce_options *o)
         cJSON_AddNumberToObject(g, "heat_solver_J_per_m", x->heat_solver);
         cJSON_AddNumberToObject(g, "heat_table_J_per_m", x->heat_table);
         cJSON_AddNumberToObject(g, "heat_placed_J_per_m", x->heat_placed);
+        cJSON_AddNumberToObject(g, "lift_mean_K",
+                                x->lifted ? x->lift_sum / (double)x->lifted : 0.0);
         cJSON_AddItemToObject(g, "resolved", hs_part_json(&r->part_resolved, r->spots_resolved));
         cJSON_AddItemToObject(g, "subgrid", hs_part_json(&r->part_subgrid, r->spots_subgrid));
     }

@@ -134,7 +134,7 @@ hs_status hs_subgrid_table_matches(const hs_subgrid_table *t, const char *table_
 
 /* At diameter index i: interpolated in p between velocities. */
 static void at_diameter(const hs_subgrid_table *t, size_t mi, size_t i, double p, double *ratio,
-                        double *dT, bool *clamped)
+                        double *dT, double *bulk_T, bool *clamped)
 {
     size_t u0 = 0, u1 = 0;
     double w = 0.0;
@@ -153,13 +153,14 @@ static void at_diameter(const hs_subgrid_table *t, size_t mi, size_t i, double p
     }
     const hs_subgrid_entry *a = hs_subgrid_at(t, mi, i, u0), *b = hs_subgrid_at(t, mi, i, u1);
     *ratio = (1.0 - w) * a->area_ratio + w * b->area_ratio;
+    *bulk_T = (1.0 - w) * a->bulk_T + w * b->bulk_T;
     for (int q = 0; q < HS_SUBGRID_SLICES; ++q)
         dT[q] = (1.0 - w) * a->dT[q] + w * b->dT[q];
 }
 
 hs_status hs_subgrid_lookup(const hs_subgrid_table *t, int model, double d, double p,
-                            double *area_ratio, double dT[HS_SUBGRID_SLICES], bool *clamped,
-                            hs_error *err)
+                            double *area_ratio, double dT[HS_SUBGRID_SLICES], double *bulk_T,
+                            bool *clamped, hs_error *err)
 {
     *clamped = false;
     const long mi = model_index(t, model);
@@ -187,10 +188,11 @@ hs_status hs_subgrid_lookup(const hs_subgrid_table *t, int model, double d, doub
         i0 = i1 - 1;
         w = log(d / t->d[i0]) / log(t->d[i1] / t->d[i0]);
     }
-    double r0, r1, a[HS_SUBGRID_SLICES], b[HS_SUBGRID_SLICES];
-    at_diameter(t, (size_t)mi, i0, p, &r0, a, clamped);
-    at_diameter(t, (size_t)mi, i1, p, &r1, b, clamped);
+    double r0, r1, a[HS_SUBGRID_SLICES], b[HS_SUBGRID_SLICES], t0, t1;
+    at_diameter(t, (size_t)mi, i0, p, &r0, a, &t0, clamped);
+    at_diameter(t, (size_t)mi, i1, p, &r1, b, &t1, clamped);
     *area_ratio = (1.0 - w) * r0 + w * r1;
+    *bulk_T = (1.0 - w) * t0 + w * t1;
     for (int q = 0; q < HS_SUBGRID_SLICES; ++q)
         dT[q] = (1.0 - w) * a[q] + w * b[q];
     return HS_OK;
@@ -431,24 +433,27 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
                 P += s->density[cells[c]] * dx2 * fmax(s->temperature[cells[c]] - T_bulk, 0.0);
         /* the members' hot spots, unscaled */
         const size_t first_parcel = pl.n, first_spot = out->n_spots;
-        double want = 0.0, area = 0.0;
+        double want = 0.0, area = 0.0, lift = 0.0;
         for (size_t p = 0; p < n_pores && st == HS_OK; ++p) {
             /* the members: the pores whose centre cell is g's (g itself,
              * and a pore that found the same centre after g) */
             if (centre[p] < 0 || owner[centre[p]] != (int32_t)g)
                 continue;
-            double ratio, dT[HS_SUBGRID_SLICES];
+            double ratio, dT[HS_SUBGRID_SLICES], unit_bulk;
             bool clamped;
             const double d = 2.0 * pores[p].r, a_pore = 0.25 * M_PI * d * d;
-            if ((st = hs_subgrid_lookup(t, model, d, p_local, &ratio, dT, &clamped, err)))
+            if ((st = hs_subgrid_lookup(t, model, d, p_local, &ratio, dT, &unit_bulk, &clamped,
+                                        err)))
                 break;
             out->stats.clamped += clamped;
+            lift += unit_bulk - T_bulk;
             hs_subgrid_spot *sp = &out->spot[out->n_spots++];
             *sp = (hs_subgrid_spot){((double)(centre[p] % nx) + 0.5) * dx,
                                     ((double)(centre[p] / nx) + 0.5) * dx,
                                     d,
                                     p_local,
                                     T_bulk,
+                                    0.0,
                                     1.0,
                                     0,
                                     0};
@@ -467,12 +472,19 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
             break;
         out->stats.heat_solver += cv * excess;
         out->stats.heat_table += cv * want;
-        /* the cells' excess above the bulk can give up at most all of P:
-         * beta <= 1 below needs scale (want + f1 (P - excess)) <= P */
-        const double f1 = rho * area / M;
+        /* the lift: the neighbourhood's bulk goes from the ring's median to
+         * the members' unit-cell bulk in the table (the matrix state a
+         * resolved pore leaves around it), paid from the cells' excess P,
+         * never more than all of it */
+        if (out->n_spots > first_spot)
+            lift = fmin(lift / (double)(out->n_spots - first_spot), P / M);
+        /* the cells' excess above the bulk can give up at most all of P
+         * after the lift: beta <= 1 below needs
+         * scale (want + f1 (P - excess)) <= P - lift M */
+        const double f1 = rho * area / M, budget = P - lift * M;
         double scale = 1.0;
-        if (want + f1 * (P - excess) > P)
-            scale = P > 0.0 ? P / (want + f1 * (P - excess)) : 0.0;
+        if (want + f1 * (P - excess) > budget)
+            scale = budget > 0.0 ? budget / (want + f1 * (P - excess)) : 0.0;
         if (scale * area > HS_SUBGRID_AREA_MAX * A)
             scale = HS_SUBGRID_AREA_MAX * A / area;
         /* a parcel under 1e-5 of a cell would fall below HS_MATERIAL_MIN
@@ -488,22 +500,43 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
             m_hot += pl.p[q].mass;
             mT_hot += pl.p[q].mass * pl.p[q].T;
         }
-        for (size_t sp = first_spot; sp < out->n_spots; ++sp)
-            out->spot[sp].scale = scale;
         if (scale == 0.0) {
             pl.n = first_parcel; /* no parcels: the neighbourhood stays as the solver left it */
+            for (size_t sp = first_spot; sp < out->n_spots; ++sp)
+                out->spot[sp].scale = 0.0;
             continue;
         }
-        out->stats.heat_placed += cv * (mT_hot - m_hot * T_bulk);
-        /* the cells keep 1 - f of their material; their excess above the
-         * bulk shrinks by beta so that sum m T stays S:
-         * (1 - f)(S - beta P) + mT_hot = S */
+        /* the cells keep 1 - f of their material, all of it lifted; their
+         * excess above the ring's bulk shrinks by beta so that sum m T
+         * stays S: (1 - f)(S + lift M - beta P) + mT_hot = S with the
+         * parcels at T_bulk + lift + dT, which is
+         * beta = (lift M + want' - f excess) / ((1 - f) P). A lift down
+         * stops where beta reaches 0: the cells above the bulk are never
+         * warmed. */
         const double f = m_hot / M;
-        const double beta = P > 0.0 ? (mT_hot - f * S) / ((1.0 - f) * P) : 0.0;
+        lift = fmax(lift, (f * excess - (mT_hot - m_hot * T_bulk)) / M);
+        double beta = 0.0;
+        if (P > 0.0)
+            beta = fmax((lift * M + (mT_hot - m_hot * T_bulk) - f * excess) / ((1.0 - f) * P), 0.0);
+        mT_hot = 0.0;
+        for (size_t q = first_parcel; q < pl.n; ++q) {
+            pl.p[q].T += lift;
+            mT_hot += pl.p[q].mass * pl.p[q].T;
+        }
+        for (size_t sp = first_spot; sp < out->n_spots; ++sp) {
+            out->spot[sp].scale = scale;
+            out->spot[sp].lift = lift;
+            out->spot[sp].bulk_T = T_bulk + lift;
+        }
+        if (out->n_spots > first_spot) {
+            out->stats.lift_sum += lift;
+            ++out->stats.lifted;
+        }
+        out->stats.heat_placed += cv * (mT_hot - m_hot * (T_bulk + lift));
         for (size_t c = start[g]; c < start[g + 1]; ++c)
             if (hs_cell_counts(s, cells[c])) {
                 const double T = s->temperature[cells[c]];
-                T_new[cells[c]] = T - beta * fmax(T - T_bulk, 0.0);
+                T_new[cells[c]] = T + lift - beta * fmax(T - T_bulk, 0.0);
                 keep[cells[c]] = 1.0 - f;
             }
     }
