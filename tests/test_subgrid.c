@@ -260,11 +260,18 @@ static void test_redistribution(double heat_factor, bool expect_scaled, double b
     const size_t kc = 22 * sc.nx + 24;
     const double beta =
         (sc.T[kc] + a.spot[2].lift - a.view.temperature[kc]) / (sc.T[kc] - ring_bulk);
-    if (bulk_shift >= 0.0) {
+    if (bulk_shift >= 0.0 && !expect_scaled) {
         CHECK(a.spot[2].lift > 0.0, "lift %g K: the table's bulk is above the ring's",
               a.spot[2].lift);
         CHECK_NEAR(a.spot[2].bulk_T, unit_bulk, 1e-9);
         CHECK(beta > 0.0 && beta <= 1.0 + 1e-12, "beta %.17g outside (0, 1]", beta);
+    } else if (bulk_shift >= 0.0) {
+        /* the hot spot has the first call on the excess: scaled down, it
+         * leaves nothing to lift with, and the cells give up all of it */
+        CHECK(a.spot[2].scale < 1.0 && a.spot[2].lift == 0.0,
+              "scaled by %g, lift %g K: a scaled hot spot leaves no lift", a.spot[2].scale,
+              a.spot[2].lift);
+        CHECK(fabs(beta - 1.0) < 1e-9, "beta %.17g: a scaled hot spot takes all the excess", beta);
     } else {
         /* down, but only as far as leaves the hot cells' excess as it was
          * (beta 0): the model never warms a cell it takes a hot spot from */
@@ -287,7 +294,8 @@ static void test_redistribution(double heat_factor, bool expect_scaled, double b
     }
     CHECK(off == 0 && moved == 0,
           "%zu neighbourhood cells off the lift-and-shrink rule, %zu ring cells moved", off, moved);
-    CHECK(a.stats.lifted == 3 && (a.stats.lift_sum > 0.0) == (bulk_shift >= 0.0),
+    CHECK(a.stats.lifted == 3 &&
+              (bulk_shift >= 0.0 ? a.stats.lift_sum >= 0.0 : a.stats.lift_sum < 0.0),
           "%zu lifted, lifts sum %g K", a.stats.lifted, a.stats.lift_sum);
     if (!expect_scaled)
         CHECK_REL(a.stats.heat_placed, a.stats.heat_table, 1e-12);

@@ -472,19 +472,22 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
             break;
         out->stats.heat_solver += cv * excess;
         out->stats.heat_table += cv * want;
-        /* the lift: the neighbourhood's bulk goes from the ring's median to
-         * the members' unit-cell bulk in the table (the matrix state a
-         * resolved pore leaves around it), paid from the cells' excess P,
-         * never more than all of it */
+        /* the lift: the neighbourhood's bulk goes from the ring's median
+         * toward the members' unit-cell bulk in the table (the matrix
+         * state a resolved pore leaves around it). The hot spot has the
+         * first call on the cells' excess P above the ring's bulk (with
+         * what a lift down frees); a lift up is paid from what it leaves.
+         * beta <= 1 below needs scale (want + f1 (P - excess)) <= P -
+         * lift M. */
         if (out->n_spots > first_spot)
-            lift = fmin(lift / (double)(out->n_spots - first_spot), P / M);
-        /* the cells' excess above the bulk can give up at most all of P
-         * after the lift: beta <= 1 below needs
-         * scale (want + f1 (P - excess)) <= P - lift M */
-        const double f1 = rho * area / M, budget = P - lift * M;
+            lift /= (double)(out->n_spots - first_spot);
+        const double f1 = rho * area / M, need = want + f1 * (P - excess);
+        const double budget = P + (lift < 0.0 ? -lift * M : 0.0);
         double scale = 1.0;
-        if (want + f1 * (P - excess) > budget)
-            scale = budget > 0.0 ? budget / (want + f1 * (P - excess)) : 0.0;
+        if (need > budget)
+            scale = budget > 0.0 ? budget / need : 0.0;
+        if (lift > 0.0)
+            lift = fmin(lift, fmax(P - scale * need, 0.0) / M);
         if (scale * area > HS_SUBGRID_AREA_MAX * A)
             scale = HS_SUBGRID_AREA_MAX * A / area;
         /* a parcel under 1e-5 of a cell would fall below HS_MATERIAL_MIN
