@@ -13,11 +13,12 @@
  * The model (src/reduce/subgrid.c): for each unresolved pore the shock has
  * passed, the material of its neighbourhood (the cells around where it
  * now lies; where unit cells overlap a cell goes to the nearer pore) is
- * lifted to the table's bulk (the matrix state the resolved collapse leaves
- * around the pore) and split into the table's hot spot, at that bulk plus
- * the slices' excess, and the rest, whose excess over the ring's bulk
- * shrinks so that the neighbourhood's sum of m T (its thermal energy, cv
- * constant) is exactly what the solver computed. */
+ * split into the table's hot spot and the rest, and lifted toward the
+ * table's bulk (the matrix state the resolved collapse leaves around the
+ * pore) with what the hot spot leaves of the solver's heat. The hot spot
+ * stands at the lifted bulk plus the slices' excess; the rest's excess
+ * over the ring's bulk shrinks so that the neighbourhood's sum of m T (its
+ * thermal energy, cv constant) is exactly what the solver computed. */
 #ifndef HOTSPOT_SUBGRID_H
 #define HOTSPOT_SUBGRID_H
 
