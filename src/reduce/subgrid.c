@@ -513,8 +513,10 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
          * excess above the ring's bulk shrinks by beta so that sum m T
          * stays S: (1 - f)(S + lift M - beta P) + mT_hot = S with the
          * parcels at T_bulk + lift + dT, which is
-         * beta = (lift M + want' - f excess) / ((1 - f) P). A lift down
-         * stops where beta reaches 0: the cells above the bulk are never
+         * beta = (lift M + want' - f excess) / ((1 - f) P). Where that
+         * would be negative (a lift down, or a hot spot taking less than
+         * its share f of the excess) the lift is raised to beta = 0: the
+         * surplus is spread evenly, and no cell above the bulk is
          * warmed. */
         const double f = m_hot / M;
         lift = fmax(lift, (f * excess - (mT_hot - m_hot * T_bulk)) / M);
