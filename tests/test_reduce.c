@@ -9,6 +9,8 @@
 #include <cjson/cJSON.h>
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -654,7 +656,8 @@ static void test_options(void)
     CHECK_OK(hs_histogram_build(&h, &v, 8.5, &err), err);
     CHECK_OK(hs_metrics_compute(&m, &v, &h, &o, &err), err);
     CHECK_OK(hs_hotspots_find(&s, &v, m.threshold, &err), err);
-    CHECK(h.n == 0 && isnan(m.bulk_T) && m.hot_area == 0.0 && s.n == 0, "empty snapshot");
+    CHECK(h.n == 0 && isnan(m.bulk_T) && isnan(m.quantile_T[2]) && m.hot_area == 0.0 && s.n == 0,
+          "empty snapshot");
     cJSON *json = hs_metrics_json(&m, &s, &o);
     CHECK(json && cJSON_IsNull(cJSON_GetObjectItem(json, "bulk_temperature_K")), "null bulk");
     cJSON_Delete(json);
@@ -700,6 +703,59 @@ static void test_bulk_origin(gsl_rng *r)
               m[0].at_minus.potency > m[0].potency && m[0].potency > m[0].at_plus.potency,
           "threshold -/+ 10 K brackets the hot area and potency");
     CHECK_NEAR(m[0].at_plus.threshold - m[0].at_minus.threshold, 2.0 * HS_THRESHOLD_DELTA, 1e-9);
+    /* every cell has the same area here, so each area-weighted quantile is
+     * one of the two sorted values GSL's quantile interpolates between */
+    const size_t n = f.nx * f.ny;
+    double *sorted = malloc(n * sizeof *sorted);
+    CHECK(sorted != NULL, "out of memory");
+    if (sorted) {
+        memcpy(sorted, f.T, n * sizeof *sorted);
+        gsl_sort(sorted, 1, n);
+        for (size_t q = 0; q < HS_QUANTILES; ++q) {
+            const size_t lo = (size_t)floor((double)(n - 1) * HS_QUANTILE_P[q]);
+            const double gsl_q =
+                gsl_stats_quantile_from_sorted_data(sorted, 1, n, HS_QUANTILE_P[q]);
+            CHECK(sorted[lo] <= gsl_q && gsl_q <= sorted[lo + 1] &&
+                      sorted[lo] <= m[0].quantile_T[q] && m[0].quantile_T[q] <= sorted[lo + 1],
+                  "quantile %.2f: %.6f K, GSL %.6f K, bracket [%.6f, %.6f]", HS_QUANTILE_P[q],
+                  m[0].quantile_T[q], gsl_q, sorted[lo], sorted[lo + 1]);
+        }
+        free(sorted);
+    }
+    field_free(&f);
+}
+
+/* (6c) The quantiles weigh each cell by its material area: a half-void
+ * 400 K half of the slab holds a third of the material, so the median is
+ * the 500 K half's (a count of cells would put it at 400 K). */
+static void test_quantiles_weighted(void)
+{
+    field f = field_new(10, 10, 1e-8, 500.0, 1900.0);
+    for (size_t j = 0; j < f.ny; ++j)
+        for (size_t i = 0; i < 5; ++i) {
+            f.T[j * f.nx + i] = 400.0;
+            f.vf[j * f.nx + i] = 0.5;
+        }
+    hs_snapshot_view v = view_of(&f, false);
+    hs_reduce_options o;
+    hs_reduce_options_default(&o);
+    hs_error err;
+    hs_histogram h;
+    hs_metrics m;
+    CHECK_OK(hs_histogram_build(&h, &v, o.bin_width, &err), err);
+    CHECK_OK(hs_metrics_compute(&m, &v, &h, &o, &err), err);
+    const double want[HS_QUANTILES] = {400.0, 400.0, 500.0, 500.0, 500.0};
+    for (size_t q = 0; q < HS_QUANTILES; ++q)
+        CHECK_NEAR(m.quantile_T[q], want[q], 1e-12);
+    cJSON *json = hs_metrics_json(&m, NULL, &o);
+    const cJSON *qs = cJSON_GetObjectItem(json, "temperature_quantiles"),
+                *T = cJSON_GetObjectItem(qs, "T_K"), *p = cJSON_GetObjectItem(qs, "p");
+    CHECK(cJSON_GetArraySize(T) == HS_QUANTILES && cJSON_GetArraySize(p) == HS_QUANTILES &&
+              cJSON_GetArrayItem(T, 2)->valuedouble == 500.0 &&
+              cJSON_GetArrayItem(p, 2)->valuedouble == 0.5,
+          "metrics.json temperature_quantiles");
+    cJSON_Delete(json);
+    hs_histogram_free(&h);
     field_free(&f);
 }
 
@@ -748,6 +804,7 @@ int main(void)
     test_wasserstein(r);
     test_options();
     test_bulk_origin(r);
+    test_quantiles_weighted();
     test_timing(r);
     gsl_rng_free(r);
     return check_report("reduce");

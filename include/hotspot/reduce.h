@@ -116,11 +116,18 @@ typedef struct {
 enum { HS_EXCESS_BANDS = 3 };
 static const double HS_EXCESS_BAND_K[HS_EXCESS_BANDS + 1] = {50.0, 200.0, 600.0, INFINITY};
 
+/* Area-weighted quantiles of the counted cells' temperature that
+ * metrics.json reports, so a reader sees whether a change lies in the
+ * matrix (the low quantiles) or in the hot tail (the high ones). */
+enum { HS_QUANTILES = 5 };
+static const double HS_QUANTILE_P[HS_QUANTILES] = {0.10, 0.25, 0.50, 0.75, 0.90};
+
 /* Sums over hot cells (counted, T >= threshold) unless said otherwise. */
 typedef struct {
     double bulk_T;         /* K: mode of the area-weighted distribution (hs_bulk_temperature) */
     double bulk_T_bin;     /* K: centre of the highest area bin (tie: lower T), for reference */
     double bulk_bandwidth; /* K: the kernel density estimate's bandwidth */
+    double quantile_T[HS_QUANTILES]; /* K: at HS_QUANTILE_P of the counted area */
     double threshold;      /* K: bulk_T + threshold_offset */
     hs_threshold_point at_minus, at_plus; /* at threshold -/+ HS_THRESHOLD_DELTA */
     double hot_area;                      /* m^2 */
@@ -141,11 +148,14 @@ typedef struct {
  * density estimate (Silverman's robust bandwidth, at least HS_BULK_H_MIN),
  * searched within HS_BULK_WINDOW bins of width bin_width around seed, the
  * centre of the histogram's highest bin; it does not depend on the bins'
- * origin. NaN (and h NaN) for a NaN seed (an empty histogram). */
+ * origin. quantile_T (HS_QUANTILES values, or NULL) gets the area-weighted
+ * quantiles at HS_QUANTILE_P: the lowest cell temperature whose cumulative
+ * area reaches that share of the whole. All NaN for a NaN seed (an empty
+ * histogram). */
 #define HS_BULK_H_MIN 0.1  /* K */
 #define HS_BULK_WINDOW 3.0 /* bins either side */
 hs_status hs_bulk_temperature(const hs_snapshot_view *s, double seed, double bin_width,
-                              double *T_bulk, double *h, hs_error *err);
+                              double *T_bulk, double *h, double *quantile_T, hs_error *err);
 
 /* The sums of hs_metrics_compute (areas, potencies, bands, heats, at the
  * thresholds of whole) over cells [k0, k1) of s only: a part's share. */

@@ -116,10 +116,12 @@ static double refine(bulk_kde *k, double t, double step)
 }
 
 hs_status hs_bulk_temperature(const hs_snapshot_view *s, double seed, double bin_width,
-                              double *T_bulk, double *h_out, hs_error *err)
+                              double *T_bulk, double *h_out, double *quantile_T, hs_error *err)
 {
     *T_bulk = NAN;
     *h_out = NAN;
+    for (size_t q = 0; quantile_T && q < HS_QUANTILES; ++q)
+        quantile_T[q] = NAN;
     if (!isfinite(seed))
         return HS_OK;
     const size_t ncell = hs_view_cells(s);
@@ -138,6 +140,13 @@ hs_status hs_bulk_temperature(const hs_snapshot_view *s, double seed, double bin
             a[i++] = (1.0 - s->void_fraction[c]) * dx2;
         }
     gsl_sort2(T, 1, a, 1, n);
+    if (quantile_T) {
+        double total = 0.0;
+        for (size_t c = 0; c < n; ++c)
+            total += a[c];
+        for (size_t q = 0; q < HS_QUANTILES; ++q)
+            quantile_T[q] = weighted_quantile(T, a, n, total, HS_QUANTILE_P[q]);
+    }
 
     bulk_kde k = {T, a, n, bandwidth(T, a, n)};
     const double half = HS_BULK_WINDOW * bin_width, step = 0.25 * k.h;

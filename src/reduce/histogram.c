@@ -247,7 +247,7 @@ hs_status hs_metrics_compute(hs_metrics *m, const hs_snapshot_view *s, const hs_
     if (h->n > 0)
         m->bulk_T_bin = 0.5 * (h->T_lo[peak] + h->T_hi[peak]);
     if ((st = hs_bulk_temperature(s, m->bulk_T_bin, h->bin_width, &m->bulk_T, &m->bulk_bandwidth,
-                                  err)))
+                                  m->quantile_T, err)))
         return st;
     m->threshold = m->bulk_T + o->threshold_offset;
     for (size_t b = 0; b < HS_EXCESS_BANDS; ++b)

@@ -122,6 +122,18 @@ static cJSON *hotspots_json(const hs_hotspots *h)
     return o;
 }
 
+/* The area-weighted quantiles: {"p": [...], "T_K": [...]}. */
+static cJSON *quantiles_json(const hs_metrics *m)
+{
+    cJSON *o = cJSON_CreateObject();
+    if (!o || !add_item(o, "p", cJSON_CreateDoubleArray(HS_QUANTILE_P, HS_QUANTILES)) ||
+        !add_item(o, "T_K", cJSON_CreateDoubleArray(m->quantile_T, HS_QUANTILES))) {
+        cJSON_Delete(o);
+        return NULL;
+    }
+    return o;
+}
+
 /* Hot area and potency at the threshold -/+ HS_THRESHOLD_DELTA. */
 static cJSON *threshold_json(const hs_metrics *m)
 {
@@ -156,6 +168,7 @@ cJSON *hs_metrics_json(const hs_metrics *m, const hs_hotspots *spots, const hs_r
          add_number(root, "shocked_area_m2", m->shocked_area) &&
          add_number(root, "shocked_mass_kg", m->shocked_mass) &&
          add_number(root, "mean_temperature_K", m->mean_T) &&
+         add_item(root, "temperature_quantiles", quantiles_json(m)) &&
          add_item(root, "bands", bands_json(m)) &&
          add_item(root, "excess_bands", excess_bands_json(m)) &&
          add_number(heat, "plastic_J_per_m", m->heat_plastic) &&
