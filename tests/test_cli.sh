@@ -211,6 +211,14 @@ assert abs(sum(float(r['area_subgrid_m2']) for r in h) - g['subgrid']['shocked_a
 "$exe" reduce small_slab/sgl.h5 -o red_off > red_off.out && ok || bad "reduce without the table ran"
 python3 -c "
 import json; assert 'subgrid' not in json.load(open('red_off/metrics.json'))" && ok || bad "reduce without --subgrid: no subgrid key"
+"$exe" reduce small_slab/sgl.h5 -o red_all --subgrid "$src/distributions/subgrid/hns-slab.h5" --resolve 1000 > /dev/null && ok || bad "reduce --resolve 1000 ran"
+python3 -c "
+import json
+d = json.load(open('small_slab/SGL/metrics.json'))['subgrid']
+a = json.load(open('red_all/metrics.json'))['subgrid']
+assert a['resolve_cells'] == 1000 and a['unresolved_pores'] > d['unresolved_pores'] and d['resolve_cells'] == 4, (a, d)
+" && ok || bad "reduce --resolve 1000: the model takes more pores than at the run's resolve 4"
+expect 2 "--resolve 0: expected cells across, 0 < N <= 1000" -- "$exe" reduce small_slab/sgl.h5 --subgrid "$src/distributions/subgrid/hns-slab.h5" --resolve 0 -o out/r0
 "$exe" study subgrid -o other.h5 --diameters 1 --d-min 40nm --d-max 40nm --up 600 --models hydro --cells 8 material.rho0=1800kg/m3 > sub.out && ok || bad "study subgrid ran: $(cat sub.out)"
 grep -q "^hydro   40.00       600" sub.out && ok || bad "study subgrid printed its entry"
 expect 2 "other.h5: the table's material is not the run's" -- "$exe" reduce small_slab/hydro.h5 --subgrid other.h5 -o out/sg1

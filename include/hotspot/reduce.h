@@ -65,9 +65,12 @@ typedef struct {
     /* the sub-grid hot-spot table (hotspot/subgrid.h) and its file, or NULL: off */
     const struct hs_subgrid_table *subgrid;
     const char *subgrid_path;
+    /* the model takes the pores under this many cells across; NaN (the
+     * default): the run's [mesh] resolve */
+    double subgrid_resolve;
 } hs_reduce_options;
 
-/* bin 8.5 K, offset 50 K, bands 400-600, 600-1000, 1000-inf K. */
+/* bin 8.5 K, offset 50 K, bands 400-600, 600-1000, 1000-inf K, the run's resolve. */
 void hs_reduce_options_default(hs_reduce_options *o);
 /* HS_EINPUT with a message naming the offending value or band. */
 hs_status hs_reduce_options_check(const hs_reduce_options *o, hs_error *err);

@@ -110,6 +110,7 @@ hs_status hs_subgrid_lookup(const hs_subgrid_table *t, int model, double d, doub
 
 /* What the model did to one snapshot. */
 typedef struct {
+    double resolve;    /* cells across: the model took the pores under it */
     size_t unresolved; /* pores under the resolved size */
     size_t shocked;    /* of those, passed by the shock: the model applied */
     size_t groups;     /* neighbourhoods (one per pore that owns cells) */

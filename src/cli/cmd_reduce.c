@@ -1,5 +1,5 @@
 /* hotspot reduce run.h5 [-o DIR] [--snapshot N] [--bin K] [--offset K]
- *                [--bands LO:HI,...] [--subgrid TABLE.h5|off]
+ *                [--bands LO:HI,...] [--subgrid TABLE.h5|off] [--resolve N]
  * hotspot compare a.h5 b.h5 [-o DIR] [--labels A,B] [same options]
  * The reduction (DESIGN §9): histogram.csv, metrics.json, hotspots.csv of
  * one run; compare.json and the figures of two. */
@@ -88,6 +88,13 @@ static hs_status parse(int argc, char **argv, size_t want_files, reduce_args *a,
         } else if (strcmp(arg, "--subgrid") == 0 && val) {
             a->subgrid = strcmp(val, "off") == 0 ? NULL : val;
             ++k;
+        } else if (strcmp(arg, "--resolve") == 0 && val) {
+            a->opt.subgrid_resolve = strtod(argv[++k], &end);
+            if (*end != '\0' || !(a->opt.subgrid_resolve > 0.0 && a->opt.subgrid_resolve <= 1e3))
+                return hs_fail(err, HS_EINPUT,
+                               "--resolve %s: expected cells across, 0 < N <= 1000 (the model "
+                               "takes the pores under N cells across)",
+                               val);
         } else if (strcmp(arg, "--bands") == 0 && val) {
             hs_status st = parse_bands(argv[++k], &a->opt, err);
             if (st != HS_OK)
@@ -155,13 +162,15 @@ int hs_cmd_reduce(int argc, char **argv)
     hs_status st = parse(argc, argv, 1, &a, &err);
     if (st == HS_OK && a.help) {
         printf("usage: hotspot reduce run.h5 [-o DIR] [--snapshot N] [--bin K] [--offset K]\n"
-               "                      [--bands LO:HI,...] [--subgrid TABLE.h5|off]\n"
+               "                      [--bands LO:HI,...] [--subgrid TABLE.h5|off] [--resolve N]\n"
                "  Temperature histogram of the shocked HNS (void and unshocked material\n"
                "  excluded), potency, bands and hot spots of one snapshot (default: the\n"
                "  shock's arrival at the free surface): DIR/histogram.csv, metrics.json,\n"
                "  hotspots.csv (DIR: reduce). Defaults: --bin 8.5 --offset 50\n"
                "  --bands 400:600,600:1000,1000:inf. --subgrid TABLE.h5 (from hotspot study\n"
-               "  subgrid) gives the unresolved pores the table's hot spots; default off.\n");
+               "  subgrid) gives the unresolved pores the table's hot spots; default off.\n"
+               "  --resolve N: the model takes the pores under N cells across (default: the\n"
+               "  run's [mesh] resolve; the solver's own hot spots of the others are kept).\n");
         return 0;
     }
     if (st == HS_OK)
@@ -225,13 +234,14 @@ int hs_cmd_compare(int argc, char **argv)
     if (st == HS_OK && a.help) {
         printf("usage: hotspot compare a.h5 b.h5 [-o DIR] [--labels A,B] [--snapshot N]\n"
                "                       [--bin K] [--offset K] [--bands LO:HI,...] [--subgrid T]\n"
+               "                       [--resolve N]\n"
                "  Both runs reduced (DIR/A/, DIR/B/), and DIR/compare.json (each run's\n"
                "  metrics, band-area differences, potency ratio b/a, 1-Wasserstein distance\n"
                "  of the histograms) with DIR/histograms.png, histograms-log.png,\n"
                "  temperature-maps.png, hotspot-sizes.png and histograms-maps.png (the\n"
                "  paper's Fig. 7: both histograms, the maps as insets) (DIR: compare).\n"
                "  The maps show the solver's temperatures, on one colour scale.\n"
-               "  --subgrid TABLE.h5|off as for hotspot reduce.\n");
+               "  --subgrid TABLE.h5|off and --resolve N as for hotspot reduce.\n");
         return 0;
     }
     if (st == HS_OK)

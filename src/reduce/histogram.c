@@ -21,7 +21,8 @@ void hs_reduce_options_default(hs_reduce_options *o)
                              .threshold_offset = 50.0,
                              .n_bands = 3,
                              .band_lo = {400.0, 600.0, 1000.0},
-                             .band_hi = {600.0, 1000.0, INFINITY}};
+                             .band_hi = {600.0, 1000.0, INFINITY},
+                             .subgrid_resolve = NAN};
 }
 
 #define HS_BANDS_ACCEPTED                                                                          \

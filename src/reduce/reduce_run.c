@@ -42,6 +42,8 @@ static hs_status apply_subgrid(hs_reduced_run *r, const hs_reduce_options *o, hs
         st = hs_parse_quantity(resolve_text, HS_DIM_NONE, &resolve, err);
     if (st != HS_OK)
         return st;
+    if (isfinite(o->subgrid_resolve))
+        resolve = o->subgrid_resolve; /* --resolve */
     hs_pore *pores = malloc((s->n_pores ? s->n_pores : 1) * sizeof *pores);
     if (!pores)
         return hs_fail(err, HS_ERUN, "out of memory for %zu pores", s->n_pores);
@@ -186,6 +188,7 @@ cJSON *hs_reduced_run_json(const hs_reduced_run *r, const hs_reduce_options *o)
         const hs_subgrid_stats *x = &r->sub.stats;
         cJSON *g = cJSON_AddObjectToObject(j, "subgrid");
         cJSON_AddStringToObject(g, "table", o->subgrid_path ? o->subgrid_path : "");
+        cJSON_AddNumberToObject(g, "resolve_cells", x->resolve);
         cJSON_AddNumberToObject(g, "unresolved_pores", (double)x->unresolved);
         cJSON_AddNumberToObject(g, "shocked_pores", (double)x->shocked);
         cJSON_AddNumberToObject(g, "neighbourhoods", (double)x->groups);

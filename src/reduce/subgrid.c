@@ -265,7 +265,7 @@ hs_status hs_subgrid_apply(const hs_subgrid_table *t, int model, const hs_snapsh
                            const hs_pore *pores, size_t n_pores, double resolve,
                            hs_subgrid_applied *out, hs_error *err)
 {
-    *out = (hs_subgrid_applied){0};
+    *out = (hs_subgrid_applied){.stats.resolve = resolve};
     hs_status st = hs_snapshot_view_check(s, err);
     if (st)
         return st;
