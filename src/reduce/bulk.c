@@ -74,13 +74,11 @@ static double weighted_quantile(const double *T, const double *a, size_t n, doub
     return T[n - 1];
 }
 
-static double bandwidth(const double *T, const double *a, size_t n)
+static double bandwidth(const double *T, const double *a, size_t n, double sum)
 {
-    double sum = 0.0, sum2 = 0.0;
-    for (size_t i = 0; i < n; ++i) {
-        sum += a[i];
+    double sum2 = 0.0;
+    for (size_t i = 0; i < n; ++i)
         sum2 += a[i] * a[i];
-    }
     const double n_eff = sum * sum / sum2;
     const double sigma = n > 1 ? gsl_stats_wsd(a, 1, T, 1, n) : 0.0;
     const double iqr =
@@ -140,15 +138,13 @@ hs_status hs_bulk_temperature(const hs_snapshot_view *s, double seed, double bin
             a[i++] = (1.0 - s->void_fraction[c]) * dx2;
         }
     gsl_sort2(T, 1, a, 1, n);
-    if (quantile_T) {
-        double total = 0.0;
-        for (size_t c = 0; c < n; ++c)
-            total += a[c];
-        for (size_t q = 0; q < HS_QUANTILES; ++q)
-            quantile_T[q] = weighted_quantile(T, a, n, total, HS_QUANTILE_P[q]);
-    }
+    double total = 0.0;
+    for (size_t c = 0; c < n; ++c)
+        total += a[c];
+    for (size_t q = 0; quantile_T && q < HS_QUANTILES; ++q)
+        quantile_T[q] = weighted_quantile(T, a, n, total, HS_QUANTILE_P[q]);
 
-    bulk_kde k = {T, a, n, bandwidth(T, a, n)};
+    bulk_kde k = {T, a, n, bandwidth(T, a, n, total)};
     const double half = HS_BULK_WINDOW * bin_width, step = 0.25 * k.h;
     const size_t points = (size_t)ceil(2.0 * half / step);
     double best_t = seed, best_f = -1.0;
