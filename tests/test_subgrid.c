@@ -412,16 +412,17 @@ static void test_column(double phi, bool staggered)
     }
 }
 
-/* The shipped table (HS_SUBGRID_SHIPPED) is what `hotspot study subgrid`
- * makes now: two of its entries rebuilt from examples/hns-slab.ini with
- * run.cfl=0.6, as the command in distributions/subgrid/README.md makes
- * them, are the same bits (a solver change that moves them needs the table
- * rebuilt with that command). */
-static void test_shipped(void)
+/* The shipped tables (HS_SUBGRID_SHIPPED, with the main job's conduction,
+ * and HS_SUBGRID_SHIPPED_ADIABATIC) are what `hotspot study subgrid` makes
+ * now: two entries of each, rebuilt from examples/hns-slab.ini with
+ * run.cfl=0.6 (and material.conductivity=0), as the commands in
+ * distributions/subgrid/README.md make them, are the same bits (a solver
+ * change that moves them needs the tables rebuilt with those commands). */
+static void test_shipped(const char *file, const char *override)
 {
     hs_error err = {HS_OK, ""};
     char path[HS_PATH_MAX];
-    snprintf(path, sizeof path, "%s/%s", HOTSPOT_DATADIR, HS_SUBGRID_SHIPPED);
+    snprintf(path, sizeof path, "%s/%s", HOTSPOT_DATADIR, file);
     hs_subgrid_table t;
     hs_status st = hs_subgrid_table_read(path, &t, &err);
     CHECK_OK(st, err);
@@ -431,7 +432,13 @@ static void test_shipped(void)
     CHECK_OK(hs_config_init(&cfg, &err), err);
     CHECK_OK(hs_config_load(&cfg, HOTSPOT_DATADIR "/examples/hns-slab.ini", &err), err);
     CHECK_OK(hs_config_override(&cfg, "run.cfl=0.6", &err), err);
+    if (override)
+        CHECK_OK(hs_config_override(&cfg, override, &err), err);
     CHECK_OK(hs_config_validate(&cfg, &err), err);
+    char *echo = hs_config_echo(&cfg);
+    CHECK(echo && hs_subgrid_table_matches(&t, path, echo, HS_STRENGTH_SGL, &err) == HS_OK,
+          "%s fits its configuration: %s", file, err.msg);
+    free(echo);
     for (size_t m = 0; m < t.n_models; ++m) {
         const hs_subgrid_entry *want = hs_subgrid_at(&t, m, 0, t.n_up / 2);
         hs_subgrid_entry got;
@@ -440,10 +447,10 @@ static void test_shipped(void)
         CHECK(memcmp(got.dT, want->dT, sizeof got.dT) == 0 && got.area_ratio == want->area_ratio &&
                   got.pressure == want->pressure && got.bulk_T == want->bulk_T &&
                   got.t_read == want->t_read && got.steps == want->steps,
-              "shipped entry (model %d, d %g nm, up %g m/s) is not what the code makes: ratio "
+              "%s: entry (model %d, d %g nm, up %g m/s) is not what the code makes: ratio "
               "%.17g vs %.17g, p %.17g vs %.17g, steps %ld vs %ld",
-              want->model, 1e9 * want->d, want->up, got.area_ratio, want->area_ratio, got.pressure,
-              want->pressure, got.steps, want->steps);
+              file, want->model, 1e9 * want->d, want->up, got.area_ratio, want->area_ratio,
+              got.pressure, want->pressure, got.steps, want->steps);
     }
     hs_subgrid_table_free(&t);
 }
@@ -458,6 +465,7 @@ int main(void)
     test_column(0.05, true);
     test_column(0.3, false);
     test_table_bitwise();
-    test_shipped();
+    test_shipped(HS_SUBGRID_SHIPPED, NULL);
+    test_shipped(HS_SUBGRID_SHIPPED_ADIABATIC, "material.conductivity=0");
     return check_report("subgrid");
 }

@@ -30,8 +30,11 @@
 #include "hotspot/microstructure.h"
 #include "hotspot/reduce.h"
 
-/* The shipped table for the HNS slab, relative to the data folder. */
+/* The shipped tables for the HNS slab, relative to the data folder: with
+ * the main job's heat conduction, and adiabatic (material.conductivity=0,
+ * the paper's model). */
 #define HS_SUBGRID_SHIPPED "distributions/subgrid/hns-slab.h5"
+#define HS_SUBGRID_SHIPPED_ADIABATIC "distributions/subgrid/hns-slab-adiabatic.h5"
 
 enum { HS_SUBGRID_SLICES = 64, HS_SUBGRID_MAX_D = 16, HS_SUBGRID_MAX_UP = 8 };
 #define HS_SUBGRID_CELLS_DEFAULT 20.0 /* cells across a table pore */

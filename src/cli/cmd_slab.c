@@ -30,20 +30,22 @@
 
 static void usage(FILE *out)
 {
-    fprintf(out,
-            "usage: hotspot slab [CONFIG.ini] [-o DIR] [--micro micro.h5] [--subgrid TABLE.h5|off]\n"
-            "                    [section.key=value ...]\n"
-            "  The main job: pack the slab (or reuse --micro), run strength hydro and sgl on\n"
-            "  the same microstructure until the shock reaches the free surface, reduce both\n"
-            "  and compare them. Default CONFIG: examples/hns-slab.ini; DIR: slab-out.\n"
-            "  Writes DIR/micro.*, DIR/hydro.h5, DIR/sgl.h5 (+ .xdmf), DIR/Hydro/ and DIR/SGL/\n"
-            "  (histogram.csv, metrics.json, hotspots.csv), DIR/compare.json and figures.\n"
-            "  Unresolved pores get sub-grid hot spots from the shipped HNS table\n"
-            "  (" HS_SUBGRID_SHIPPED ") when it fits the configuration, else from\n"
-            "  DIR/subgrid.h5, built (1-2 minutes) when missing; --subgrid off: none.\n"
-            "  --restart: resume a stopped or killed job: keep the runs already complete\n"
-            "  with this configuration, continue those with a checkpoint (DIR/*.h5.checkpoint,\n"
-            "  written every [run] checkpoint and when SIGINT/SIGTERM stop a run: exit 3).\n");
+    fprintf(
+        out,
+        "usage: hotspot slab [CONFIG.ini] [-o DIR] [--micro micro.h5] [--subgrid TABLE.h5|off]\n"
+        "                    [section.key=value ...]\n"
+        "  The main job: pack the slab (or reuse --micro), run strength hydro and sgl on\n"
+        "  the same microstructure until the shock reaches the free surface, reduce both\n"
+        "  and compare them. Default CONFIG: examples/hns-slab.ini; DIR: slab-out.\n"
+        "  Writes DIR/micro.*, DIR/hydro.h5, DIR/sgl.h5 (+ .xdmf), DIR/Hydro/ and DIR/SGL/\n"
+        "  (histogram.csv, metrics.json, hotspots.csv), DIR/compare.json and figures.\n"
+        "  Unresolved pores get sub-grid hot spots from a shipped HNS table\n"
+        "  (" HS_SUBGRID_SHIPPED ", or its adiabatic twin) when one fits the\n"
+        "  configuration, else from DIR/subgrid.h5, built (1-2 minutes) when\n"
+        "  missing; --subgrid off: none.\n"
+        "  --restart: resume a stopped or killed job: keep the runs already complete\n"
+        "  with this configuration, continue those with a checkpoint (DIR/*.h5.checkpoint,\n"
+        "  written every [run] checkpoint and when SIGINT/SIGTERM stop a run: exit 3).\n");
 }
 
 /* Does table t serve cfg's runs: its material, porosity and both models,
@@ -61,9 +63,9 @@ static bool table_serves(const hs_subgrid_table *t, const char *path, const hs_c
     return t->d[0] <= d[0] * (1.0 + 1e-9) && t->d[t->n_d - 1] >= d[1] * (1.0 - 1e-9);
 }
 
-/* The sub-grid table for cfg: the one named, else the shipped HNS table,
- * else DIR/subgrid.h5 from an earlier run, else one built now (and kept
- * there). *source says which. */
+/* The sub-grid table for cfg: the one named, else a shipped HNS table
+ * (with conduction or adiabatic), else DIR/subgrid.h5 from an earlier run, else one built now (and
+ * kept there). *source says which. */
 static hs_status slab_table(const hs_config *cfg, const char *named, const char *dir,
                             bool progress, hs_subgrid_table *t, char *path, size_t size,
                             const char **source, hs_error *err)
@@ -82,11 +84,13 @@ static hs_status slab_table(const hs_config *cfg, const char *named, const char 
         free(echo);
         return st;
     }
-    char shipped[HS_PATH_MAX], cached[HS_PATH_MAX];
+    char shipped[HS_PATH_MAX], adiabatic[HS_PATH_MAX], cached[HS_PATH_MAX];
     snprintf(shipped, sizeof shipped, "%s/%s", hs_data_dir(), HS_SUBGRID_SHIPPED);
+    snprintf(adiabatic, sizeof adiabatic, "%s/%s", hs_data_dir(), HS_SUBGRID_SHIPPED_ADIABATIC);
     snprintf(cached, sizeof cached, "%s/subgrid.h5", dir);
-    const char *const candidates[2][2] = {{shipped, "shipped"}, {cached, "cached"}};
-    for (int c = 0; c < 2; ++c) {
+    const char *const candidates[][2] = {
+        {shipped, "shipped"}, {adiabatic, "shipped"}, {cached, "cached"}};
+    for (size_t c = 0; c < sizeof candidates / sizeof candidates[0]; ++c) {
         hs_error why = {HS_OK, ""};
         if (hs_subgrid_table_read(candidates[c][0], t, &why) != HS_OK)
             continue;

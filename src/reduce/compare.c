@@ -62,10 +62,11 @@ cJSON *hs_compare_json(const hs_reduced_run *a, const char *label_a, const hs_re
     return j;
 }
 
-/* What the figures' titles say of the runs: each one's model, cell, time
- * and packing seed ("Hydro, 40 nm, 7.35 ns, seed 1") and both together
- * ("Hydro vs SGL, 40 nm, 7.35 / 7.30 ns, seed 1"; a value the two share
- * once), the times to the same decimals. */
+/* What the figures' titles say of the runs: each one's model, cell, heat
+ * conduction where it is on, time and packing seed ("Hydro, 40 nm, k 0.25
+ * W/(m K), 7.35 ns, seed 1") and both together ("Hydro vs SGL, 40 nm, k
+ * 0.25 W/(m K), 7.35 / 7.30 ns, seed 1"; a value the two share once), the
+ * times to the same decimals. */
 typedef struct {
     char one[2][200], both[400];
 } run_names;
@@ -78,21 +79,28 @@ static void name_runs(const hs_reduced_run *a, const char *la, const hs_reduced_
     const double t_max = 1e9 * fmax(a->snap.time, b->snap.time);
     /* three significant digits on the later time */
     const int decimals = t_max > 0.0 ? (int)fmin(fmax(2.0 - floor(log10(t_max)), 0.0), 6.0) : 2;
-    char seed[2][32], cell[2][32], time[2][32];
+    char seed[2][32], cell[2][32], time[2][32], k[2][48];
     for (int q = 0; q < 2; ++q) {
-        seed[q][0] = '\0';
-        if (r[q]->snap.config)
+        seed[q][0] = k[q][0] = '\0';
+        if (r[q]->snap.config) {
             hs_config_text_value(r[q]->snap.config, "pores", "seed", seed[q], sizeof seed[q]);
+            hs_config_text_value(r[q]->snap.config, "material", "conductivity", k[q], sizeof k[q]);
+        }
         snprintf(cell[q], sizeof cell[q], "%.3g", 1e9 * r[q]->view.dx);
         snprintf(time[q], sizeof time[q], "%.*f", decimals, 1e9 * r[q]->snap.time);
-        snprintf(n->one[q], sizeof n->one[q], "%s, %s nm, %s ns%s%s", label[q], cell[q], time[q],
-                 seed[q][0] ? ", seed " : "", seed[q]);
+        snprintf(n->one[q], sizeof n->one[q], "%s, %s nm%s%s, %s ns%s%s", label[q], cell[q],
+                 k[q][0] ? ", k " : "", k[q], time[q], seed[q][0] ? ", seed " : "", seed[q]);
     }
-    char cells[72], seeds[80];
+    char cells[160], seeds[80];
     if (strcmp(cell[0], cell[1]) == 0)
         snprintf(cells, sizeof cells, "%s nm", cell[0]);
     else
         snprintf(cells, sizeof cells, "%s / %s nm", cell[0], cell[1]);
+    if (strcmp(k[0], k[1]) == 0 && k[0][0]) /* a run without conduction: adiabatic */
+        snprintf(cells + strlen(cells), sizeof cells - strlen(cells), ", k %s", k[0]);
+    else if (strcmp(k[0], k[1]) != 0)
+        snprintf(cells + strlen(cells), sizeof cells - strlen(cells), ", k %s / %s",
+                 k[0][0] ? k[0] : "0", k[1][0] ? k[1] : "0");
     if (strcmp(seed[0], seed[1]) == 0)
         snprintf(seeds, sizeof seeds, "%s%s", seed[0][0] ? ", seed " : "", seed[0]);
     else

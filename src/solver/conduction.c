@@ -1,5 +1,6 @@
 /* Heat conduction (Fourier's law, [material] conductivity k; unset or 0,
- * the default, is the paper's adiabatic model and skips the stage).
+ * the built-in default, is the paper's adiabatic model and skips the
+ * stage; examples/hns-slab.ini, the main job, sets 0.25 W/(m K)).
  * Operator split after the remap, on the fixed mesh: per unit depth, the
  * heat that crosses the face between cells a and b in a step of dt is
  *   Q_ab = dt k w_ab (T_b - T_a),   w_ab = min(w_a, w_b)               (F)
