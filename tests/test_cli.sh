@@ -197,6 +197,10 @@ done
 for needle in "sub-grid table  $src/distributions/subgrid/hns-slab.h5 (shipped" "sub-grid pores (shocked)" "hot area resolved/sub-grid"; do
   grep -qF "$needle" slab.out && ok || bad "slab summary has '$needle'"
 done
+# adiabatic (the paper's model), the slab takes the shipped adiabatic table
+"$exe" slab -o small_adiabatic --micro small_slab/micro.h5 slab.width=1.2um slab.height=1.6um material.conductivity=0 > slab0.out && ok || bad "adiabatic slab ran: $(tail -3 slab0.out)"
+grep -qF "sub-grid table  $src/distributions/subgrid/hns-slab-adiabatic.h5 (shipped" slab0.out && ok || bad "adiabatic slab took the adiabatic table: $(grep sub-grid slab0.out)"
+! cmp -s small_slab/SGL/metrics.json small_adiabatic/SGL/metrics.json && ok || bad "conduction changes the answer"
 python3 -c "
 import json, csv
 m = json.load(open('small_slab/SGL/metrics.json'))

@@ -96,7 +96,8 @@ static void name_runs(const hs_reduced_run *a, const char *la, const hs_reduced_
         snprintf(cells, sizeof cells, "%s nm", cell[0]);
     else
         snprintf(cells, sizeof cells, "%s / %s nm", cell[0], cell[1]);
-    if (strcmp(k[0], k[1]) == 0 && k[0][0]) /* a run without conduction: adiabatic */
+    /* both adiabatic (no k): the title says nothing of it */
+    if (strcmp(k[0], k[1]) == 0 && k[0][0])
         snprintf(cells + strlen(cells), sizeof cells - strlen(cells), ", k %s", k[0]);
     else if (strcmp(k[0], k[1]) != 0)
         snprintf(cells + strlen(cells), sizeof cells - strlen(cells), ", k %s / %s",
