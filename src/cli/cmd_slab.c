@@ -66,8 +66,8 @@ static bool table_serves(const hs_subgrid_table *t, const char *path, const hs_c
 }
 
 /* The sub-grid table for cfg: the one named, else a shipped HNS table
- * (with conduction or adiabatic), else DIR/subgrid.h5 from an earlier run, else one built now (and
- * kept there). *source says which. */
+ * (with conduction or adiabatic), else DIR/subgrid.h5 from an earlier
+ * run, else one built now (and kept there). *source says which. */
 static hs_status slab_table(const hs_config *cfg, const char *named, const char *dir,
                             bool progress, hs_subgrid_table *t, char *path, size_t size,
                             const char **source, hs_error *err)

@@ -96,12 +96,12 @@ static void name_runs(const hs_reduced_run *a, const char *la, const hs_reduced_
         snprintf(cells, sizeof cells, "%s nm", cell[0]);
     else
         snprintf(cells, sizeof cells, "%s / %s nm", cell[0], cell[1]);
-    /* both adiabatic (no k): the title says nothing of it */
-    if (strcmp(k[0], k[1]) == 0 && k[0][0])
-        snprintf(cells + strlen(cells), sizeof cells - strlen(cells), ", k %s", k[0]);
-    else if (strcmp(k[0], k[1]) != 0)
+    /* conduction where it is on (both adiabatic: nothing said) */
+    if (strcmp(k[0], k[1]) != 0)
         snprintf(cells + strlen(cells), sizeof cells - strlen(cells), ", k %s / %s",
                  k[0][0] ? k[0] : "0", k[1][0] ? k[1] : "0");
+    else if (k[0][0])
+        snprintf(cells + strlen(cells), sizeof cells - strlen(cells), ", k %s", k[0]);
     if (strcmp(seed[0], seed[1]) == 0)
         snprintf(seeds, sizeof seeds, "%s%s", seed[0][0] ? ", seed " : "", seed[0]);
     else
