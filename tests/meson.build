@@ -10,7 +10,12 @@ foreach t : unit_tests
   exe = executable('test_' + t, 'test_' + t + '.c',
     dependencies : t == 'plot' ? [hotspot_dep, png_dep] : hotspot_dep,
     link_language : 'cpp')
-  test(t, exe, suite : 'fast', timeout : 300, workdir : meson.current_build_dir())
+  # subgrid: its table entries are small boxes of many short steps, as fast
+  # on one thread as on two (11.7 against 12.1 s alone); on two threads
+  # beside test_cli.sh's runs the barriers' spin took it from 16 s past its
+  # 300 s limit, one thread 15.6 s
+  test(t, exe, suite : 'fast', timeout : 300, workdir : meson.current_build_dir(),
+    env : t == 'subgrid' ? ['OMP_NUM_THREADS=1'] : [])
   test_exes += {t : exe}
 endforeach
 
